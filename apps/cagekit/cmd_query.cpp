@@ -3,11 +3,17 @@
 // placements (cli-contract.md). Two-finger lines use the preprocessed structure of thesis
 // chapter 3 (two_finger::CagingQuery); three-finger lines are decided one by one by
 // three_finger::PlacementDecider (an exact two-finger sub-cage test, then a sound certificate).
+// Disk fingers (--radius R > 0) are not covered by the exact structures yet (docs/two-finger.md,
+// "Disk fingers"): such lines are decided by the exact theorems that apply (two fingers never cage
+// a convex polygon; a finger in a bounded pocket of F_R cages) and otherwise by the sound
+// certifying search, whose verdicts are proofs; an undecided line stops the run (exit 1).
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
+#include "cagekit/certify/escape_search.hpp"
 #include "cagekit/geometry/errors.hpp"
 #include "cagekit/geometry/polygon_io.hpp"
 #include "cagekit/three_finger/placement.hpp"
@@ -41,21 +47,52 @@ void add_query_command(CLI::App& app) {
   sub->add_flag("--json", *json, "one JSON object per line, with kind and critical distances");
   auto budget = std::make_shared<double>(60.0);
   sub->add_option("--budget", *budget,
-                  "three-finger lines: time limit in seconds of the certificate per placement "
-                  "(docs/three-finger.md); an undecided placement stops the run with an error")
+                  "three-finger and disk-finger lines: time limit in seconds of the certificate per "
+                  "placement (docs/three-finger.md); an undecided placement stops the run with an error")
       ->capture_default_str();
   set_example(sub, "echo '0 0 10 0' | cagekit query examples/hourglass.json --json");
   sub->callback([path, radius, json, budget] {
     const Polygon p = read_polygon(*path);
     const Exact r2 = parse_radius(*radius);
-    two_finger::TwoFingerOptions opt;
-    opt.radius_a = opt.radius_b = *radius;
-    const auto q = two_finger::CagingQuery::build(p, opt);
     const bool want_json = *json;
+    const bool disks = *radius > 0;
+    std::optional<two_finger::CagingQuery> q;  // point fingers: the exact structure of chapter 3
+    if (!disks) q = two_finger::CagingQuery::build(p);
     std::unique_ptr<three_finger::PlacementDecider> three;  // built on the first three-finger line
     std::size_t line = 0;
+    const bool convex = p.is_convex();
+    // Disk fingers: exact theorems first, then the sound certifying search.
+    auto decide_disks = [&](const std::vector<Point2>& f) {
+      Verdict v;
+      if (f.size() == 2 && convex) {
+        // P convex => P ⊕ D_R convex, and two points never cage a convex set (thesis ch. 1, 4).
+        v.verdict = "not-caging";
+        if (want_json) {
+          v.detail["method"] = "theorem: two fingers never cage a convex polygon";
+          v.detail["kind"] = "none";
+        }
+        return v;
+      }
+      certify::SearchOptions so;
+      so.time_limit_seconds = *budget;
+      so.max_cells = 40'000'000;
+      so.max_levels = 12;
+      const auto r = certify::certify_cage(p, f, *radius, so);
+      if (r.verdict == certify::CageVerdict::unknown)
+        throw UndecidedLine{"disk-finger arrangement #" + std::to_string(line) +
+                            " could not be certified within --budget " + std::to_string(*budget) +
+                            " s (it lies on or extremely near a critical placement); nothing was guessed (" +
+                            r.reason + ")"};
+      v.verdict = r.verdict == certify::CageVerdict::caging ? "caging" : "not-caging";
+      if (want_json) {
+        v.detail["method"] = "certifying search (sound; exact disk-finger structure not implemented): " + r.reason;
+        v.detail["seconds"] = r.seconds;
+      }
+      return v;
+    };
     auto decide = [&](const std::vector<Point2>& f) {
       ++line;
+      if (disks) return decide_disks(f);
       if (f.size() == 3) {
         if (!three) {
           three_finger::PlacementOptions po;
@@ -78,7 +115,7 @@ void add_query_command(CLI::App& app) {
       }
       two_finger::QueryOptions qo;
       qo.exact_values = want_json;
-      const auto r = q.query(f[0], f[1], qo);
+      const auto r = q->query(f[0], f[1], qo);
       Verdict v;
       v.verdict = r.caging ? "caging" : "not-caging";
       if (want_json) {

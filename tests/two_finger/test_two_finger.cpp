@@ -234,9 +234,6 @@ TEST(TwoFingerCli, QueryLinesAndJson) {
   r = test::run_cli({"query", file}, "2 3 18 3\n2 3 18 3 10 -1\n");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out, "caging\ncaging\n");
-  r = test::run_cli({"query", file, "--radius", "0.5"}, "2 3 18 3\n");
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("error:"), std::string::npos);
   r = test::run_cli({"two-finger", file, "--json"});
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_TRUE(nlohmann::json::parse(r.out)["cageable"].get<bool>());
