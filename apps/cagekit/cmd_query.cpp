@@ -2,7 +2,8 @@
 // `cagekit query POLYGON [--radius R] [--json]`: exact caging verdicts for batches of finger
 // placements (cli-contract.md). Two-finger lines use the preprocessed structure of thesis
 // chapter 3 (two_finger::CagingQuery); three-finger lines are decided one by one by
-// three_finger::PlacementDecider (an exact two-finger sub-cage test, then a sound certificate).
+// three_finger::PlacementDecider (an exact two-finger sub-cage test, then the exact connectivity
+// graph G_δ, or with --three-finger-method certify the certifying search).
 #include <iostream>
 #include <memory>
 #include <stdexcept>
@@ -44,8 +45,13 @@ void add_query_command(CLI::App& app) {
                   "three-finger lines: time limit in seconds of the certificate per placement "
                   "(docs/three-finger.md); an undecided placement stops the run with an error")
       ->capture_default_str();
+  auto method3 = std::make_shared<std::string>("graph");
+  sub->add_option("--three-finger-method", *method3,
+                  "three-finger lines: 'graph' (exact connectivity graph G_δ) or 'certify' (certifying search)")
+      ->check(CLI::IsMember({"graph", "certify"}))
+      ->capture_default_str();
   set_example(sub, "echo '0 0 10 0' | cagekit query examples/hourglass.json --json");
-  sub->callback([path, radius, json, budget] {
+  sub->callback([path, radius, json, budget, method3] {
     const Polygon p = read_polygon(*path);
     const Exact r2 = parse_radius(*radius);
     two_finger::TwoFingerOptions opt;
@@ -60,6 +66,8 @@ void add_query_command(CLI::App& app) {
         if (!three) {
           three_finger::PlacementOptions po;
           po.time_limit_seconds = *budget;
+          // Disk fingers stay on the certifier path (G_δ here is for point fingers).
+          if (*method3 == "certify" || *radius > 0) po.method = three_finger::PlacementMethod::certify;
           three = std::make_unique<three_finger::PlacementDecider>(p, po);
         }
         const auto d = three->decide(f[0], f[1], f[2]);

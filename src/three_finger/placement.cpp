@@ -5,6 +5,7 @@
 
 #include "cagekit/certify/escape_search.hpp"
 #include "cagekit/geometry/errors.hpp"
+#include "cagekit/three_finger/connectivity_graph.hpp"
 #include "cagekit/two_finger/caging.hpp"
 
 namespace cagekit::three_finger {
@@ -13,8 +14,9 @@ struct PlacementDecider::Impl {
   const Polygon& polygon;
   PlacementOptions options;
   two_finger::CagingQuery pairs;
+  ConnectivityGraph graph;
   Impl(const Polygon& p, const PlacementOptions& o)
-      : polygon(p), options(o), pairs(two_finger::CagingQuery::build(p)) {}
+      : polygon(p), options(o), pairs(two_finger::CagingQuery::build(p)), graph(p) {}
 };
 
 PlacementDecider::PlacementDecider(const Polygon& polygon, const PlacementOptions& options)
@@ -42,7 +44,15 @@ PlacementDecision PlacementDecider::decide(const Point2& a, const Point2& b, con
       return d;
     }
   }
-  // 2. The certifying search at this (non-critical) placement.
+  // 2. The connectivity graph G_δ (exact), or on request the certifying search.
+  if (impl_->options.method == PlacementMethod::connectivity_graph) {
+    const ConnectivityDecision g = impl_->graph.decide(a, b, c);
+    d.verdict = g.caging ? PlacementVerdict::caging : PlacementVerdict::non_caging;
+    d.method = "connectivity graph G_δ (exact): " + g.reason;
+    d.graph_nodes = g.stats.nodes_visited;
+    d.seconds = elapsed();
+    return d;
+  }
   certify::SearchOptions so;
   so.time_limit_seconds = impl_->options.time_limit_seconds;
   so.max_cells = impl_->options.max_cells;

@@ -72,6 +72,8 @@ Point2 boundary_point(const Polygon& P, std::size_t e, double s, double out) {
 
 struct Tally {
   int agree = 0, disagree = 0, unknown = 0, caging = 0;
+  double graph_s = 0, cert_s = 0;
+  std::size_t nodes = 0;
 };
 
 // Random placements near P: fingers on random edges pushed out by a random clearance.
@@ -91,6 +93,62 @@ void cross_check(const Polygon& P, std::mt19937_64& rng, int placements, Tally& 
     if (bad) continue;
     const auto d = g.decide(f[0], f[1], f[2]);
     const auto r = certify::certify_cage(P, f, 0.0, so);
+    t.graph_s += d.stats.seconds;
+    t.cert_s += r.seconds;
+    t.nodes = std::max(t.nodes, d.stats.nodes_visited);
+    if (r.verdict == certify::CageVerdict::unknown) {
+      ++t.unknown;
+      continue;
+    }
+    const bool c = r.verdict == certify::CageVerdict::caging;
+    t.caging += c;
+    if (c == d.caging) {
+      ++t.agree;
+    } else {
+      ++t.disagree;
+      ADD_FAILURE() << "disagreement: graph " << d.caging << " (" << d.reason << "), certifier " << c << " ("
+                    << r.reason << ") fingers " << f[0].x << " " << f[0].y << " " << f[1].x << " " << f[1].y << " "
+                    << f[2].x << " " << f[2].y;
+    }
+  }
+}
+
+// The boundary point of a polygon star-shaped around the origin in direction phi, pushed out
+// along the ray by `out`.
+Point2 ray_point(const Polygon& P, double phi, double out) {
+  const double ux = std::cos(phi), uy = std::sin(phi);
+  double best = 0;
+  for (std::size_t e = 0; e < P.size(); ++e) {
+    const Point2 a = P.vertex(e), b = P.vertex(e + 1);
+    // Solve s u = a + r (b − a).
+    const double ex = b.x - a.x, ey = b.y - a.y, det = ux * (-ey) - uy * (-ex);
+    if (det == 0) continue;
+    const double s = (a.x * (-ey) - a.y * (-ex)) / det, r = (ux * a.y - uy * a.x) / det;
+    if (r >= 0 && r <= 1 && s > best) best = s;
+  }
+  return {(best + out) * ux, (best + out) * uy};
+}
+
+// Three fingers around P at roughly 120 degrees: cages often when the clearance is small.
+void cross_check_spread(const Polygon& P, std::mt19937_64& rng, int placements, Tally& t, double max_out) {
+  ConnectivityGraph g(P);
+  std::uniform_real_distribution<double> ang(0, 2 * M_PI), jit(-0.5, 0.5), out(0.0, max_out);
+  const double scale = P.bbox().diagonal();
+  certify::SearchOptions so;
+  so.time_limit_seconds = 0.5;
+  so.max_levels = 8;
+  for (int k = 0; k < placements; ++k) {
+    const double phi = ang(rng);
+    std::vector<Point2> f;
+    for (int i = 0; i < 3; ++i) f.push_back(ray_point(P, phi + 2 * M_PI * i / 3 + jit(rng), out(rng) * scale));
+    bool bad = false;
+    for (const Point2& p : f) bad = bad || P.locate(p) < 0;
+    if (bad) continue;
+    const auto d = g.decide(f[0], f[1], f[2]);
+    const auto r = certify::certify_cage(P, f, 0.0, so);
+    t.graph_s += d.stats.seconds;
+    t.cert_s += r.seconds;
+    t.nodes = std::max(t.nodes, d.stats.nodes_visited);
     if (r.verdict == certify::CageVerdict::unknown) {
       ++t.unknown;
       continue;
@@ -110,6 +168,22 @@ void cross_check(const Polygon& P, std::mt19937_64& rng, int placements, Tally& 
 
 }  // namespace
 
+TEST(ConnectivityGraph, AgreesWithCertifierOnSpreadFingers) {
+  const std::uint64_t seed = test::test_seed(7);
+  std::mt19937_64 rng(seed);
+  Tally t;
+  for (int k = 0; k < 6; ++k) {
+    const Polygon P = test::random_star_polygon(rng, 6 + 2 * k, 0.5, 1.0);
+    cross_check_spread(P, rng, 15, t, 0.03);
+    const Polygon C = test::random_convex_polygon(rng, 5 + k);
+    cross_check_spread(C, rng, 15, t, 0.03);
+  }
+  std::cerr << "seed " << seed << ": agree " << t.agree << " (caging " << t.caging << "), disagree " << t.disagree
+            << ", certifier unknown " << t.unknown << "; graph " << t.graph_s << " s, certifier " << t.cert_s
+            << " s, max nodes " << t.nodes << "\n";
+  EXPECT_EQ(t.disagree, 0);
+}
+
 TEST(ConnectivityGraph, AgreesWithCertifierOnRandomStarPolygons) {
   const std::uint64_t seed = test::test_seed(20261213);
   std::mt19937_64 rng(seed);
@@ -117,8 +191,25 @@ TEST(ConnectivityGraph, AgreesWithCertifierOnRandomStarPolygons) {
   for (int k = 0; k < 6; ++k) {
     const Polygon P = test::random_star_polygon(rng, 6 + 2 * k);
     cross_check(P, rng, 12, t, 0.08);
+    cross_check(P, rng, 12, t, 0.02);
+    const Polygon C = test::random_convex_polygon(rng, 5 + k);
+    cross_check(C, rng, 12, t, 0.02);
   }
   std::cerr << "seed " << seed << ": agree " << t.agree << " (caging " << t.caging << "), disagree " << t.disagree
-            << ", certifier unknown " << t.unknown << "\n";
+            << ", certifier unknown " << t.unknown << "; graph " << t.graph_s << " s, certifier " << t.cert_s
+            << " s, max nodes " << t.nodes << "\n";
   EXPECT_EQ(t.disagree, 0);
+}
+
+TEST(ConnectivityGraph, LargerPolygons) {
+  std::mt19937_64 rng(test::test_seed(11));
+  for (std::size_t n : {16, 32, 64}) {
+    Tally t;
+    const Polygon P = test::random_star_polygon(rng, n, 0.5, 1.0);
+    cross_check_spread(P, rng, 10, t, 0.03);
+    std::cerr << "n " << n << ": agree " << t.agree << " (caging " << t.caging << "), disagree " << t.disagree
+              << ", unknown " << t.unknown << "; graph " << t.graph_s << " s, certifier " << t.cert_s << " s, max nodes "
+              << t.nodes << "\n";
+    EXPECT_EQ(t.disagree, 0);
+  }
 }
