@@ -213,3 +213,176 @@ TEST(ConnectivityGraph, LargerPolygons) {
     EXPECT_EQ(t.disagree, 0);
   }
 }
+
+namespace {
+
+// A random star polygon with vertices snapped to the dyadic grid 2^-16, so that translations
+// by integers, quarter turns, mirroring and scaling by 2 are exact in doubles.
+Polygon dyadic_star(std::mt19937_64& rng, std::size_t n) {
+  for (;;) {
+    const Polygon P = test::random_star_polygon(rng, n, 0.5, 1.0);
+    std::vector<Point2> v;
+    for (std::size_t i = 0; i < P.size(); ++i)
+      v.push_back({std::ldexp(std::round(std::ldexp(P.vertex(i).x, 16)), -16),
+                   std::ldexp(std::round(std::ldexp(P.vertex(i).y, 16)), -16)});
+    try {
+      return Polygon::from_vertices(v);
+    } catch (const InputError&) {
+    }
+  }
+}
+Point2 snap(Point2 p) {
+  return {std::ldexp(std::round(std::ldexp(p.x, 16)), -16), std::ldexp(std::round(std::ldexp(p.y, 16)), -16)};
+}
+
+}  // namespace
+
+TEST(ConnectivityGraph, InvariantUnderExactSimilaritiesMirroringAndPermutation) {
+  const std::uint64_t seed = test::test_seed(99);
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> ang(0, 2 * M_PI), jit(-0.5, 0.5), out(0.0, 0.05);
+  using Map = Point2 (*)(Point2);
+  const std::vector<std::pair<const char*, Map>> maps = {
+      {"quarter turn", [](Point2 p) { return Point2{-p.y, p.x}; }},
+      {"half turn", [](Point2 p) { return Point2{-p.x, -p.y}; }},
+      {"mirror", [](Point2 p) { return Point2{-p.x, p.y}; }},
+      {"translate", [](Point2 p) { return Point2{p.x + 37, p.y - 12}; }},
+      {"scale", [](Point2 p) { return Point2{2 * p.x, 2 * p.y}; }},
+      {"shrink", [](Point2 p) { return Point2{p.x / 4, p.y / 4}; }},
+  };
+  int caging = 0, total = 0;
+  for (int k = 0; k < 4; ++k) {
+    const Polygon P = dyadic_star(rng, 7 + 3 * k);
+    ConnectivityGraph g(P);
+    std::vector<std::pair<std::string, ConnectivityGraph>> moved;
+    std::vector<Polygon> mp;
+    mp.reserve(maps.size());
+    for (const auto& [name, m] : maps) {
+      std::vector<Point2> v;
+      for (std::size_t i = 0; i < P.size(); ++i) v.push_back(m(P.vertex(i)));
+      mp.push_back(Polygon::from_vertices(v));
+    }
+    for (int j = 0; j < 8; ++j) {
+      const double phi = ang(rng);
+      std::vector<Point2> f;
+      for (int i = 0; i < 3; ++i) f.push_back(snap(ray_point(P, phi + 2 * M_PI * i / 3 + jit(rng), out(rng))));
+      bool bad = false;
+      for (const Point2& p : f) bad = bad || P.locate(p) < 0;
+      if (bad) continue;
+      const bool v0 = cages(g, f);
+      caging += v0;
+      ++total;
+      // Permutations of the fingers.
+      const int perm[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+      for (const auto& q : perm) EXPECT_EQ(cages(g, {f[q[0]], f[q[1]], f[q[2]]}), v0) << "permutation";
+      for (std::size_t m = 0; m < maps.size(); ++m) {
+        ConnectivityGraph gm(mp[m]);
+        const Map map = maps[m].second;
+        EXPECT_EQ(cages(gm, {map(f[0]), map(f[1]), map(f[2])}), v0) << maps[m].first << " seed " << seed;
+      }
+    }
+  }
+  std::cerr << "seed " << seed << ": " << total << " placements, " << caging << " caging\n";
+  EXPECT_GT(caging, 0);
+  EXPECT_LT(caging, total);
+}
+
+TEST(ConnectivityGraph, ImmobilizingGraspsOfTrianglesPulledBackCage) {
+  // Fingers at the touch points of the incircle: concurrent normals through the incentre, an
+  // immobilizing grasp; pulled back by a small clearance the triangle is caged (design notes),
+  // far away it is not.
+  std::mt19937_64 rng(test::test_seed(5));
+  std::uniform_real_distribution<double> u(-1, 1);
+  int tested = 0;
+  for (int k = 0; k < 12; ++k) {
+    const Point2 A{u(rng), u(rng)}, B{u(rng), u(rng)}, C{u(rng), u(rng)};
+    const double cr = (B.x - A.x) * (C.y - A.y) - (B.y - A.y) * (C.x - A.x);
+    if (std::fabs(cr) < 0.3) continue;
+    const Polygon P = cr > 0 ? poly({A, B, C}) : poly({A, C, B});
+    // Incentre and touch points.
+    const Point2 v[3] = {P.vertex(0), P.vertex(1), P.vertex(2)};
+    const double la = std::hypot(v[1].x - v[2].x, v[1].y - v[2].y), lb = std::hypot(v[2].x - v[0].x, v[2].y - v[0].y),
+                 lc = std::hypot(v[0].x - v[1].x, v[0].y - v[1].y), s = la + lb + lc;
+    const Point2 I{(la * v[0].x + lb * v[1].x + lc * v[2].x) / s, (la * v[0].y + lb * v[1].y + lc * v[2].y) / s};
+    // Acute angles keep the immobilization second-order robust; skip very flat triangles.
+    ConnectivityGraph g(P);
+    auto fingers = [&](double gap) {
+      std::vector<Point2> f;
+      for (int e = 0; e < 3; ++e) {
+        const Point2 a = v[e], b = v[(e + 1) % 3];
+        const double dx = b.x - a.x, dy = b.y - a.y, L = std::hypot(dx, dy);
+        const double t = ((I.x - a.x) * dx + (I.y - a.y) * dy) / (L * L);
+        f.push_back({a.x + t * dx + gap * dy / L, a.y + t * dy - gap * dx / L});
+      }
+      return f;
+    };
+    const double inr = std::fabs(cr) / s;
+    const auto near = fingers(1e-3 * inr);
+    const auto d = g.decide(near[0], near[1], near[2]);
+    EXPECT_TRUE(d.caging) << "triangle " << k << ": " << d.reason;
+    const auto far = fingers(4 * s);
+    EXPECT_FALSE(cages(g, far)) << "triangle " << k;
+    ++tested;
+  }
+  EXPECT_GT(tested, 4);
+}
+
+TEST(ConnectivityGraph, TwoFingerCageMakesEveryThirdFingerCage) {
+  // Hourglass: two fingers in the notches at the waist cage it alone (chapter 3); adding any
+  // third finger only removes free motions (the graph decides this on its own).
+  const Polygon P = poly({{0, 0}, {6, 0}, {6, 3}, {4, 4.5}, {6, 6}, {6, 9}, {0, 9}, {0, 6}, {2, 4.5}, {0, 3}});
+  ConnectivityGraph g(P);
+  for (const Point2 c : {Point2{3, -1}, Point2{3, 10}, Point2{-2, 1}, Point2{7, 8}, Point2{1.5, 4.5}}) {
+    const auto d = g.decide({1, 4.5}, {5, 4.5}, c);
+    EXPECT_TRUE(d.caging) << c.x << " " << c.y << ": " << d.reason;
+  }
+  // Wider than the part: not caging, whatever the third finger far away.
+  EXPECT_FALSE(g.decide({-1, 4.5}, {7, 4.5}, {3, 20}).caging);
+}
+
+TEST(ConnectivityGraph, FingersTouchingTheBoundaryAndFarHands) {
+  const Polygon P = triangle();
+  ConnectivityGraph g(P);
+  // Fingers exactly on the edge midpoints (touching is admissible): an immobilizing grasp; its
+  // component of the closed free space is a single point, hence bounded.
+  const auto on = midpoint_fingers(P, 0);
+  EXPECT_TRUE(cages(g, on));
+  // A huge hand rebuilds the box and still decides.
+  EXPECT_FALSE(g.decide({-1000, 0}, {1000, 0}, {0, 1000}).caging);
+  EXPECT_TRUE(cages(g, midpoint_fingers(P, 0.05)));
+  // Coincident fingers are fine (effectively two fingers: a triangle is never caged by two).
+  EXPECT_FALSE(g.decide({1, -0.1}, {1, -0.1}, {1, 2}).caging);
+  EXPECT_THROW(g.decide({1, 0.5}, {5, 5}, {-5, 5}), InputError);
+}
+
+TEST(ConnectivityGraph, PlacementDeciderUsesTheGraphAndTheCertifierOnRequest) {
+  const Polygon P = triangle();
+  const auto f = midpoint_fingers(P, 0.05);
+  three_finger::PlacementDecider dg(P);
+  const auto a = dg.decide(f[0], f[1], f[2]);
+  EXPECT_EQ(a.verdict, three_finger::PlacementVerdict::caging);
+  EXPECT_NE(a.method.find("connectivity graph G_δ (exact)"), std::string::npos) << a.method;
+  three_finger::PlacementOptions o;
+  o.method = three_finger::PlacementMethod::certify;
+  o.time_limit_seconds = 20;
+  three_finger::PlacementDecider dc(P, o);
+  const auto b = dc.decide(f[0], f[1], f[2]);
+  EXPECT_EQ(b.verdict, three_finger::PlacementVerdict::caging);
+  EXPECT_NE(b.method.find("certifying search"), std::string::npos) << b.method;
+}
+
+TEST(ConnectivityGraph, QueryNeverExitsOneForPointFingers) {
+  const std::string poly_file = test::temp_file(R"({"vertices": [[0,0],[2,0],[1,1.7320508075688772]]})");
+  const auto f = midpoint_fingers(triangle(), 0.05);
+  std::string lines;
+  for (const Point2& p : f) lines += std::to_string(p.x) + " " + std::to_string(p.y) + " ";
+  lines += "\n0 -0.5 2 -0.5 1 3\n";
+  const auto r = test::run_cli({"query", poly_file}, lines);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, "caging\nnot-caging\n");
+  const auto c = test::run_cli({"query", poly_file, "--three-finger-method", "certify"}, lines);
+  EXPECT_EQ(c.exit_code, 0) << c.err;
+  EXPECT_EQ(c.out, "caging\nnot-caging\n");
+  const auto j = test::run_cli({"query", poly_file, "--json"}, lines);
+  EXPECT_NE(j.out.find("connectivity graph"), std::string::npos) << j.out;
+}
