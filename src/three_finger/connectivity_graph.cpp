@@ -5,9 +5,11 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <queue>
 #include <stdexcept>
@@ -31,8 +33,16 @@ namespace {
 struct Iv {
   double lo = 0, hi = 0;
 };
-inline double dn(double x) { return std::nextafter(x, -INFINITY); }
-inline double up(double x) { return std::nextafter(x, INFINITY); }
+// nextafter(x, ∓∞) on the bit pattern (the libm call dominated the profile). NaN stays NaN;
+// ±∞ moves to ±DBL_MAX on the inward side only, which keeps enclosures valid.
+inline double dn(double x) {
+  if (x != x) return x;
+  if (x == 0) return -std::numeric_limits<double>::denorm_min();
+  if (x == -INFINITY) return x;
+  const auto b = std::bit_cast<std::int64_t>(x);
+  return std::bit_cast<double>(x > 0 ? b - 1 : b + 1);
+}
+inline double up(double x) { return -dn(-x); }
 inline Iv ipt(double x) { return {x, x}; }
 inline bool is_zero(const Iv& a) { return a.lo == 0 && a.hi == 0; }
 inline bool is_unit(const Iv& a, double s) { return a.lo == s && a.hi == s; }
@@ -161,6 +171,17 @@ struct Tables {
   std::vector<Exact> sdx, sdy;  // exact segment direction b − a
   std::vector<Iv> idx, idy;
   std::array<Point2, 3> f{};
+  // Cross products of the base normals (dir = +1) of supporting lines, line index l = line + 1
+  // (0: the vertical walls), filled lazily: cross(N_a, N_b) = dir_a dir_b X[l_a][l_b]. When the
+  // cross product is zero, `dot` is the sign of the dot product of the base normals.
+  struct Cross {
+    Iv v;
+    signed char s = 0, dot = 0;
+    bool done = false;
+  };
+  std::size_t L = 0;
+  mutable std::vector<Cross> X;  // L*L entries when L <= kDenseLines, else empty
+  static constexpr std::size_t kDenseLines = 512;
 
   ExHP exact(const HP& p) const {
     ExHP e;
@@ -184,6 +205,49 @@ struct Tables {
     e.al = e.nx * fx + e.ny * fy;
     e.be = e.ny * fx - e.nx * fy;
     return e;
+  }
+
+  Iv base_nx(int line) const { return line < 0 ? ipt(1) : -idy[line]; }
+  Iv base_ny(int line) const { return line < 0 ? ipt(0) : idx[line]; }
+  // Cross (and, if zero, dot sign) of the base normals of two lines; exact signs.
+  Cross cross_of(int la, int lb, std::size_t& fallbacks) const {
+    Cross c;
+    c.done = true;
+    if (la == lb || (la < 0 && lb < 0)) {
+      c.v = {0, 0};
+      c.s = 0;
+      c.dot = 1;
+      return c;
+    }
+    c.v = base_nx(la) * base_ny(lb) - base_ny(la) * base_nx(lb);
+    int sg = isgn(c.v);
+    if (sg == 2) {
+      ++fallbacks;
+      HP pa{0, la, 1, 0}, pb{0, lb, 1, 0};
+      const ExHP ea = exact(pa), eb = exact(pb);
+      sg = sgn(ea.nx * eb.ny - ea.ny * eb.nx);
+      if (sg == 0) {
+        c.v = {0, 0};
+        c.dot = static_cast<signed char>(sgn(ea.nx * eb.nx + ea.ny * eb.ny));
+      }
+    } else if (sg == 0) {
+      int d = isgn(base_nx(la) * base_nx(lb) + base_ny(la) * base_ny(lb));
+      if (d == 2) {
+        ++fallbacks;
+        HP pa{0, la, 1, 0}, pb{0, lb, 1, 0};
+        const ExHP ea = exact(pa), eb = exact(pb);
+        d = sgn(ea.nx * eb.nx + ea.ny * eb.ny);
+      }
+      c.dot = static_cast<signed char>(d);
+    }
+    c.s = static_cast<signed char>(sg);
+    return c;
+  }
+  const Cross& cross(int la, int lb, std::size_t& fallbacks, Cross& scratch) const {
+    if (X.empty()) return scratch = cross_of(la, lb, fallbacks);
+    Cross& c = X[(la + 1) * L + (lb + 1)];
+    if (!c.done) c = cross_of(la, lb, fallbacks);
+    return c;
   }
 
   // Exact coefficients (A, B, C) of a recipe.
@@ -304,50 +368,40 @@ class ThetaComputer {
 
   // Θ = {w ∈ S¹ : ∃ p with n_k·(R_w f_{i(k)} + p) <= h_k for all k}, as disjoint closed arcs in
   // increasing t order (a wrap arc first). Empty vector: Θ = ∅.
-  std::vector<Arc> theta(const std::vector<HPI>& H) {
+  std::vector<Arc> theta(const std::vector<HPI>& H, const Arc* within = nullptr) {
     const int n = static_cast<int>(H.size());
-    // Cross products of normals (exact sign; interval value for λ).
+    // Cross products of normals (exact sign; interval value for λ), from the line table.
     cr_.assign(n * n, Iv{});
     cs_.assign(n * n, 0);
+    dt_.assign(n * n, 0);
+    Tables::Cross scratch;
     for (int a = 0; a < n; ++a)
       for (int b = a + 1; b < n; ++b) {
-        Iv c;
-        int s;
-        if (H[a].hp.line >= 0 && H[a].hp.line == H[b].hp.line) {
-          c = {0, 0};
-          s = 0;
-        } else {
-          c = H[a].nx * H[b].ny - H[a].ny * H[b].nx;
-          s = isgn(c);
-          if (s == 2) {
-            ++st_.exact_fallbacks;
-            const ExHP ea = tab_.exact(H[a].hp), eb = tab_.exact(H[b].hp);
-            s = sgn(ea.nx * eb.ny - ea.ny * eb.nx);
-            if (s == 0) c = {0, 0};
-          }
-        }
+        const Tables::Cross& x = tab_.cross(H[a].hp.line, H[b].hp.line, st_.exact_fallbacks, scratch);
+        const int d = H[a].hp.dir * H[b].hp.dir;
+        const Iv c = d > 0 ? x.v : -x.v;
         cr_[a * n + b] = c;
         cr_[b * n + a] = -c;
-        cs_[a * n + b] = s;
-        cs_[b * n + a] = -s;
+        cs_[a * n + b] = d * x.s;
+        cs_[b * n + a] = -d * x.s;
+        dt_[a * n + b] = d * x.dot;
       }
-    pieces_.assign(1, Piece{End{-1, nullptr}, End{1, nullptr}});
+    // Start from the whole circle, or from the arc `within` (facets: only their part inside the
+    // node's arc matters, and each arc of Θ_φ lies inside or outside it).
+    pieces_.clear();
+    if (!within) {
+      pieces_.push_back(Piece{End{-1, nullptr}, End{1, nullptr}});
+    } else if (within->wrap) {
+      pieces_.push_back(Piece{End{-1, nullptr}, within->hi});
+      pieces_.push_back(Piece{within->lo, End{1, nullptr}});
+    } else {
+      pieces_.push_back(Piece{within->lo, within->hi});
+    }
     // Opposite pairs.
     for (int a = 0; a < n; ++a)
       for (int b = a + 1; b < n; ++b) {
         if (H[a].hp.finger == H[b].hp.finger || cs_[a * n + b] != 0) continue;
-        int d;
-        if (H[a].hp.line >= 0 && H[a].hp.line == H[b].hp.line) d = H[a].hp.dir * H[b].hp.dir;
-        else if (H[a].hp.line < 0 && H[b].hp.line < 0) d = H[a].hp.dir * H[b].hp.dir;
-        else {
-          d = isgn(H[a].nx * H[b].nx + H[a].ny * H[b].ny);
-          if (d == 2) {
-            ++st_.exact_fallbacks;
-            const ExHP ea = tab_.exact(H[a].hp), eb = tab_.exact(H[b].hp);
-            d = sgn(ea.nx * eb.nx + ea.ny * eb.ny);
-          }
-        }
-        if (d >= 0) continue;
+        if (dt_[a * n + b] >= 0) continue;
         const Iv l0 = -(H[a].nx * H[b].nx + H[a].ny * H[b].ny);
         const Iv l1 = H[a].nx * H[a].nx + H[a].ny * H[a].ny;
         Recipe r;
@@ -383,7 +437,7 @@ class ThetaComputer {
   const Tables& tab_;
   ConnectivityStats& st_;
   std::vector<Iv> cr_;
-  std::vector<int> cs_;
+  std::vector<int> cs_, dt_;
   std::vector<Piece> pieces_, tmp_, cons_;
 
   static void sort_recipe(Recipe& r) { std::sort(r.k.begin(), r.k.begin() + r.m); }
@@ -580,6 +634,8 @@ struct ConnectivityGraph::Impl {
       tab.idx[s] = ipt(c.x) - ipt(a.x);
       tab.idy[s] = ipt(c.y) - ipt(a.y);
     }
+    tab.L = static_cast<std::size_t>(nseg) + 1;
+    tab.X.assign(tab.L <= Tables::kDenseLines ? tab.L * tab.L : 0, Tables::Cross{});
     const auto& V = vd->vertices();
     const auto& C = vd->cells();
     cells.assign(C.size(), {});
@@ -665,11 +721,26 @@ ConnectivityDecision ConnectivityGraph::Impl::decide(const Point2& a, const Poin
       }
     return true;
   };
-  auto cell_hps = [&](int cell, int finger, std::vector<HPI>& H) {
-    for (HP h : cells[cell].hp) {
-      h.finger = finger;
-      H.push_back(tc.make(h));
+  // Interval data of the four half-planes of each (finger, cell), computed once per decision.
+  std::array<std::vector<std::array<HPI, 4>>, 3> hpi;
+  std::array<std::vector<char>, 3> hpi_done;
+  for (int i = 0; i < 3; ++i) {
+    hpi[i].resize(cells.size());
+    hpi_done[i].assign(cells.size(), 0);
+  }
+  auto cell_hpi = [&](int cell, int finger) -> const std::array<HPI, 4>& {
+    if (!hpi_done[finger][cell]) {
+      for (int k = 0; k < 4; ++k) {
+        HP h = cells[cell].hp[k];
+        h.finger = finger;
+        hpi[finger][cell][k] = tc.make(h);
+      }
+      hpi_done[finger][cell] = 1;
     }
+    return hpi[finger][cell];
+  };
+  auto cell_hps = [&](int cell, int finger, std::vector<HPI>& H) {
+    for (const HPI& h : cell_hpi(cell, finger)) H.push_back(h);
   };
   struct Entry {
     std::vector<Arc> arcs;
@@ -751,9 +822,8 @@ ConnectivityDecision ConnectivityGraph::Impl::decide(const Point2& a, const Poin
         for (int j = 0; j < 3; ++j) cell_hps(t[j], j, HF);
         side.finger = i;
         HF.push_back(tc.make(side));
-        for (const Arc& J : tc.theta(HF))
-          if (arc_contains(I, representative(J), st.exact_fallbacks))
-            return finish(false, "a node of G_δ reaches the box boundary (" + std::to_string(st.nodes_visited) +
+        if (!tc.theta(HF, &I).empty())
+          return finish(false, "a node of G_δ reaches the box boundary (" + std::to_string(st.nodes_visited) +
                                      " nodes visited)");
       }
       // Neighbours across the walls of t_i.
@@ -770,22 +840,20 @@ ConnectivityDecision ConnectivityGraph::Impl::decide(const Point2& a, const Poin
         HF.clear();
         // e = t_i ∩ t_i': both cells' half-planes except each one's far wall (implied).
         const int left = w.other_right ? t[i] : w.other, right = w.other_right ? w.other : t[i];
-        const CellInfo& L = cells[left];
-        const CellInfo& R = cells[right];
-        std::vector<HP> hs{L.hp[1], L.hp[2], L.hp[3], R.hp[0], R.hp[2], R.hp[3]};
-        for (std::size_t k = 0; k < hs.size(); ++k) {
+        const std::array<HPI, 4>& hl = cell_hpi(left, i);
+        const std::array<HPI, 4>& hr = cell_hpi(right, i);
+        const HPI* hs[6] = {&hl[1], &hl[2], &hl[3], &hr[0], &hr[2], &hr[3]};
+        for (int k = 0; k < 6; ++k) {
           bool dup = false;
-          for (std::size_t l = 0; l < k; ++l) dup = dup || hs[l] == hs[k];
-          if (dup) continue;
-          hs[k].finger = i;
-          HF.push_back(tc.make(hs[k]));
+          for (int l = 0; l < k; ++l) dup = dup || hs[l]->hp == hs[k]->hp;
+          if (!dup) HF.push_back(*hs[k]);
         }
         for (int j = 0; j < 3; ++j)
           if (j != i) cell_hps(t[j], j, HF);
-        const std::vector<Arc> phi = tc.theta(HF);
+        // Θ_φ ∩ I: exactly the arcs of Θ_φ inside I (each lies inside or outside I).
+        const std::vector<Arc> phi = tc.theta(HF, &I);
         for (const Arc& J : phi) {
           const End rep = representative(J);
-          if (!arc_contains(I, rep, st.exact_fallbacks)) continue;
           Entry& e2 = theta_of(t2);
           const int k = arc_of(e2, rep);
           if (k < 0) throw std::logic_error("connectivity graph: a facet arc lies in no arc of its triple");

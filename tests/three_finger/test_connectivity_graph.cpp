@@ -386,3 +386,18 @@ TEST(ConnectivityGraph, QueryNeverExitsOneForPointFingers) {
   const auto j = test::run_cli({"query", poly_file, "--json"}, lines);
   EXPECT_NE(j.out.find("connectivity graph"), std::string::npos) << j.out;
 }
+
+TEST(ConnectivityGraph, AgreesWithCertifierOnGlyphs) {
+  std::mt19937_64 rng(test::test_seed(3));
+  const auto files = test::shape_files("glyphs", 8, 30);
+  ASSERT_FALSE(files.empty());
+  Tally t;
+  for (std::size_t k = 0; k < files.size() && k < 60; k += 6) {
+    const Polygon P = test::load_shape("glyphs", files[k]);
+    cross_check(P, rng, 6, t, 0.02);
+  }
+  std::cerr << "glyphs: agree " << t.agree << " (caging " << t.caging << "), disagree " << t.disagree
+            << ", certifier unknown " << t.unknown << "; graph " << t.graph_s << " s, certifier " << t.cert_s
+            << " s, max nodes " << t.nodes << "\n";
+  EXPECT_EQ(t.disagree, 0);
+}
