@@ -30,25 +30,28 @@ namespace {
 // one IEEE operation is at most half an ulp). Exact zeros and units are kept exact, so that
 // structurally zero cross products (parallel walls) are recognised without a fallback. Overflow
 // and NaN give intervals whose sign is unknown, which sends the predicate to the exact path.
+// Hot arithmetic: always inlined (the profile showed these as out-of-line calls).
+#define CK_INLINE inline __attribute__((always_inline))
+
 struct Iv {
   double lo = 0, hi = 0;
 };
 // nextafter(x, ∓∞) on the bit pattern (the libm call dominated the profile). NaN stays NaN;
 // ±∞ moves to ±DBL_MAX on the inward side only, which keeps enclosures valid.
-inline double dn(double x) {
+CK_INLINE double dn(double x) {
   if (x != x) return x;
   if (x == 0) return -std::numeric_limits<double>::denorm_min();
   if (x == -INFINITY) return x;
   const auto b = std::bit_cast<std::int64_t>(x);
   return std::bit_cast<double>(x > 0 ? b - 1 : b + 1);
 }
-inline double up(double x) { return -dn(-x); }
-inline Iv ipt(double x) { return {x, x}; }
-inline bool is_zero(const Iv& a) { return a.lo == 0 && a.hi == 0; }
-inline bool is_unit(const Iv& a, double s) { return a.lo == s && a.hi == s; }
-inline Iv operator-(const Iv& a) { return {-a.hi, -a.lo}; }
-inline bool is_point(const Iv& a) { return a.lo == a.hi; }
-inline Iv operator+(const Iv& a, const Iv& b) {
+CK_INLINE double up(double x) { return -dn(-x); }
+CK_INLINE Iv ipt(double x) { return {x, x}; }
+CK_INLINE bool is_zero(const Iv& a) { return a.lo == 0 && a.hi == 0; }
+CK_INLINE bool is_unit(const Iv& a, double s) { return a.lo == s && a.hi == s; }
+CK_INLINE Iv operator-(const Iv& a) { return {-a.hi, -a.lo}; }
+CK_INLINE bool is_point(const Iv& a) { return a.lo == a.hi; }
+CK_INLINE Iv operator+(const Iv& a, const Iv& b) {
   if (is_zero(a)) return b;
   if (is_zero(b)) return a;
   if (is_point(a) && is_point(b)) {
@@ -59,12 +62,12 @@ inline Iv operator+(const Iv& a, const Iv& b) {
   }
   return {dn(a.lo + b.lo), up(a.hi + b.hi)};
 }
-inline Iv operator-(const Iv& a, const Iv& b) { return a + (-b); }
-inline Iv hull4(double p1, double p2, double p3, double p4) {
+CK_INLINE Iv operator-(const Iv& a, const Iv& b) { return a + (-b); }
+CK_INLINE Iv hull4(double p1, double p2, double p3, double p4) {
   if (std::isnan(p1) || std::isnan(p2) || std::isnan(p3) || std::isnan(p4)) return {-INFINITY, INFINITY};
   return {dn(std::min(std::min(p1, p2), std::min(p3, p4))), up(std::max(std::max(p1, p2), std::max(p3, p4)))};
 }
-inline Iv operator*(const Iv& a, const Iv& b) {
+CK_INLINE Iv operator*(const Iv& a, const Iv& b) {
   if (is_zero(a) || is_zero(b)) return {0, 0};
   if (is_unit(a, 1)) return b;
   if (is_unit(a, -1)) return -b;
@@ -78,19 +81,19 @@ inline Iv operator*(const Iv& a, const Iv& b) {
   return hull4(a.lo * b.lo, a.lo * b.hi, a.hi * b.lo, a.hi * b.hi);
 }
 // Requires 0 not in b (checked by the caller through isgn).
-inline Iv operator/(const Iv& a, const Iv& b) {
+CK_INLINE Iv operator/(const Iv& a, const Iv& b) {
   return hull4(a.lo / b.lo, a.lo / b.hi, a.hi / b.lo, a.hi / b.hi);
 }
 // Requires a.lo >= 0.
-inline Iv isqrt(const Iv& a) { return {std::max(0.0, dn(std::sqrt(a.lo))), up(std::sqrt(a.hi))}; }
+CK_INLINE Iv isqrt(const Iv& a) { return {std::max(0.0, dn(std::sqrt(a.lo))), up(std::sqrt(a.hi))}; }
 // +1 / -1 / 0 when proven, 2 when unknown.
-inline int isgn(const Iv& a) {
+CK_INLINE int isgn(const Iv& a) {
   if (a.lo > 0 && a.hi >= a.lo) return 1;
   if (a.hi < 0 && a.lo <= a.hi) return -1;
   if (is_zero(a)) return 0;
   return 2;
 }
-inline Iv iv_of(const Exact& q) {
+CK_INLINE Iv iv_of(const Exact& q) {
   const double d = q.get_d();  // truncation: error below one ulp
   if (!std::isfinite(d)) return {-INFINITY, INFINITY};
   return {dn(d), up(d)};
@@ -140,13 +143,12 @@ struct Tables;  // per-decision data: polygon segments and the fingers
 // A finite end point of an arc: t = tan(θ/2), a root of q(t) = (A+C) t² − 2B t + (C − A)
 // (A u + B v = C on the circle u = (1−t²)/(1+t²), v = 2t/(1+t²)).
 // kind 0: simple root (B + σ√(A²+B²−C²))/(A+C); 1: double root B/(A+C); 2: root (C−A)/(2B) of the
-// linear case A + C = 0; 3: the rational constant `value`.
+// linear case A + C = 0; 3: the constant t = 0 (the input orientation).
 struct RootData {
   const Tables* tab = nullptr;
   Recipe rec;
   int kind = 0;
   int sigma = 0;
-  Exact value;
   Iv t;
   mutable std::unique_ptr<convex::OrientationRoot> ex;  // exact form, computed on demand
 };
@@ -154,7 +156,7 @@ struct RootData {
 // An end of a piece on the extended line [−∞, +∞] (both infinities are the angle θ = π).
 struct End {
   int inf = 0;  // -1: −∞, +1: +∞, 0: the finite root r
-  std::shared_ptr<const RootData> r;
+  const RootData* r = nullptr;
 };
 
 struct Piece {
@@ -285,7 +287,7 @@ const convex::OrientationRoot& exact_root(const RootData& d) {
   if (d.ex) return *d.ex;
   auto r = std::make_unique<convex::OrientationRoot>();
   if (d.kind == 3) {
-    r->p = d.value;
+    r->p = 0;
   } else {
     Exact A, B, C;
     d.tab->exact_abc(d.rec, A, B, C);
@@ -332,6 +334,26 @@ End representative(const Arc& a) {
   return a.lo;
 }
 
+// Stable storage for the end points of one decision: `persistent` for the cached Θ_τ,
+// `scratch` for facets (reset before each facet; their arcs are only used while that facet is
+// processed). Avoids one allocation and reference count per end point.
+class Arena {
+ public:
+  RootData* make() {
+    if (used_ == chunks_.size() * kChunk) chunks_.push_back(std::make_unique<RootData[]>(kChunk));
+    RootData* d = &chunks_[used_ / kChunk][used_ % kChunk];
+    ++used_;
+    d->ex.reset();
+    return d;
+  }
+  void reset() { used_ = 0; }
+
+ private:
+  static constexpr std::size_t kChunk = 256;
+  std::vector<std::unique_ptr<RootData[]>> chunks_;
+  std::size_t used_ = 0;
+};
+
 // One half-plane with its interval data.
 struct HPI {
   HP hp;
@@ -341,6 +363,14 @@ struct HPI {
 class ThetaComputer {
  public:
   ThetaComputer(const Tables& t, ConnectivityStats& s) : tab_(t), st_(s) {}
+
+  RootData* constant_zero() {
+    RootData* d = persistent_.make();
+    d->tab = &tab_;
+    d->kind = 3;
+    d->t = {0, 0};
+    return d;
+  }
 
   HPI make(const HP& p) const {
     HPI r;
@@ -368,7 +398,15 @@ class ThetaComputer {
 
   // Θ = {w ∈ S¹ : ∃ p with n_k·(R_w f_{i(k)} + p) <= h_k for all k}, as disjoint closed arcs in
   // increasing t order (a wrap arc first). Empty vector: Θ = ∅.
+  // within == nullptr: Θ_τ of a triple (end points kept for the whole decision); otherwise the
+  // arcs of a facet inside `within` (end points valid until the next facet).
   std::vector<Arc> theta(const std::vector<HPI>& H, const Arc* within = nullptr) {
+    if (within) {
+      scratch_.reset();
+      arena_ = &scratch_;
+    } else {
+      arena_ = &persistent_;
+    }
     const int n = static_cast<int>(H.size());
     // Cross products of normals (exact sign; interval value for λ), from the line table.
     cr_.assign(n * n, Iv{});
@@ -439,11 +477,13 @@ class ThetaComputer {
   std::vector<Iv> cr_;
   std::vector<int> cs_, dt_;
   std::vector<Piece> pieces_, tmp_, cons_;
+  Arena persistent_, scratch_;
+  Arena* arena_ = &persistent_;
 
   static void sort_recipe(Recipe& r) { std::sort(r.k.begin(), r.k.begin() + r.m); }
 
-  std::shared_ptr<RootData> root(const Recipe& r, int kind, int sigma) {
-    auto d = std::make_shared<RootData>();
+  RootData* root(const Recipe& r, int kind, int sigma) {
+    RootData* d = arena_->make();
     d->tab = &tab_;
     d->rec = r;
     d->kind = kind;
@@ -480,21 +520,21 @@ class ThetaComputer {
       pieces_.clear();
       return false;
     }
-    auto finish = [&](std::shared_ptr<RootData> d) {
+    auto finish = [&](RootData* d) {
       if (exact) {
         exact_root(*d);
         d->t = iv_of_root(*d->ex);
       }
-      return End{0, std::shared_ptr<const RootData>(std::move(d))};
+      return End{0, d};
     };
     if (eQ == 0) {  // tangent: the single point −(A, B)/|C|
       if (eA2 == 0) {
         cons_.push_back({End{-1, nullptr}, End{-1, nullptr}});
         cons_.push_back({End{1, nullptr}, End{1, nullptr}});
       } else {
-        auto d = root(r, 1, 0);
+        RootData* d = root(r, 1, 0);
         if (!exact) d->t = B / a2;
-        End e = finish(std::move(d));
+        End e = finish(d);
         cons_.push_back({e, e});
       }
       return intersect();
@@ -503,7 +543,7 @@ class ThetaComputer {
     if (eA2 == 0) {  // one end point at θ = π
       auto d = root(r, 2, 0);
       if (!exact) d->t = (C - A) / (ipt(2) * B);
-      End e = finish(std::move(d));
+      End e = finish(d);
       if (eB > 0) {
         cons_.push_back({End{-1, nullptr}, e});
         cons_.push_back({End{1, nullptr}, End{1, nullptr}});
@@ -520,7 +560,7 @@ class ThetaComputer {
       dm->t = (B - sq) / a2;
       dp->t = (B + sq) / a2;
     }
-    End em = finish(std::move(dm)), ep = finish(std::move(dp));
+    End em = finish(dm), ep = finish(dp);
     if (eA2 > 0) {  // q opens upwards: t <= smaller root (σ = −1) or t >= larger root
       cons_.push_back({End{-1, nullptr}, em});
       cons_.push_back({ep, End{1, nullptr}});
@@ -771,11 +811,7 @@ ConnectivityDecision ConnectivityGraph::Impl::decide(const Point2& a, const Poin
     if (start[i] < 0) throw std::logic_error("connectivity graph: a finger was not located");
   }
   Entry& e0 = theta_of(start);
-  auto zero = std::make_shared<RootData>();
-  zero->tab = &tab;
-  zero->kind = 3;
-  zero->value = 0;
-  zero->t = {0, 0};
+  RootData* zero = tc.constant_zero();
   const int arc0 = arc_of(e0, End{0, zero});
   if (arc0 < 0) throw std::logic_error("connectivity graph: the start orientation is not in its Θ_τ");
 
