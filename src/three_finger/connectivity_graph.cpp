@@ -173,6 +173,7 @@ struct Tables {
   std::vector<Exact> sdx, sdy;  // exact segment direction b − a
   std::vector<Iv> idx, idy;
   std::array<Point2, 3> f{};
+  bool filter = true;  // ConnectivityOptions::interval_filter
   // Cross products of the base normals (dir = +1) of supporting lines, line index l = line + 1
   // (0: the vertical walls), filled lazily: cross(N_a, N_b) = dir_a dir_b X[l_a][l_b]. When the
   // cross product is zero, `dot` is the sign of the dot product of the base normals.
@@ -222,7 +223,7 @@ struct Tables {
       return c;
     }
     c.v = base_nx(la) * base_ny(lb) - base_ny(la) * base_nx(lb);
-    int sg = isgn(c.v);
+    int sg = filter ? isgn(c.v) : 2;
     if (sg == 2) {
       ++fallbacks;
       HP pa{0, la, 1, 0}, pb{0, lb, 1, 0};
@@ -315,8 +316,10 @@ int cmp(const End& x, const End& y, std::size_t& fallbacks) {
   if (x.r == y.r) return 0;
   const RootData& a = *x.r;
   const RootData& b = *y.r;
-  if (a.t.hi < b.t.lo) return -1;
-  if (b.t.hi < a.t.lo) return 1;
+  if (a.tab->filter) {
+    if (a.t.hi < b.t.lo) return -1;
+    if (b.t.hi < a.t.lo) return 1;
+  }
   if (a.kind != 3 && a.kind == b.kind && a.sigma == b.sigma && a.rec == b.rec) return 0;
   ++fallbacks;
   return convex::compare(exact_root(a), exact_root(b));
@@ -501,7 +504,7 @@ class ThetaComputer {
     const Iv a2 = A + C;
     const int sA2 = isgn(a2), sB = isgn(B);
     int eC, eQ, eA2, eB;
-    bool exact = sC == 2 || sQ == 2;
+    bool exact = !tab_.filter || sC == 2 || sQ == 2;
     if (!exact && sQ < 0) exact = sA2 == 2 || (sA2 == 0 && sB == 2);
     if (!exact && sQ == 0 && sC < 0) exact = sA2 == 2;
     Exact EA, EB, EC;
@@ -666,6 +669,7 @@ struct ConnectivityGraph::Impl {
     const int n = static_cast<int>(polygon.size());
     const int nseg = n + 2;
     tab.vd = vd.get();
+    tab.filter = options.interval_filter;
     tab.sdx.resize(nseg), tab.sdy.resize(nseg), tab.idx.resize(nseg), tab.idy.resize(nseg);
     for (int s = 0; s < nseg; ++s) {
       const Point2 &a = vd->segment_left(s), &c = vd->segment_right(s);

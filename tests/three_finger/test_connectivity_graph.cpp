@@ -175,6 +175,7 @@ TEST(ConnectivityGraph, AgreesWithCertifierOnSpreadFingers) {
   for (int k = 0; k < 6; ++k) {
     const Polygon P = test::random_star_polygon(rng, 6 + 2 * k, 0.5, 1.0);
     cross_check_spread(P, rng, 15, t, 0.03);
+    cross_check_spread(P, rng, 10, t, 0.01);
     const Polygon C = test::random_convex_polygon(rng, 5 + k);
     cross_check_spread(C, rng, 15, t, 0.03);
   }
@@ -400,4 +401,136 @@ TEST(ConnectivityGraph, AgreesWithCertifierOnGlyphs) {
             << ", certifier unknown " << t.unknown << "; graph " << t.graph_s << " s, certifier " << t.cert_s
             << " s, max nodes " << t.nodes << "\n";
   EXPECT_EQ(t.disagree, 0);
+}
+
+TEST(ConnectivityGraph, ExactPathAgreesWithFilterOnDegenerateScenes) {
+  // Axis-parallel polygons with small integer coordinates and fingers on a half-integer grid:
+  // parallel edges, equal abscissae, hands exactly as wide as the part, tangencies — the exact
+  // fallbacks run. The all-exact search (filter off) must give the same verdicts, and the
+  // certifier must agree wherever it is decisive.
+  const std::vector<Polygon> polys = {
+      poly({{0, 0}, {4, 0}, {4, 2}, {0, 2}}),
+      poly({{0, 0}, {4, 0}, {4, 1}, {1, 1}, {1, 3}, {0, 3}}),
+      poly({{0, 0}, {3, 0}, {3, 3}, {2, 3}, {2, 1}, {1, 1}, {1, 3}, {0, 3}}),
+      poly({{0, 0}, {2, 0}, {1, 2}}),
+  };
+  std::mt19937_64 rng(test::test_seed(17));
+  std::uniform_int_distribution<int> grid(-4, 12);
+  three_finger::ConnectivityOptions exact_only;
+  exact_only.interval_filter = false;
+  certify::SearchOptions so;
+  so.time_limit_seconds = 0.3;
+  so.max_levels = 7;
+  int compared = 0, caging = 0, cert_decisive = 0;
+  std::size_t filtered_fallbacks = 0;
+  for (const Polygon& P : polys) {
+    ConnectivityGraph g(P), ge(P, exact_only);
+    for (int k = 0; k < 30; ++k) {
+      std::vector<Point2> f;
+      for (int i = 0; i < 3; ++i) f.push_back({grid(rng) / 2.0 - 1, grid(rng) / 2.0 - 1});
+      bool bad = false;
+      for (const Point2& p : f) bad = bad || P.locate(p) < 0;
+      if (bad) continue;
+      const auto d = g.decide(f[0], f[1], f[2]);
+      const auto e = ge.decide(f[0], f[1], f[2]);
+      filtered_fallbacks += d.stats.exact_fallbacks;
+      EXPECT_EQ(d.caging, e.caging) << f[0].x << " " << f[0].y << " " << f[1].x << " " << f[1].y << " " << f[2].x
+                                    << " " << f[2].y;
+      ++compared;
+      caging += d.caging;
+      const auto r = certify::certify_cage(P, f, 0.0, so);
+      if (r.verdict != certify::CageVerdict::unknown) {
+        ++cert_decisive;
+        EXPECT_EQ(r.verdict == certify::CageVerdict::caging, d.caging)
+            << "certifier: " << r.reason << "; graph: " << d.reason << "; fingers " << f[0].x << " " << f[0].y << " "
+            << f[1].x << " " << f[1].y << " " << f[2].x << " " << f[2].y;
+      }
+    }
+  }
+  std::cerr << compared << " placements (" << caging << " caging), certifier decisive on " << cert_decisive
+            << ", exact fallbacks with the filter: " << filtered_fallbacks << "\n";
+  EXPECT_GT(compared, 50);
+  EXPECT_GT(filtered_fallbacks, 0u);
+}
+
+TEST(ConnectivityGraph, ExactPathAgreesWithFilterOnRandomScenes) {
+  std::mt19937_64 rng(test::test_seed(23));
+  std::uniform_real_distribution<double> ang(0, 2 * M_PI), jit(-0.5, 0.5), out(0.0, 0.03);
+  three_finger::ConnectivityOptions exact_only;
+  exact_only.interval_filter = false;
+  int compared = 0, caging = 0;
+  for (int k = 0; k < 4; ++k) {
+    const Polygon P = test::random_star_polygon(rng, 6 + 2 * k, 0.5, 1.0);
+    ConnectivityGraph g(P), ge(P, exact_only);
+    for (int j = 0; j < 6; ++j) {
+      const double phi = ang(rng);
+      std::vector<Point2> f;
+      for (int i = 0; i < 3; ++i) f.push_back(ray_point(P, phi + 2 * M_PI * i / 3 + jit(rng), out(rng)));
+      bool bad = false;
+      for (const Point2& p : f) bad = bad || P.locate(p) < 0;
+      if (bad) continue;
+      const auto d = g.decide(f[0], f[1], f[2]);
+      const auto e = ge.decide(f[0], f[1], f[2]);
+      EXPECT_EQ(d.caging, e.caging);
+      EXPECT_EQ(d.stats.nodes_visited, e.stats.nodes_visited);  // same graph, same search order
+      ++compared;
+      caging += d.caging;
+    }
+  }
+  EXPECT_GT(compared, 10);
+  EXPECT_GT(caging, 0);
+}
+
+TEST(ConnectivityGraph, ExactContactGraspOnDyadicTriangle) {
+  // Triangle (0,0), (2,0), (1,2): fingers exactly at (1,0), (0.5,1), (1.5,1) touch the three
+  // edges, and the normals meet at (1, 0.75) (an immobilizing grasp; exact input). The closed
+  // free space makes the component a single point: caging, with and without the filter. Pulled
+  // back by 1/16 it still cages (and the certifier confirms when decisive); by 1 it does not.
+  const Polygon P = poly({{0, 0}, {2, 0}, {1, 2}});
+  three_finger::ConnectivityOptions exact_only;
+  exact_only.interval_filter = false;
+  ConnectivityGraph g(P), ge(P, exact_only);
+  EXPECT_TRUE(g.decide({1, 0}, {0.5, 1}, {1.5, 1}).caging);
+  EXPECT_TRUE(ge.decide({1, 0}, {0.5, 1}, {1.5, 1}).caging);
+  const double e = 1.0 / 16;
+  const std::vector<Point2> back{{1, -e}, {0.5 - e, 1}, {1.5 + e, 1}};
+  const auto d = g.decide(back[0], back[1], back[2]);
+  EXPECT_TRUE(d.caging) << d.reason;
+  EXPECT_TRUE(ge.decide(back[0], back[1], back[2]).caging);
+  certify::SearchOptions so;
+  so.time_limit_seconds = 2;
+  const auto r = certify::certify_cage(P, back, 0.0, so);
+  if (r.verdict != certify::CageVerdict::unknown) EXPECT_EQ(r.verdict, certify::CageVerdict::caging) << r.reason;
+  EXPECT_FALSE(g.decide({1, -1}, {-0.5, 1}, {2.5, 1}).caging);
+  EXPECT_FALSE(ge.decide({1, -1}, {-0.5, 1}, {2.5, 1}).caging);
+  // Dyadic perturbations of the grasp (multiples of 1/32): many touch edges exactly or sit on
+  // lines through vertices; filter and exact path agree, and the certifier where decisive.
+  std::mt19937_64 rng(test::test_seed(29));
+  std::uniform_int_distribution<int> step(-2, 24);
+  so.time_limit_seconds = 0.3;
+  so.max_levels = 8;
+  int cages = 0, total = 0;
+  const Point2 base[3] = {{1, 0}, {0.5, 1}, {1.5, 1}};
+  const Point2 dir[3] = {{0, -1}, {-1, 0}, {1, 0}};
+  for (int k = 0; k < 80; ++k) {
+    std::vector<Point2> f;
+    for (int i = 0; i < 3; ++i) {
+      const double s = step(rng) / 32.0, t = step(rng) / 64.0;
+      f.push_back({base[i].x + s * dir[i].x - t * dir[i].y, base[i].y + s * dir[i].y + t * dir[i].x});
+    }
+    bool bad = false;
+    for (const Point2& p : f) bad = bad || P.locate(p) < 0;
+    if (bad) continue;
+    const bool v = g.decide(f[0], f[1], f[2]).caging;
+    EXPECT_EQ(v, ge.decide(f[0], f[1], f[2]).caging);
+    const auto c = certify::certify_cage(P, f, 0.0, so);
+    if (c.verdict != certify::CageVerdict::unknown)
+      EXPECT_EQ(c.verdict == certify::CageVerdict::caging, v)
+          << f[0].x << " " << f[0].y << " " << f[1].x << " " << f[1].y << " " << f[2].x << " " << f[2].y;
+    cages += v;
+    ++total;
+  }
+  std::cerr << total << " perturbed grasps, " << cages << " caging\n";
+  EXPECT_GT(cages, 0);
+  EXPECT_LT(cages, total);
 }

@@ -43,6 +43,9 @@ struct ConnectivityOptions {
   /// Best-first order (towards ∂Q) rather than breadth-first. Both are exact; best-first stops
   /// non-caging placements early.
   bool best_first = true;
+  /// Decide signs and order end points by the interval filter when it is conclusive (exact
+  /// fallback otherwise). false: every predicate exact (slow; for testing the filter).
+  bool interval_filter = true;
 };
 
 struct ConnectivityStats {
