@@ -876,6 +876,12 @@ ConnectivityDecision ConnectivityGraph::Impl::decide(const Point2& a, const Poin
         }
         std::array<int, 3> t2 = t;
         t2[i] = w.other;
+        // Nothing new behind this facet when every arc of τ' is already queued or visited.
+        if (auto c2 = cache.find(tkey(t2)); c2 != cache.end() &&
+            std::all_of(c2->second.seen.begin(), c2->second.seen.end(), [](char v) { return v != 0; })) {
+          ++st.facets_skipped;
+          continue;
+        }
         ++st.facets_tested;
         HF.clear();
         // e = t_i ∩ t_i': both cells' half-planes except each one's far wall (implied).

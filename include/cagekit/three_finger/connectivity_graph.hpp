@@ -53,6 +53,7 @@ struct ConnectivityStats {
   std::size_t triples_evaluated = 0;  // Θ_τ computed (each cached for the rest of the search)
   std::size_t facets_tested = 0;      // Θ_φ computed for facets (walls and box sides)
   std::size_t facets_pruned = 0;      // facets rejected by the conservative distance test
+  std::size_t facets_skipped = 0;     // facets not evaluated: every arc behind them already queued
   std::size_t constraints = 0;        // Farkas half-planes A u + B v <= C intersected with S¹
   std::size_t exact_fallbacks = 0;    // predicates the interval filter could not decide
   std::size_t cells = 0;              // trapezoids of the decomposition in use
