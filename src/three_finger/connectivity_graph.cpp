@@ -682,6 +682,8 @@ struct ConnectivityGraph::Impl {
     tab.X.assign(tab.L <= Tables::kDenseLines ? tab.L * tab.L : 0, Tables::Cross{});
     const auto& V = vd->vertices();
     const auto& C = vd->cells();
+    if (C.size() >= (std::size_t{1} << 21))
+      throw InputError(InputErrorCode::unsupported, "connectivity graph: more than 2^21 trapezoids");
     cells.assign(C.size(), {});
     for (std::size_t i = 0; i < C.size(); ++i) {
       const VdCell& c = C[i];
@@ -744,8 +746,8 @@ ConnectivityDecision ConnectivityGraph::Impl::decide(const Point2& a, const Poin
   D = D * (1 + 1e-9) + 1e-300;
   if (!std::isfinite(D)) throw InputError(InputErrorCode::unsupported, "connectivity graph: the hand is too large for double bounds");
   if (!vd || D >= bound) build(std::max(D, 2 * bound));
-  // A finger outside the box or on it: every finger is more than... beyond bbox(P) on one side
-  // (margin > D), and translating the hand away escapes.
+  // A finger outside the box or on it: every finger is then beyond bbox(P) on one side
+  // (margin > D), and translating the hand away escapes (Lemma 1 of docs/three-finger.md).
   for (const Point2& p : f)
     if (!(p.x > Q.xmin && p.x < Q.xmax && p.y > Q.ymin && p.y < Q.ymax))
       return finish(false, "a finger is farther than the hand size from P (translation escapes)");
@@ -755,13 +757,18 @@ ConnectivityDecision ConnectivityGraph::Impl::decide(const Point2& a, const Poin
   double fd[3][3];
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) fd[i][j] = std::hypot(f[i].x - f[j].x, f[i].y - f[j].y);
-  // Conservative necessary condition: finger sets at boxes X_i must allow |f_i f_j|.
+  // Conservative necessary condition: finger sets in boxes X_i must allow |f_i f_j|. The boxes are
+  // widened (1e-9 relative) and the slack covers the rounding of the double distances (relative
+  // to d, and absolute to the finger coordinates' magnitude), so nothing feasible is pruned.
+  double fmag = 0;
+  for (const Point2& p : f) fmag = std::max({fmag, std::fabs(p.x), std::fabs(p.y)});
+  const double tol = 1e-9 * fmag + 1e-300;
   auto feasible = [&](const std::array<const Box2*, 3>& X) {
     for (int i = 0; i < 3; ++i)
       for (int j = i + 1; j < 3; ++j) {
         const double d = fd[i][j];
-        if (box_min_dist(*X[i], *X[j]) > d * (1 + 1e-9) + 1e-300) return false;
-        if (box_max_dist(*X[i], *X[j]) < d * (1 - 1e-9)) return false;
+        if (box_min_dist(*X[i], *X[j]) > d * (1 + 1e-9) + tol) return false;
+        if (box_max_dist(*X[i], *X[j]) < d * (1 - 1e-9) - tol) return false;
       }
     return true;
   };
