@@ -140,6 +140,20 @@ struct Recipe {
 
 struct Tables;  // per-decision data: polygon segments and the fingers
 
+// Identity of two roots (recipe, kind, branch of each), for the memo of exact comparisons.
+struct RootKeyPair {
+  static constexpr std::size_t kHalf = 15;
+  std::array<std::int64_t, 2 * kHalf> k{};
+  friend bool operator==(const RootKeyPair& a, const RootKeyPair& b) { return a.k == b.k; }
+};
+struct RootKeyPairHash {
+  std::size_t operator()(const RootKeyPair& p) const {
+    std::uint64_t h = 1469598103934665603ull;
+    for (std::int64_t v : p.k) h = (h ^ static_cast<std::uint64_t>(v)) * 1099511628211ull;
+    return static_cast<std::size_t>(h);
+  }
+};
+
 // A finite end point of an arc: t = tan(θ/2), a root of q(t) = (A+C) t² − 2B t + (C − A)
 // (A u + B v = C on the circle u = (1−t²)/(1+t²), v = 2t/(1+t²)).
 // kind 0: simple root (B + σ√(A²+B²−C²))/(A+C); 1: double root B/(A+C); 2: root (C−A)/(2B) of the
@@ -174,6 +188,7 @@ struct Tables {
   std::vector<Iv> idx, idy;
   std::array<Point2, 3> f{};
   bool filter = true;  // ConnectivityOptions::interval_filter
+  mutable std::unordered_map<RootKeyPair, int, RootKeyPairHash> cmp_memo;  // per decision
   // Cross products of the base normals (dir = +1) of supporting lines, line index l = line + 1
   // (0: the vertical walls), filled lazily: cross(N_a, N_b) = dir_a dir_b X[l_a][l_b]. When the
   // cross product is zero, `dot` is the sign of the dot product of the base normals.
@@ -310,6 +325,22 @@ const convex::OrientationRoot& exact_root(const RootData& d) {
   return *d.ex;
 }
 
+// The identity of a root: kind, branch and recipe (the root is a function of these).
+std::array<std::int64_t, RootKeyPair::kHalf> root_key(const RootData& d) {
+  std::array<std::int64_t, RootKeyPair::kHalf> k{};
+  k[0] = d.kind;
+  k[1] = d.sigma;
+  k[2] = d.rec.m;
+  for (int i = 0; i < d.rec.m; ++i) {
+    const HP& h = d.rec.k[i];
+    k[3 + 4 * i] = h.finger;
+    k[4 + 4 * i] = h.line;
+    k[5 + 4 * i] = h.dir;
+    k[6 + 4 * i] = h.line < 0 ? std::bit_cast<std::int64_t>(h.x0) : 0;
+  }
+  return k;
+}
+
 // Three-way comparison of two ends: interval filter, then identical recipes, then exact.
 int cmp(const End& x, const End& y, std::size_t& fallbacks) {
   if (x.inf != 0 || y.inf != 0) return (x.inf == y.inf) ? 0 : (x.inf < y.inf ? -1 : 1);
@@ -321,8 +352,21 @@ int cmp(const End& x, const End& y, std::size_t& fallbacks) {
     if (b.t.hi < a.t.lo) return 1;
   }
   if (a.kind != 3 && a.kind == b.kind && a.sigma == b.sigma && a.rec == b.rec) return 0;
-  ++fallbacks;
-  return convex::compare(exact_root(a), exact_root(b));
+  // Exact comparison, memoized per pair of root identities: the same two roots meet again and
+  // again (e.g. a finger at a cell corner where three of its lines concur makes different
+  // recipes define one root, in every facet of that corner).
+  const auto ka = root_key(a), kb = root_key(b);
+  const bool swapped = kb < ka;
+  RootKeyPair key;
+  std::copy((swapped ? kb : ka).begin(), (swapped ? kb : ka).end(), key.k.begin());
+  std::copy((swapped ? ka : kb).begin(), (swapped ? ka : kb).end(), key.k.begin() + RootKeyPair::kHalf);
+  auto [it, inserted] = a.tab->cmp_memo.try_emplace(key, 0);
+  if (inserted) {
+    ++fallbacks;
+    const int r = convex::compare(exact_root(a), exact_root(b));
+    it->second = swapped ? -r : r;
+  }
+  return swapped ? -it->second : it->second;
 }
 
 // Is the point `x` (a finite end, or θ = π when x.inf != 0) on the arc?
@@ -401,15 +445,15 @@ class ThetaComputer {
 
   // Θ = {w ∈ S¹ : ∃ p with n_k·(R_w f_{i(k)} + p) <= h_k for all k}, as disjoint closed arcs in
   // increasing t order (a wrap arc first). Empty vector: Θ = ∅.
-  // within == nullptr: Θ_τ of a triple (end points kept for the whole decision); otherwise the
-  // arcs of a facet inside `within` (end points valid until the next facet).
-  std::vector<Arc> theta(const std::vector<HPI>& H, const Arc* within = nullptr) {
-    if (within) {
-      scratch_.reset();
-      arena_ = &scratch_;
-    } else {
-      arena_ = &persistent_;
-    }
+  // Θ of three finger sets (H: their half-planes, each tagged with its finger; ids[i]: an id of
+  // finger i's set, equal ids meaning equal sets). within == nullptr: Θ_τ of a triple (end points
+  // kept for the whole decision); otherwise the arcs of a facet inside `within` (end points valid
+  // until the next facet). The Farkas combinations that involve only two fingers depend only on
+  // those two sets: their intersection is cached per (finger pair, set pair) for the decision.
+  std::vector<Arc> theta(const std::vector<HPI>& H, const std::array<std::uint32_t, 3>& ids,
+                         const Arc* within = nullptr) {
+    Arena* const arena = within ? &scratch_ : &persistent_;
+    if (within) scratch_.reset();
     const int n = static_cast<int>(H.size());
     // Cross products of normals (exact sign; interval value for λ), from the line table.
     cr_.assign(n * n, Iv{});
@@ -426,7 +470,10 @@ class ThetaComputer {
         cs_[a * n + b] = d * x.s;
         cs_[b * n + a] = -d * x.s;
         dt_[a * n + b] = d * x.dot;
+        dt_[b * n + a] = d * x.dot;
       }
+    for (auto& v : by_finger_) v.clear();
+    for (int a = 0; a < n; ++a) by_finger_[H[a].hp.finger].push_back(a);
     // Start from the whole circle, or from the arc `within` (facets: only their part inside the
     // node's arc matters, and each arc of Θ_φ lies inside or outside it).
     pieces_.clear();
@@ -438,45 +485,89 @@ class ThetaComputer {
     } else {
       pieces_.push_back(Piece{within->lo, within->hi});
     }
+    // Two-finger combinations, cached.
+    for (int i = 0; i < 3; ++i)
+      for (int j = i + 1; j < 3; ++j) {
+        const std::uint64_t key = static_cast<std::uint64_t>(i * 3 + j) | (static_cast<std::uint64_t>(ids[i]) << 4) |
+                                  (static_cast<std::uint64_t>(ids[j]) << 34);
+        auto it = pair_cache_.find(key);
+        if (it == pair_cache_.end()) {
+          std::vector<Piece> saved;
+          saved.swap(pieces_);
+          pieces_.assign(1, Piece{End{-1, nullptr}, End{1, nullptr}});
+          arena_ = &persistent_;
+          pair_pieces(H, i, j);
+          it = pair_cache_.emplace(key, std::move(pieces_)).first;
+          pieces_.swap(saved);
+        }
+        cons_ = it->second;
+        if (!intersect()) return {};
+      }
+    // Combinations with one half-plane of each finger.
+    arena_ = arena;
+    for (int a : by_finger_[0])
+      for (int b : by_finger_[1]) {
+        const int sab = cs_[a * n + b];
+        if (sab == 0) continue;
+        for (int c : by_finger_[2])
+          if (!triple(H, n, a, b, c, sab)) return {};
+      }
+    return glue();
+  }
+
+ private:
+  // The combinations of fingers i and j alone (both present), intersected into pieces_.
+  void pair_pieces(const std::vector<HPI>& H, int i, int j) {
+    const int n = static_cast<int>(H.size());
+    std::vector<int>& U = pair_idx_;
+    U.clear();
+    U.insert(U.end(), by_finger_[i].begin(), by_finger_[i].end());
+    U.insert(U.end(), by_finger_[j].begin(), by_finger_[j].end());
     // Opposite pairs.
-    for (int a = 0; a < n; ++a)
-      for (int b = a + 1; b < n; ++b) {
-        if (H[a].hp.finger == H[b].hp.finger || cs_[a * n + b] != 0) continue;
-        if (dt_[a * n + b] >= 0) continue;
+    for (int a : by_finger_[i])
+      for (int b : by_finger_[j]) {
+        if (cs_[a * n + b] != 0 || dt_[a * n + b] >= 0) continue;
         const Iv l0 = -(H[a].nx * H[b].nx + H[a].ny * H[b].ny);
         const Iv l1 = H[a].nx * H[a].nx + H[a].ny * H[a].ny;
         Recipe r;
         r.m = 2;
         r.k[0] = H[a].hp, r.k[1] = H[b].hp;
         sort_recipe(r);
-        if (!add(l0 * H[a].al + l1 * H[b].al, l0 * H[a].be + l1 * H[b].be, l0 * H[a].h + l1 * H[b].h, r))
-          return {};
+        if (!add(l0 * H[a].al + l1 * H[b].al, l0 * H[a].be + l1 * H[b].be, l0 * H[a].h + l1 * H[b].h, r)) return;
       }
-    // Positively spanning triples.
-    for (int a = 0; a < n; ++a)
-      for (int b = a + 1; b < n; ++b) {
+    // Positively spanning triples with both fingers.
+    const int m = static_cast<int>(U.size());
+    for (int x = 0; x < m; ++x)
+      for (int y = x + 1; y < m; ++y) {
+        const int a = U[x], b = U[y];
         const int sab = cs_[a * n + b];
         if (sab == 0) continue;
-        for (int c = b + 1; c < n; ++c) {
+        for (int z = y + 1; z < m; ++z) {
+          const int c = U[z];
           if (H[a].hp.finger == H[b].hp.finger && H[b].hp.finger == H[c].hp.finger) continue;
-          if (cs_[b * n + c] != sab || cs_[c * n + a] != sab) continue;
-          Iv l0 = cr_[b * n + c], l1 = cr_[c * n + a], l2 = cr_[a * n + b];
-          if (sab < 0) l0 = -l0, l1 = -l1, l2 = -l2;
-          Recipe r;
-          r.m = 3;
-          r.k[0] = H[a].hp, r.k[1] = H[b].hp, r.k[2] = H[c].hp;
-          sort_recipe(r);
-          if (!add(l0 * H[a].al + l1 * H[b].al + l2 * H[c].al, l0 * H[a].be + l1 * H[b].be + l2 * H[c].be,
-                   l0 * H[a].h + l1 * H[b].h + l2 * H[c].h, r))
-            return {};
+          if (!triple(H, n, a, b, c, sab)) return;
         }
       }
-    return glue();
   }
 
- private:
+  // The triple (a, b, c) if its normals span the plane positively; false when Θ became empty.
+  bool triple(const std::vector<HPI>& H, int n, int a, int b, int c, int sab) {
+    if (cs_[b * n + c] != sab || cs_[c * n + a] != sab) return true;
+    Iv l0 = cr_[b * n + c], l1 = cr_[c * n + a], l2 = cr_[a * n + b];
+    if (sab < 0) l0 = -l0, l1 = -l1, l2 = -l2;
+    Recipe r;
+    r.m = 3;
+    r.k[0] = H[a].hp, r.k[1] = H[b].hp, r.k[2] = H[c].hp;
+    sort_recipe(r);
+    return add(l0 * H[a].al + l1 * H[b].al + l2 * H[c].al, l0 * H[a].be + l1 * H[b].be + l2 * H[c].be,
+               l0 * H[a].h + l1 * H[b].h + l2 * H[c].h, r);
+  }
+
   const Tables& tab_;
   ConnectivityStats& st_;
+  std::array<std::vector<int>, 3> by_finger_;
+  std::vector<int> pair_idx_;
+  std::unordered_map<std::uint64_t, std::vector<Piece>> pair_cache_;
   std::vector<Iv> cr_;
   std::vector<int> cs_, dt_;
   std::vector<Piece> pieces_, tmp_, cons_;
@@ -631,6 +722,10 @@ struct CellInfo {
   struct Wall {
     int other;
     bool other_right;
+    int edge;  // index in VerticalDecomposition::edges()
+    // e = t ∩ t' = {x = x0} ∩ {y >= the higher of the two lower lines at x0} ∩ {y <= the lower
+    // of the two upper lines}: whether that lower / upper line is the left cell's.
+    bool lower_left, upper_left;
     Box2 box;
   };
   std::vector<Wall> walls;
@@ -700,14 +795,20 @@ struct ConnectivityGraph::Impl {
       if (c.lower == n) ci.box_sides.push_back({0, n, 1, 0});
       if (c.upper == n + 1) ci.box_sides.push_back({0, n + 1, -1, 0});
     }
-    for (const VdEdge& e : vd->edges()) {
+    for (std::size_t ei = 0; ei < vd->edges().size(); ++ei) {
+      const VdEdge& e = vd->edges()[ei];
       if (e.cell_b < 0) continue;
       const VdVertex &u = V[e.u], &w = V[e.v];
       if (u.x != w.x) throw std::logic_error("connectivity graph: an interior edge is not a wall");
       const Box2 eb = widen({u.x, u.x, std::min(u.approx.y, w.approx.y), std::max(u.approx.y, w.approx.y)});
       const bool b_right = C[e.cell_b].x_left == u.x;
-      cells[e.cell_a].walls.push_back({e.cell_b, b_right, eb});
-      cells[e.cell_b].walls.push_back({e.cell_a, !b_right, eb});
+      const VdCell& L = C[b_right ? e.cell_a : e.cell_b];
+      const VdCell& R = C[b_right ? e.cell_b : e.cell_a];
+      const Exact x0(u.x);
+      const bool lower_left = vd->segment_y(L.lower, x0) >= vd->segment_y(R.lower, x0);
+      const bool upper_left = vd->segment_y(L.upper, x0) <= vd->segment_y(R.upper, x0);
+      cells[e.cell_a].walls.push_back({e.cell_b, b_right, static_cast<int>(ei), lower_left, upper_left, eb});
+      cells[e.cell_b].walls.push_back({e.cell_a, !b_right, static_cast<int>(ei), lower_left, upper_left, eb});
     }
   }
 
@@ -753,6 +854,7 @@ ConnectivityDecision ConnectivityGraph::Impl::decide(const Point2& a, const Poin
       return finish(false, "a finger is farther than the hand size from P (translation escapes)");
 
   tab.f = f;
+  tab.cmp_memo.clear();
   ThetaComputer tc(tab, st);
   double fd[3][3];
   for (int i = 0; i < 3; ++i)
@@ -805,7 +907,8 @@ ConnectivityDecision ConnectivityGraph::Impl::decide(const Point2& a, const Poin
       ++st.triples_evaluated;
       H.clear();
       for (int i = 0; i < 3; ++i) cell_hps(t[i], i, H);
-      it->second.arcs = tc.theta(H);
+      it->second.arcs = tc.theta(H, {static_cast<std::uint32_t>(t[0]), static_cast<std::uint32_t>(t[1]),
+                                      static_cast<std::uint32_t>(t[2])});
       it->second.seen.assign(it->second.arcs.size(), 0);
     }
     return it->second;
@@ -858,7 +961,8 @@ ConnectivityDecision ConnectivityGraph::Impl::decide(const Point2& a, const Poin
     for (int i = 0; i < 3; ++i) {
       const CellInfo& ci = cells[t[i]];
       // Targets: finger i on a side of Q.
-      for (HP side : ci.box_sides) {
+      for (std::size_t k = 0; k < ci.box_sides.size(); ++k) {
+        HP side = ci.box_sides[k];
         std::array<const Box2*, 3> X{&cells[t[0]].box, &cells[t[1]].box, &cells[t[2]].box};
         if (!feasible(X)) {
           ++st.facets_pruned;
@@ -869,7 +973,10 @@ ConnectivityDecision ConnectivityGraph::Impl::decide(const Point2& a, const Poin
         for (int j = 0; j < 3; ++j) cell_hps(t[j], j, HF);
         side.finger = i;
         HF.push_back(tc.make(side));
-        if (!tc.theta(HF, &I).empty())
+        std::array<std::uint32_t, 3> ids{static_cast<std::uint32_t>(t[0]), static_cast<std::uint32_t>(t[1]),
+                                         static_cast<std::uint32_t>(t[2])};
+        ids[i] = static_cast<std::uint32_t>(cells.size() + vd->edges().size() + 4 * t[i] + k);
+        if (!tc.theta(HF, ids, &I).empty())
           return finish(false, "a node of G_δ reaches the box boundary (" + std::to_string(st.nodes_visited) +
                                      " nodes visited)");
       }
@@ -891,20 +998,21 @@ ConnectivityDecision ConnectivityGraph::Impl::decide(const Point2& a, const Poin
         }
         ++st.facets_tested;
         HF.clear();
-        // e = t_i ∩ t_i': both cells' half-planes except each one's far wall (implied).
+        // e = t_i ∩ t_i' = the wall line x = x0 between the higher lower line and the lower upper line.
         const int left = w.other_right ? t[i] : w.other, right = w.other_right ? w.other : t[i];
         const std::array<HPI, 4>& hl = cell_hpi(left, i);
         const std::array<HPI, 4>& hr = cell_hpi(right, i);
-        const HPI* hs[6] = {&hl[1], &hl[2], &hl[3], &hr[0], &hr[2], &hr[3]};
-        for (int k = 0; k < 6; ++k) {
-          bool dup = false;
-          for (int l = 0; l < k; ++l) dup = dup || hs[l]->hp == hs[k]->hp;
-          if (!dup) HF.push_back(*hs[k]);
-        }
+        HF.push_back(hl[1]);
+        HF.push_back(hr[0]);
+        HF.push_back(w.lower_left ? hl[2] : hr[2]);
+        HF.push_back(w.upper_left ? hl[3] : hr[3]);
         for (int j = 0; j < 3; ++j)
           if (j != i) cell_hps(t[j], j, HF);
         // Θ_φ ∩ I: exactly the arcs of Θ_φ inside I (each lies inside or outside I).
-        const std::vector<Arc> phi = tc.theta(HF, &I);
+        std::array<std::uint32_t, 3> ids{static_cast<std::uint32_t>(t[0]), static_cast<std::uint32_t>(t[1]),
+                                         static_cast<std::uint32_t>(t[2])};
+        ids[i] = static_cast<std::uint32_t>(cells.size() + w.edge);
+        const std::vector<Arc> phi = tc.theta(HF, ids, &I);
         for (const Arc& J : phi) {
           const End rep = representative(J);
           Entry& e2 = theta_of(t2);
