@@ -15,8 +15,8 @@
 //     budget: the result is then `undecided`, never a guess.
 #pragma once
 
-#include <memory>
 #include <cstddef>
+#include <memory>
 #include <string>
 
 #include "cagekit/geometry/kernel.hpp"
