@@ -13,6 +13,7 @@
 #include "cagekit/geometry/errors.hpp"
 #include "cagekit/three_finger/connectivity_graph.hpp"
 #include "cagekit/three_finger/placement.hpp"
+#include "cagekit/two_finger/caging.hpp"
 #include "support/test_support.hpp"
 
 using namespace cagekit;
@@ -533,4 +534,66 @@ TEST(ConnectivityGraph, ExactContactGraspOnDyadicTriangle) {
   std::cerr << total << " perturbed grasps, " << cages << " caging\n";
   EXPECT_GT(cages, 0);
   EXPECT_LT(cages, total);
+}
+
+TEST(ConnectivityGraph, CoincidentThirdFingerMatchesTheExactTwoFingerStructure) {
+  // With c = a the hand is the two-finger hand (a, b): G_δ and the chapter-3 structure are two
+  // independent exact algorithms and must agree everywhere, near-critical placements included.
+  const Polygon hourglass =
+      poly({{0, 0}, {6, 0}, {6, 3}, {4, 4.5}, {6, 6}, {6, 9}, {0, 9}, {0, 6}, {2, 4.5}, {0, 3}});
+  std::mt19937_64 rng(test::test_seed(31));
+  std::vector<Polygon> polys{hourglass};
+  for (int k = 0; k < 4; ++k) polys.push_back(test::random_star_polygon(rng, 8 + 2 * k, 0.3, 1.0));
+  int compared = 0, caging = 0, near = 0;
+  for (const Polygon& P : polys) {
+    const auto q = two_finger::CagingQuery::build(P);
+    ConnectivityGraph g(P);
+    const BoundingBox& bb = P.bbox();
+    std::uniform_real_distribution<double> ux(bb.xmin - 0.2 * (bb.xmax - bb.xmin), bb.xmax + 0.2 * (bb.xmax - bb.xmin));
+    std::uniform_real_distribution<double> uy(bb.ymin - 0.2 * (bb.ymax - bb.ymin), bb.ymax + 0.2 * (bb.ymax - bb.ymin));
+    std::uniform_int_distribution<std::size_t> edge(0, P.size() - 1);
+    std::uniform_real_distribution<double> s01(0.05, 0.95), out(0.0, 0.05);
+    for (int k = 0; k < 40; ++k) {
+      // Half the pairs near the boundary (where two-finger cages live), half anywhere.
+      Point2 a, b;
+      if (k % 2 == 0) {
+        a = boundary_point(P, edge(rng), s01(rng), out(rng) * bb.diagonal());
+        b = boundary_point(P, edge(rng), s01(rng), out(rng) * bb.diagonal());
+      } else {
+        a = {ux(rng), uy(rng)};
+        b = {ux(rng), uy(rng)};
+      }
+      if (P.locate(a) < 0 || P.locate(b) < 0 || a == b) continue;
+      const bool two = q.query(a, b).caging;
+      const auto d = g.decide(a, b, a);
+      EXPECT_EQ(d.caging, two) << "a " << a.x << " " << a.y << " b " << b.x << " " << b.y << ": " << d.reason;
+      ++compared;
+      caging += two;
+      if (!two) continue;
+      // Near-critical: stretch b away from a until the two-finger verdict flips (bisection with
+      // the exact structure), then compare both algorithms right at the flip.
+      auto at = [&](double t) { return Point2{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)}; };
+      double lo = 1, hi = 1;
+      while (hi < 64 && P.locate(at(hi)) >= 0 && q.query(a, at(hi)).caging) lo = hi, hi *= 1.25;
+      if (hi >= 64) continue;
+      for (int it = 0; it < 60 && hi - lo > 1e-13; ++it) {
+        const double m = 0.5 * (lo + hi);
+        const Point2 bm = at(m);
+        if (P.locate(bm) >= 0 && q.query(a, bm).caging) lo = m;
+        else hi = m;
+      }
+      for (double t : {lo, hi, lo - 1e-9, hi + 1e-9}) {
+        const Point2 bt = at(t);
+        if (P.locate(bt) < 0) continue;
+        const bool ref = q.query(a, bt).caging;
+        EXPECT_EQ(g.decide(a, bt, a).caging, ref) << "near-critical a " << a.x << " " << a.y << " t " << t;
+        ++near;
+      }
+    }
+  }
+  // The hourglass waist, exactly: squeezing cage.
+  ConnectivityGraph gh(hourglass);
+  EXPECT_TRUE(gh.decide({1, 4.5}, {5, 4.5}, {1, 4.5}).caging);
+  std::cerr << compared << " two-finger hands, " << caging << " caging, " << near << " near-critical\n";
+  EXPECT_GT(caging, 0);
 }
