@@ -462,7 +462,9 @@ TEST(ConnectivityGraph, ExactPathAgreesWithFilterOnRandomScenes) {
   int compared = 0, caging = 0;
   for (int k = 0; k < 4; ++k) {
     const Polygon P = test::random_star_polygon(rng, 6 + 2 * k, 0.5, 1.0);
-    ConnectivityGraph g(P), ge(P, exact_only);
+    three_finger::ConnectivityOptions bfs;
+    bfs.best_first = false;
+    ConnectivityGraph g(P), ge(P, exact_only), gb(P, bfs);
     for (int j = 0; j < 6; ++j) {
       const double phi = ang(rng);
       std::vector<Point2> f;
@@ -474,6 +476,9 @@ TEST(ConnectivityGraph, ExactPathAgreesWithFilterOnRandomScenes) {
       const auto e = ge.decide(f[0], f[1], f[2]);
       EXPECT_EQ(d.caging, e.caging);
       EXPECT_EQ(d.stats.nodes_visited, e.stats.nodes_visited);  // same graph, same search order
+      const auto b = gb.decide(f[0], f[1], f[2]);                // breadth-first: same verdict
+      EXPECT_EQ(d.caging, b.caging);
+      if (d.caging) EXPECT_EQ(d.stats.nodes_visited, b.stats.nodes_visited);  // the whole component
       ++compared;
       caging += d.caging;
     }
