@@ -105,8 +105,6 @@ TEST(CrossvalCli, MalformedBatchLinesAreInvalidOneLineEach) {
                                         "0.5 -1 5.5 -1 3 0.5", std::string(1, '\0') + " 0 0 1 1"};
   for (const std::string cmd : {"query", "check"})
     for (const auto& line : bad) {
-      // `query` stops at a three-finger line with an error (documented in docs/two-finger.md).
-      if (cmd == "query" && line.rfind("0.5 -1 5.5 -1 3", 0) == 0) continue;
       std::vector<std::string> args = {cmd, u};
       if (cmd == "check") args.insert(args.end(), {"--budget", "1"});
       const CliResult r = run_cli(args, line + "\n0.5 -1 5.5 -1\n");
