@@ -1,0 +1,151 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Caging sets of a convex polygon with three point fingers (thesis chapters 6-7, section 8.4):
+// the exact membership c ∈ C(α) and c ∈ C(q), and the caging curve K(α) / caging set C(q)
+// traced from that membership for drawing and reports (docs/convex.md).
+//
+// Method (docs/convex.md, "The caging set"): Corollary 7.4.3 / Lemma 7.4.2 say that an
+// enclosing canonical arrangement (c, α) cages iff it sees no non-caging wall along the
+// θ-axis of canonical arrangement space, the surface patches of 𝒫 (the upper part of
+// P[θ]) being the obstacles. For a FIXED third finger c = (x, y) the visibility is a
+// one-dimensional question on the θ-line through (c, α): walk from α in both directions
+// while c stays outside int P[θ]; the walk is blocked (good) where c enters P[θ]; it meets a
+// non-caging arrangement (bad) where
+//   - c is outside P[θ] but not enclosing (the edge below c is not triangular with the
+//     touched edges, or c is not vertically above P[θ]): the triangular-border walls of 7.4
+//     and Lemma 6.3.1;
+//   - P[θ] stops existing (a critical angle, section 6.3.3: the triangular borders close
+//     there);
+//   - c is vertically above the canonical arrangement (c_e, θ) of a two-finger equilibrium
+//     grasp (Lemma 6.3.6 + Lemma 6.2.10: the two-finger equilibrium walls).
+// c ∈ C(α) iff both directions are blocked before any wall (Lemma 7.4.2). Along one θ-line
+// every condition is the sign of a polynomial in t = tan(θ/2) of degree ≤ 6 with rational
+// coefficients (vertex x-coordinates: degree 4; c against an edge: degree 6; c on an
+// equilibrium circle: degree 2), so the walk isolates their real roots exactly (Sturm
+// sequences over GMP rationals), orders them exactly (refinement + gcd for equal roots) and
+// decides every cell between roots at a rational sample. No floating-point number decides.
+//
+// This is an exact simpler algorithm than the thesis's divide-and-conquer envelope (7.5),
+// justified by the same lemmas: it decides one placement of the third finger exactly in
+// O(n) polynomial root isolations per visited interval of canonical space. K(α) itself is
+// then traced (drawing/reports only, doubles) by bisection in y of the exact membership at
+// sampled x (Lemma 6.2.10 makes every column of C(α) an interval above P[α]). The exact
+// break points and algebraic pieces of K(α) (Theorem 7.5.9) are NOT computed: the traced
+// curve is a picture whose every probe is an exact decision, not an exact curve.
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cagekit/convex/canonical.hpp"
+#include "cagekit/convex/equilibrium.hpp"
+#include "cagekit/geometry/kernel.hpp"
+#include "cagekit/geometry/polygon.hpp"
+
+namespace cagekit::convex {
+
+/// The exact verdict of one arrangement. `boundary`: the decisive events of the walk coincide
+/// exactly (c on K(α), on ∂P, at an event orientation): a critical arrangement, not guessed.
+enum class CageVerdict { caging, non_caging, boundary };
+const char* to_string(CageVerdict v);
+
+/// What ended the walk in one θ-direction.
+struct WalkEnd {
+  bool blocked = false;   // c entered int P[θ] before any non-caging wall: this side is closed
+  std::string witness;    // e.g. "blocked by edge 3", "triangular border", "critical angle",
+                          // "two-finger equilibrium wall b1: vertex 2 - edge 5"
+  double alpha = 0;       // orientation where it ended (display only)
+};
+
+struct CanonicalDecision {
+  CageVerdict verdict = CageVerdict::non_caging;
+  std::string reason;     // "not enclosing at alpha", or both walk ends
+  WalkEnd increasing, decreasing;  // the two walks (when the arrangement is enclosing)
+};
+
+/// One sampled column of the caging set (drawing/reports only).
+struct CagingColumn {
+  double x = 0;
+  double bottom = 0;      // ∂P[q] (the upper chain) at x
+  double top = 0;         // K at x (bisection of the exact membership), == bottom if empty
+  std::string witness;    // the wall seen just above `top` (the feature inducing K there)
+};
+
+/// A maximal run of non-empty columns with the same inducing witness (a "piece" of K as far as
+/// the sampling can tell; its ends are only bracketed by the neighbouring samples).
+struct CagingCurvePiece {
+  std::size_t first_column = 0, column_count = 0;
+  std::string witness;
+};
+
+/// K and C for one placement q: sampled, for drawing and reports. Exact: `decide`.
+struct ConvexCagingSet {
+  ExactPlacement placement;          // q, in the thesis frame (b1 = (0,0), b2 = (d,0))
+  Exact d;
+  bool swapped = false;              // caging_set(P, a, b): base fingers renamed (section 6.1)
+  bool canonical = false;            // q is its own canonical placement
+  std::vector<CagingColumn> columns; // increasing x (x-monotone, Theorem 6.2.11)
+  std::vector<CagingCurvePiece> pieces;
+  std::vector<std::vector<Point2>> regions;  // closed polylines of C(q) (thesis frame)
+  std::vector<std::vector<Point2>> curve;    // polylines of K(q) (thesis frame)
+  std::vector<Point2> polygon;               // P[q] vertices (thesis frame, doubles)
+  double area = 0;                   // trapezoid rule over the columns (reports only)
+  std::size_t decisions = 0;         // exact membership decisions used
+  /// caging_set(P, a, b) only: caller frame = R(frame) thesis + frame_origin (before the
+  /// renaming `swapped`, which maps thesis p to (d - p.x, -p.y)); `regions`, `curve`,
+  /// `polygon` are then in the caller's frame, `columns` stay in the thesis frame.
+  Exact frame_cos = 1, frame_sin = 0;
+  Point2 frame_origin{0, 0};
+};
+
+struct CagingCurveOptions {
+  std::size_t columns = 160;        // x samples over P[q]'s x-range
+  int bisection_steps = 30;         // per column (each is one exact decision)
+  EquilibriumOptions equilibria{true};  // skip antiparallel families (listed in `skipped`)
+};
+
+/// The reusable structure for (P, d): canonical space + two-finger equilibrium curves.
+class CagingSolver {
+ public:
+  /// Throws as CanonicalSpace (convexity, d > 0, general position).
+  CagingSolver(const Polygon& polygon, double d, const CagingCurveOptions& options = {});
+  ~CagingSolver();
+  CagingSolver(CagingSolver&&) noexcept;
+  CagingSolver& operator=(CagingSolver&&) noexcept;
+
+  const CanonicalSpace& space() const;
+  /// Degenerate equilibrium families left out (see EquilibriumOptions::skip_degenerate). Their
+  /// walls are then missing: a verdict `caging` may be wrong for such polygons, so `decide`
+  /// throws InputError(unsupported) when this is non-empty.
+  const std::vector<std::string>& skipped() const;
+
+  /// c ∈ C(α)? α a rational orientation where P[α] exists and that is not an event
+  /// (InputError(unsupported) otherwise). Exact. c in int P[α]: non_caging (invalid).
+  CanonicalDecision decide_canonical(const Orientation& o, const ExactPoint2& c) const;
+
+  /// c ∈ C(q) for any placement q with rational rotation (thesis frame): (q, c) must vertically
+  /// enclose P[q] (Lemma 6.3.1), then (q, c) cages iff (q', c) does for the canonical q'
+  /// (Lemma 6.3.2, Theorems 6.3.3, 6.3.4). Exact. Base fingers inside int P[q]: bad_finger.
+  CanonicalDecision decide(const ExactPlacement& q, const ExactPoint2& c) const;
+
+  /// K(q) and C(q), traced by bisection of `decide` (drawing/reports; see file comment).
+  ConvexCagingSet caging_set(const ExactPlacement& q) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// One-shot K(α): the caging set at the canonical placement P[α] (thesis frame).
+ConvexCagingSet caging_curve(const Polygon& polygon, double d, const Orientation& o,
+                             const CagingCurveOptions& options = {});
+
+/// C(a, b) for base fingers a, b given in P's own frame (section 8.4.2). The thesis frame maps
+/// a to (0,0) and b to (d,0) by a rotation with rational cosine and sine, which exists iff
+/// |b - a| is rational; otherwise InputError(unsupported). The fingers are renamed (b first)
+/// when P lies below the line ab (section 6.1). `regions`/`curve` are returned in P's frame.
+ConvexCagingSet caging_set(const Polygon& polygon, const Point2& a, const Point2& b,
+                           const CagingCurveOptions& options = {});
+
+}  // namespace cagekit::convex

@@ -1,0 +1,1134 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Exact membership in the caging set of a convex polygon (thesis Lemma 7.4.2 / Corollary
+// 7.4.3, walked along one θ-line of canonical arrangement space) and the traced K / C for
+// drawing. Model and proofs: include/cagekit/convex/caging_curve.hpp, docs/convex.md.
+#include "cagekit/convex/caging_curve.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+
+#include "cagekit/geometry/errors.hpp"
+#include "cagekit/geometry/predicates.hpp"
+
+namespace cagekit::convex {
+
+const char* to_string(CageVerdict v) {
+  switch (v) {
+    case CageVerdict::caging: return "caging";
+    case CageVerdict::non_caging: return "non_caging";
+    case CageVerdict::boundary: return "boundary";
+  }
+  return "?";
+}
+
+namespace {
+
+// ---------------------------------------------------------------------------------------
+// Univariate polynomials over Q (coefficient i of t^i) and their real roots.
+
+using Poly = std::vector<Exact>;
+
+void trim(Poly& p) {
+  while (!p.empty() && sgn(p.back()) == 0) p.pop_back();
+}
+int degree(const Poly& p) { return static_cast<int>(p.size()) - 1; }
+
+Poly padd(const Poly& a, const Poly& b) {
+  Poly r(std::max(a.size(), b.size()));
+  for (std::size_t i = 0; i < a.size(); ++i) r[i] += a[i];
+  for (std::size_t i = 0; i < b.size(); ++i) r[i] += b[i];
+  trim(r);
+  return r;
+}
+Poly pscale(const Poly& a, const Exact& k) {
+  Poly r(a);
+  for (auto& c : r) c *= k;
+  trim(r);
+  return r;
+}
+Poly psub(const Poly& a, const Poly& b) { return padd(a, pscale(b, Exact(-1))); }
+Poly pmul(const Poly& a, const Poly& b) {
+  if (a.empty() || b.empty()) return {};
+  Poly r(a.size() + b.size() - 1);
+  for (std::size_t i = 0; i < a.size(); ++i)
+    for (std::size_t j = 0; j < b.size(); ++j) r[i + j] += a[i] * b[j];
+  trim(r);
+  return r;
+}
+Poly pderiv(const Poly& a) {
+  Poly r;
+  for (std::size_t i = 1; i < a.size(); ++i) r.push_back(a[i] * Exact(static_cast<long>(i)));
+  trim(r);
+  return r;
+}
+Exact peval(const Poly& p, const Exact& t) {
+  Exact v = 0;
+  for (std::size_t i = p.size(); i-- > 0;) v = v * t + p[i];
+  return v;
+}
+int psign(const Poly& p, const Exact& t) { return sgn(peval(p, t)); }
+// a = q b + r
+Poly prem(Poly a, const Poly& b) {
+  const int db = degree(b);
+  while (degree(a) >= db && !a.empty()) {
+    const Exact k = a.back() / b.back();
+    const int shift = degree(a) - db;
+    for (int i = 0; i <= db; ++i) a[i + shift] -= k * b[i];
+    a.pop_back();
+    trim(a);
+  }
+  return a;
+}
+Poly pdiv(Poly a, const Poly& b) {
+  const int db = degree(b);
+  if (degree(a) < db) return {};
+  Poly q(degree(a) - db + 1);
+  while (degree(a) >= db && !a.empty()) {
+    const Exact k = a.back() / b.back();
+    const int shift = degree(a) - db;
+    q[shift] = k;
+    for (int i = 0; i <= db; ++i) a[i + shift] -= k * b[i];
+    a.pop_back();
+    trim(a);
+  }
+  trim(q);
+  return q;
+}
+Poly monic(Poly p) {
+  if (!p.empty()) {
+    const Exact k = p.back();
+    for (auto& c : p) c /= k;
+  }
+  return p;
+}
+Poly pgcd(Poly a, Poly b) {
+  trim(a), trim(b);
+  while (!b.empty()) {
+    Poly r = prem(a, b);
+    a = std::move(b);
+    b = std::move(r);
+  }
+  return monic(a);
+}
+Poly squarefree(const Poly& p) {
+  const Poly g = pgcd(p, pderiv(p));
+  if (degree(g) <= 0) return monic(p);
+  return monic(pdiv(p, g));
+}
+
+struct Sturm {
+  std::vector<Poly> seq;
+  explicit Sturm(const Poly& p) {
+    seq.push_back(p);
+    Poly d = pderiv(p);
+    if (d.empty()) return;
+    seq.push_back(d);
+    for (;;) {
+      Poly r = prem(seq[seq.size() - 2], seq.back());
+      if (r.empty()) break;
+      seq.push_back(pscale(r, Exact(-1)));
+    }
+  }
+  int changes(const Exact& t) const {
+    int c = 0, last = 0;
+    for (const auto& s : seq) {
+      const int v = psign(s, t);
+      if (v == 0) continue;
+      if (last != 0 && v != last) ++c;
+      last = v;
+    }
+    return c;
+  }
+  // distinct roots in the open interval (lo, hi), lo < hi
+  int count_open(const Exact& lo, const Exact& hi) const {
+    int n = changes(lo) - changes(hi);  // roots in (lo, hi]
+    if (psign(seq[0], hi) == 0) --n;
+    return n;
+  }
+};
+
+Exact cauchy_bound(const Poly& p) {
+  Exact m = 0;
+  for (std::size_t i = 0; i + 1 < p.size(); ++i) m = std::max(m, Exact(abs(p[i] / p.back())));
+  return m + 1;
+}
+
+// A real root of a squarefree polynomial: exact rational (lo == hi, exact) or the unique root
+// in the open interval (lo, hi) whose ends are not roots.
+struct Root {
+  std::shared_ptr<const Poly> p;
+  std::shared_ptr<const Sturm> st;
+  Exact lo, hi;
+  bool exact = false;
+  int slo = 0;  // sign of p at lo (open roots)
+  void refine() {
+    if (exact) return;
+    Exact m = (lo + hi) / 2;
+    const int s = psign(*p, m);
+    if (s == 0) {
+      lo = hi = m;
+      exact = true;
+    } else if (s == slo) {
+      lo = m;
+    } else {
+      hi = m;
+    }
+  }
+  const Exact& low() const { return lo; }
+  const Exact& up() const { return hi; }
+  double approx() const { return 0.5 * (lo.get_d() + hi.get_d()); }
+};
+
+// Roots of p (not necessarily squarefree) in the open interval (lo, hi), increasing.
+std::vector<Root> isolate(const Poly& pin, const Exact& lo, const Exact& hi) {
+  std::vector<Root> out;
+  if (degree(pin) <= 0) return out;
+  auto p = std::make_shared<const Poly>(squarefree(pin));
+  auto st = std::make_shared<const Sturm>(*p);
+  struct Job {
+    Exact a, b;
+  };
+  std::vector<Job> stack{{lo, hi}};
+  while (!stack.empty()) {
+    Job j = stack.back();
+    stack.pop_back();
+    const int n = st->count_open(j.a, j.b);
+    if (n == 0) continue;
+    if (n == 1 && psign(*p, j.a) != 0 && psign(*p, j.b) != 0) {
+      Root r;
+      r.p = p, r.st = st, r.lo = j.a, r.hi = j.b, r.slo = psign(*p, j.a);
+      out.push_back(std::move(r));
+      continue;
+    }
+    const Exact m = (j.a + j.b) / 2;
+    if (psign(*p, m) == 0) {
+      Root r;
+      r.p = p, r.st = st, r.lo = m, r.hi = m, r.exact = true;
+      out.push_back(std::move(r));
+    }
+    stack.push_back({m, j.b});
+    stack.push_back({j.a, m});
+  }
+  std::sort(out.begin(), out.end(), [](const Root& x, const Root& y) { return x.lo < y.lo; });
+  return out;
+}
+
+Root exact_root(const Exact& v) {
+  Root r;
+  r.p = std::make_shared<const Poly>(Poly{Exact(-v), Exact(1)});
+  r.lo = r.hi = v;
+  r.exact = true;
+  return r;
+}
+
+// Exact comparison of two roots (refines both).
+int compare_roots(Root& a, Root& b) {
+  bool checked_equal = false;
+  for (;;) {
+    if (a.exact && b.exact) return cmp(a.lo, b.lo);
+    if (a.up() < b.low() || (a.up() == b.low() && !(a.exact && b.exact))) return -1;
+    if (b.up() < a.low() || (b.up() == a.low() && !(a.exact && b.exact))) return 1;
+    if (!checked_equal) {
+      checked_equal = true;
+      if (a.exact) {
+        if (psign(*b.p, a.lo) == 0) return 0;  // a.lo is inside b's open interval here
+      } else if (b.exact) {
+        if (psign(*a.p, b.lo) == 0) return 0;
+      } else {
+        const Poly g = pgcd(*a.p, *b.p);
+        if (degree(g) >= 1) {
+          const Exact l = std::max(a.lo, b.lo), h = std::min(a.hi, b.hi);
+          if (l < h && Sturm(g).count_open(l, h) > 0) return 0;
+        }
+      }
+    }
+    a.refine();
+    b.refine();
+  }
+}
+
+// A rational strictly between two roots a < b.
+Exact rational_between(Root& a, Root& b) {
+  for (;;) {
+    if (a.up() < b.low()) {
+      // prefer a short number: the double midpoint if it is strictly inside
+      const double md = 0.5 * (a.up().get_d() + b.low().get_d());
+      if (std::isfinite(md)) {
+        const Exact m(md);
+        if (a.up() < m && m < b.low()) return m;
+      }
+      return (a.up() + b.low()) / 2;
+    }
+    if (a.up() == b.low() && !a.exact && !b.exact) return a.up();
+    a.refine();
+    b.refine();
+  }
+}
+
+// The root of a quadratic event (OrientationRoot, finite) as a Root.
+Root to_root(const OrientationRoot& r) {
+  if (sgn(r.q) == 0 || sgn(r.D) == 0) return exact_root(r.p);
+  Poly p{r.c, r.b, r.a};
+  trim(p);
+  const Exact lo = rational_below(r) - 1, hi = rational_above(r) + 1;
+  for (auto& x : isolate(p, lo, hi)) {
+    for (;;) {
+      if (x.exact) {
+        if (compare(r, x.lo) == 0) return x;
+        break;
+      }
+      const int a = compare(r, x.lo), b = compare(r, x.hi);
+      if (a > 0 && b < 0) return x;
+      break;
+    }
+  }
+  throw std::logic_error("caging_curve: event root not found by isolation");
+}
+
+
+bool is_square(const Exact& v, Exact& root) {
+  if (sgn(v) < 0) return false;
+  mpz_class num = v.get_num(), den = v.get_den();
+  if (!mpz_perfect_square_p(num.get_mpz_t()) || !mpz_perfect_square_p(den.get_mpz_t())) return false;
+  mpz_class rn, rd;
+  mpz_sqrt(rn.get_mpz_t(), num.get_mpz_t());
+  mpz_sqrt(rd.get_mpz_t(), den.get_mpz_t());
+  root = Exact(rn, rd);
+  root.canonicalize();
+  return true;
+}
+
+// ---------------------------------------------------------------------------------------
+// Q(sqrt D) (D may be 0: then plain rationals), for walls at quadratic orientations.
+
+int sign_sqrt1(const Exact& x, const Exact& y, const Exact& A) {
+  const int sx = sgn(x);
+  const int sy = (sgn(A) == 0) ? 0 : sgn(y);
+  if (sy == 0) return sx;
+  if (sx == 0 || sx == sy) return sy;
+  const int c = cmp(x * x, y * y * A);
+  return c > 0 ? sx : (c < 0 ? sy : 0);
+}
+
+struct QD {
+  Exact X = 0, Y = 0;
+  Exact D = 0;
+  QD() = default;
+  QD(Exact x, Exact y, Exact d) : X(std::move(x)), Y(std::move(y)), D(std::move(d)) {}
+  friend QD operator+(const QD& a, const QD& b) { return {a.X + b.X, a.Y + b.Y, a.D}; }
+  friend QD operator-(const QD& a, const QD& b) { return {a.X - b.X, a.Y - b.Y, a.D}; }
+  friend QD operator*(const QD& a, const QD& b) {
+    return {a.X * b.X + a.Y * b.Y * a.D, a.X * b.Y + a.Y * b.X, a.D};
+  }
+  friend QD operator/(const QD& a, const QD& b) {
+    // b != 0; X^2 - Y^2 D != 0 because sqrt(D) is irrational whenever Y != 0 is used.
+    const Exact n = b.X * b.X - b.Y * b.Y * a.D;
+    const QD num = a * QD(b.X, Exact(-b.Y), a.D);
+    return {num.X / n, num.Y / n, a.D};
+  }
+  friend QD operator+(const QD& a, const Exact& k) { return {a.X + k, a.Y, a.D}; }
+  friend QD operator-(const QD& a, const Exact& k) { return {a.X - k, a.Y, a.D}; }
+  friend QD operator*(const QD& a, const Exact& k) { return {a.X * k, a.Y * k, a.D}; }
+  friend QD operator/(const QD& a, const Exact& k) { return {a.X / k, a.Y / k, a.D}; }
+  int sign() const { return sign_sqrt1(X, Y, D); }
+};
+
+// ---------------------------------------------------------------------------------------
+// The canonical placement of one interval: P rotated by (cos, sin), translated so that b1 lies
+// on the line of e1 and b2 = (d, 0) on the line of e2 (section 6.1: inside an interval of the
+// canonical space this is P[alpha]).
+
+struct EdgeData {
+  Exact ax, ay, ux, uy;  // source vertex and direction (frame of P)
+};
+
+template <class F>
+struct WorldPts {
+  std::vector<F> x, y;
+};
+
+template <class F>
+WorldPts<F> world_vertices(const std::vector<EdgeData>& E, std::size_t e1, std::size_t e2,
+                           const Exact& d, const F& c, const F& s) {
+  const EdgeData& A = E[e1];
+  const EdgeData& B = E[e2];
+  const F r1x = c * A.ux - s * A.uy, r1y = s * A.ux + c * A.uy;
+  const F r2x = c * B.ux - s * B.uy, r2y = s * B.ux + c * B.uy;
+  const Exact k1 = -(A.ux * A.ay - A.uy * A.ax);      // cross(R u1, T) = k1
+  const Exact kap2 = B.ux * B.ay - B.uy * B.ax;       // cross(R u2, T) = -d (R u2)_y - kap2
+  const Exact delta = A.ux * B.uy - A.uy * B.ux;      // cross(R u1, R u2), rotation invariant
+  const F k2 = r2y * Exact(-d) - kap2;
+  const F tx = (r2x * k1 - r1x * k2) / delta;
+  const F ty = (r2y * k1 - r1y * k2) / delta;
+  WorldPts<F> w;
+  for (const auto& e : E) {
+    w.x.push_back(c * e.ax - s * e.ay + tx);
+    w.y.push_back(s * e.ax + c * e.ay + ty);
+  }
+  return w;
+}
+
+// The same placement as polynomials in t: world = Vnum(t) / (1 + t^2)^2.
+struct PolyWorld {
+  std::vector<Poly> x, y;
+};
+PolyWorld poly_world(const std::vector<EdgeData>& E, std::size_t e1, std::size_t e2, const Exact& d) {
+  const Poly cN{Exact(1), Exact(0), Exact(-1)}, sN{Exact(0), Exact(2)}, w{Exact(1), Exact(0), Exact(1)};
+  auto rot = [&](const Exact& ux, const Exact& uy, Poly& rx, Poly& ry) {
+    rx = psub(pscale(cN, ux), pscale(sN, uy));
+    ry = padd(pscale(sN, ux), pscale(cN, uy));
+  };
+  const EdgeData& A = E[e1];
+  const EdgeData& B = E[e2];
+  Poly n1x, n1y, n2x, n2y;
+  rot(A.ux, A.uy, n1x, n1y);
+  rot(B.ux, B.uy, n2x, n2y);
+  const Exact k1 = -(A.ux * A.ay - A.uy * A.ax);
+  const Exact kap2 = B.ux * B.ay - B.uy * B.ax;
+  const Exact delta = A.ux * B.uy - A.uy * B.ux;
+  // T w^2 = (k1 N2 w + N1 (d N2y + kap2 w)) / delta, componentwise
+  const Poly m = padd(pscale(n2y, d), pscale(w, kap2));
+  const Poly tx = pscale(padd(pscale(pmul(n2x, w), k1), pmul(n1x, m)), Exact(1 / delta));
+  const Poly ty = pscale(padd(pscale(pmul(n2y, w), k1), pmul(n1y, m)), Exact(1 / delta));
+  PolyWorld out;
+  for (const auto& e : E) {
+    Poly vx, vy;
+    rot(e.ax, e.ay, vx, vy);
+    out.x.push_back(padd(pmul(vx, w), tx));
+    out.y.push_back(padd(pmul(vy, w), ty));
+  }
+  return out;
+}
+
+
+double alpha_of_t(double t) { return std::isfinite(t) ? 2.0 * std::atan(t) : M_PI; }
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------
+
+struct CagingSolver::Impl {
+  CanonicalSpace space;
+  CagingCurveOptions options;
+  Exact d;
+  std::size_t n = 0;
+  std::vector<EdgeData> E;
+  std::vector<EquilibriumCurve> curves;
+  std::vector<std::string> skipped;
+
+  enum class Junction { event, infinity };
+  struct Seg {
+    std::size_t interval = 0;
+    std::optional<Root> lo, hi;  // nullopt: -inf / +inf
+    Junction next = Junction::event;
+  };
+  std::vector<Seg> segs;
+
+  Impl(const Polygon& P, double dd, const CagingCurveOptions& opt) : space(P, dd), options(opt) {
+    d = space.distance();
+    n = P.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const Point2 a = P.edge_source(i), b = P.edge_target(i);
+      E.push_back({Exact(a.x), Exact(a.y), Exact(b.x) - Exact(a.x), Exact(b.y) - Exact(a.y)});
+    }
+    curves = two_finger_equilibrium_curves(space, options.equilibria, &skipped);
+    build_segments();
+  }
+
+  void build_segments() {
+    const auto& ev = space.events();
+    const auto& ivs = space.intervals();
+    const std::size_t m = ivs.size();
+    if (m == 0) throw InputError(InputErrorCode::unsupported, "canonical space without events");
+    auto root_of = [&](std::size_t e) -> std::optional<Root> {
+      if (ev[e].angle.infinite) return std::nullopt;
+      return to_root(ev[e].angle);
+    };
+    for (std::size_t i = 0; i < m; ++i) {
+      const OrientationRoot& A = ev[ivs[i].from_event].angle;
+      const OrientationRoot& B = ev[ivs[i].to_event].angle;
+      const bool wraps = (m == 1) ? !A.infinite : (!A.infinite && !B.infinite && compare(A, B) >= 0);
+      if (A.infinite) {
+        segs.push_back({i, std::nullopt, root_of(ivs[i].to_event), Junction::event});
+      } else if (B.infinite && m > 1) {
+        segs.push_back({i, root_of(ivs[i].from_event), std::nullopt, Junction::event});
+      } else if (wraps) {
+        segs.push_back({i, root_of(ivs[i].from_event), std::nullopt, Junction::infinity});
+        segs.push_back({i, std::nullopt, root_of(ivs[i].to_event), Junction::event});
+      } else {
+        segs.push_back({i, root_of(ivs[i].from_event), root_of(ivs[i].to_event), Junction::event});
+      }
+    }
+  }
+
+  // ---- status of c at one orientation of an interval (rational cos, sin) ----
+  enum class Kind { inside, enclosing, outside };
+  struct Status {
+    Kind kind = Kind::outside;
+    long span = -1;  // upper edge vertically below c (when c is vertically above P)
+    bool on_boundary = false;
+    std::string why;
+  };
+
+  Status status_at(const CanonicalInterval& iv, const Exact& cs, const Exact& sn,
+                   const ExactPoint2& c) const {
+    const WorldPts<Exact> w = world_vertices<Exact>(E, iv.e1, iv.e2, d, cs, sn);
+    Status st;
+    bool all_pos = true;
+    std::vector<int> o(n);
+    for (std::size_t j = 0; j < n; ++j) {
+      const std::size_t k = (j + 1) % n;
+      o[j] = sgn((w.x[k] - w.x[j]) * (c.y - w.y[j]) - (w.y[k] - w.y[j]) * (c.x - w.x[j]));
+      if (o[j] <= 0) all_pos = false;
+      if (o[j] == 0 && ((w.x[j] - c.x) * (w.x[k] - c.x) <= 0) && ((w.y[j] - c.y) * (w.y[k] - c.y) <= 0))
+        st.on_boundary = true;
+    }
+    if (all_pos) {
+      st.kind = Kind::inside;
+      return st;
+    }
+    bool above_some = false;
+    for (std::size_t j = 0; j < n; ++j) {
+      const std::size_t k = (j + 1) % n;
+      if (!(w.x[k] < w.x[j])) continue;  // upper chain: edges running leftwards (CCW)
+      if (c.x < w.x[k] || c.x > w.x[j]) continue;
+      if (o[j] > 0) continue;  // c below this upper edge (and outside P): below P
+      above_some = true;
+      if (st.span < 0) st.span = static_cast<long>(j);
+      if (std::find(iv.triangular_edges.begin(), iv.triangular_edges.end(), j) !=
+          iv.triangular_edges.end()) {
+        st.kind = Kind::enclosing;
+        st.span = static_cast<long>(j);
+        return st;
+      }
+    }
+    st.kind = Kind::outside;
+    st.why = above_some ? "triangular border: edge " + std::to_string(st.span) +
+                              " below c is not triangular with (e1, e2) = (" +
+                              std::to_string(iv.e1) + ", " + std::to_string(iv.e2) + ")"
+                        : "c not vertically above P[theta]";
+    return st;
+  }
+
+  static bool piece_contains(const EquilibriumCurve::Piece& p, const OrientationRoot& r) {
+    const int cf = compare(r, p.from), ct = compare(r, p.to);
+    if (compare(p.from, p.to) < 0) return cf > 0 && ct < 0;
+    return cf > 0 || ct < 0;
+  }
+
+  // Two-finger equilibrium wall of curve `cv` at orientation r (c_x(r) = x already holds):
+  // does it stop the walk at c? 1: wall seen, 0: no, -1: exact tie (c on the wall's top).
+  int wall_at(const EquilibriumCurve& cv, const OrientationRoot& r, const CanonicalInterval& iv,
+              long span, const ExactPoint2& c) const {
+    bool in_piece = false;
+    for (const auto& p : cv.pieces) in_piece = in_piece || piece_contains(p, r);
+    if (!in_piece) return 0;
+    const Exact wx = cv.third_point.x - cv.base_point.x, wy = cv.third_point.y - cv.base_point.y;
+    // c_y = sin wx + cos wy; the negative branch lies below P (docs/convex.md).
+    if (sign_trig_at(r, wy, wx, Exact(0)) <= 0) return 0;
+    const Exact bx = cv.base_finger == 1 ? Exact(0) : d;
+    const Exact S = cv.radius_squared - (c.x - bx) * (c.x - bx);  // y_e^2
+    if (sgn(c.y) < 0) return 0;
+    const int cy = cmp(c.y * c.y, S);
+    if (cy < 0) return 0;  // c below the equilibrium point
+    if (span < 0) return 0;
+    // y_e >= upper chain at x (the equilibrium arrangement lies above P[theta]).
+    QD cs, sn;
+    Exact rt;
+    if (!r.infinite && sgn(r.q) != 0 && is_square(r.D, rt)) {
+      OrientationRoot rr = r;  // rational root: keep Q(sqrt D) a field
+      rr.p = r.p + r.q * rt, rr.q = 0, rr.D = 0;
+      return wall_at(cv, rr, iv, span, c);
+    }
+    if (r.infinite) {
+      cs = QD(Exact(-1), Exact(0), Exact(0));
+      sn = QD(Exact(0), Exact(0), Exact(0));
+    } else {
+      const QD t(r.p, r.q, r.D);
+      const QD t2 = t * t;
+      const QD den = t2 + Exact(1);
+      cs = (QD(Exact(1), Exact(0), r.D) - t2) / den;
+      sn = (t * Exact(2)) / den;
+    }
+    const WorldPts<QD> w = world_vertices<QD>(E, iv.e1, iv.e2, d, cs, sn);
+    const std::size_t j = static_cast<std::size_t>(span), k = (j + 1) % n;
+    const QD U = w.y[j] + (QD(c.x, Exact(0), r.D) - w.x[j]) * (w.y[k] - w.y[j]) / (w.x[k] - w.x[j]);
+    bool above;
+    if (U.sign() <= 0) above = true;
+    else above = (QD(S, Exact(0), r.D) - U * U).sign() >= 0;
+    if (!above) return 0;
+    return cy == 0 ? -1 : 1;
+  }
+
+  std::string wall_name(const EquilibriumCurve& cv) const {
+    return "two-finger equilibrium wall b" + std::to_string(cv.base_finger) + ": " +
+           to_string(cv.base_contact) + " - " + to_string(cv.third_contact);
+  }
+
+  // ---- the walk ----
+  struct Bound {  // a walk boundary point inside a segment
+    Root r;
+    std::vector<std::size_t> walls;           // equilibrium curves with c_x = x here
+    std::vector<OrientationRoot> wall_roots;  // their exact orientation
+  };
+
+  struct WalkResult {
+    bool blocked = false;
+    bool tie = false;
+    std::string witness;
+    double alpha = 0;
+  };
+
+  // Roots inside the open segment (lo, hi) of every condition that can change along the
+  // θ-line through c: vertex x-coordinates (deg 4), c against each edge (deg 6), c on an
+  // equilibrium circle (deg 2). Sorted increasing, equal roots merged.
+  std::vector<Bound> segment_bounds(const Seg& sg, const std::optional<Root>& lo_in,
+                                    const std::optional<Root>& hi_in, const ExactPoint2& c) const {
+    const CanonicalInterval& iv = space.intervals()[sg.interval];
+    const PolyWorld pw = poly_world(E, iv.e1, iv.e2, d);
+    const Poly w2{Exact(1), Exact(0), Exact(2), Exact(0), Exact(1)};  // (1 + t^2)^2
+    std::vector<Poly> polys;
+    for (std::size_t j = 0; j < n; ++j) polys.push_back(psub(pw.x[j], pscale(w2, c.x)));
+    for (std::size_t j = 0; j < n; ++j) {
+      const std::size_t k = (j + 1) % n;
+      // cross(V_k - V_j, c w^2 - V_j) up to the positive factor (1 + t^2)^... : degree 8
+      // numerator; divide out nothing (signs only matter).
+      const Poly dx = psub(pw.x[k], pw.x[j]), dy = psub(pw.y[k], pw.y[j]);
+      const Poly qx = psub(pscale(w2, c.x), pw.x[j]), qy = psub(pscale(w2, c.y), pw.y[j]);
+      polys.push_back(psub(pmul(dx, qy), pmul(dy, qx)));
+    }
+    std::optional<Root> lo = lo_in, hi = hi_in;
+    Exact L, H;
+    Exact bound = 1;
+    for (const auto& p : polys)
+      if (degree(p) >= 1) bound = std::max(bound, cauchy_bound(p));
+    L = lo ? lo->low() : Exact(-bound - 1);
+    H = hi ? hi->up() : Exact(bound + 1);
+    if (lo && hi && !(L < H)) {
+      // degenerate bracket (exact equal ends cannot happen for a segment)
+      L = lo->low();
+      H = hi->up();
+    }
+    std::vector<Bound> out;
+    auto inside = [&](Root& r) {
+      if (lo && compare_roots(*lo, r) >= 0) return false;
+      if (hi && compare_roots(r, *hi) >= 0) return false;
+      return true;
+    };
+    auto add = [&](Root r, long wall, const OrientationRoot* orr) {
+      if (!inside(r)) return;
+      for (auto& b : out) {
+        if (compare_roots(b.r, r) == 0) {
+          if (wall >= 0) b.walls.push_back(static_cast<std::size_t>(wall)), b.wall_roots.push_back(*orr);
+          return;
+        }
+      }
+      Bound b{std::move(r), {}, {}};
+      if (wall >= 0) b.walls.push_back(static_cast<std::size_t>(wall)), b.wall_roots.push_back(*orr);
+      out.push_back(std::move(b));
+    };
+    for (const auto& p : polys) {
+      if (degree(p) < 1) continue;
+      for (auto& r : isolate(p, L, H)) add(std::move(r), -1, nullptr);
+    }
+    for (std::size_t ci = 0; ci < curves.size(); ++ci) {
+      const auto& cv = curves[ci];
+      const Exact wx = cv.third_point.x - cv.base_point.x, wy = cv.third_point.y - cv.base_point.y;
+      const Exact bx = cv.base_finger == 1 ? Exact(0) : d;
+      // c_x = bx + cos wx - sin wy = x  <=>  A cos + B sin + C = 0
+      const Exact A = wx, B = -wy, C = bx - c.x;
+      if (sgn(C - A) == 0 && sgn(B) == 0 && sgn(A + C) == 0) continue;
+      for (const auto& r : real_roots(C - A, 2 * B, A + C)) {
+        if (r.infinite) continue;  // handled at the infinity junction
+        add(to_root(r), static_cast<long>(ci), &r);
+      }
+    }
+    // sort increasing (insertion sort: compare_roots refines in place)
+    for (std::size_t i = 1; i < out.size(); ++i)
+      for (std::size_t j = i; j > 0 && compare_roots(out[j].r, out[j - 1].r) < 0; --j)
+        std::swap(out[j], out[j - 1]);
+    return out;
+  }
+
+  static Exact sample_between(std::optional<Root>& a, std::optional<Root>& b) {
+    if (a && b) return rational_between(*a, *b);
+    if (a) return a->up() + 1;
+    if (b) return b->low() - 1;
+    return Exact(0);
+  }
+
+  static void trig(const Exact& t, Exact& cs, Exact& sn) {
+    const Exact t2 = t * t;
+    cs = (1 - t2) / (1 + t2);
+    sn = 2 * t / (1 + t2);
+  }
+
+  // Walk one segment in direction dir over (lo, hi). Returns true when the walk ended.
+  bool walk_segment(const Seg& sg, std::optional<Root> lo, std::optional<Root> hi, int dir,
+                    const ExactPoint2& c, long& span, WalkResult& res) const {
+    const CanonicalInterval& iv = space.intervals()[sg.interval];
+    std::vector<Bound> bs = segment_bounds(sg, lo, hi, c);
+    if (dir < 0) std::reverse(bs.begin(), bs.end());
+    // cell boundaries in walk order
+    std::optional<Root> prev = dir > 0 ? lo : hi;
+    for (std::size_t i = 0; i <= bs.size(); ++i) {
+      std::optional<Root> next;
+      if (i < bs.size()) next = bs[i].r;
+      else next = dir > 0 ? hi : lo;
+      Exact s;
+      {
+        std::optional<Root> a = dir > 0 ? prev : next, b = dir > 0 ? next : prev;
+        s = sample_between(a, b);
+      }
+      Exact cs, sn;
+      trig(s, cs, sn);
+      const Status st = status_at(iv, cs, sn, c);
+      const double al = alpha_of_t(s.get_d());
+      if (st.kind == Kind::inside) {
+        res.blocked = true;
+        res.witness = "blocked: c enters P[theta]";
+        res.alpha = al;
+        return true;
+      }
+      if (st.kind == Kind::outside) {
+        res.blocked = false;
+        res.witness = st.why;
+        res.alpha = al;
+        return true;
+      }
+      span = st.span;
+      if (i < bs.size()) {
+        for (std::size_t k = 0; k < bs[i].walls.size(); ++k) {
+          const int wv = wall_at(curves[bs[i].walls[k]], bs[i].wall_roots[k], iv, span, c);
+          if (wv != 0) {
+            res.blocked = false;
+            res.tie = wv < 0;
+            res.witness = wall_name(curves[bs[i].walls[k]]);
+            res.alpha = bs[i].wall_roots[k].alpha();
+            return true;
+          }
+        }
+        prev = bs[i].r;
+      }
+    }
+    return false;
+  }
+
+  // The point alpha = pi inside an interval.
+  bool at_infinity(const Seg& sg, const ExactPoint2& c, long& span, WalkResult& res) const {
+    const CanonicalInterval& iv = space.intervals()[sg.interval];
+    const Status st = status_at(iv, Exact(-1), Exact(0), c);
+    if (st.kind == Kind::inside) {
+      res = {true, false, "blocked: c enters P[theta]", M_PI};
+      return true;
+    }
+    if (st.kind == Kind::outside) {
+      res = {false, false, st.why, M_PI};
+      return true;
+    }
+    span = st.span;
+    OrientationRoot inf;
+    inf.infinite = true;
+    for (const auto& cv : curves) {
+      const Exact wx = cv.third_point.x - cv.base_point.x;
+      const Exact bx = cv.base_finger == 1 ? Exact(0) : d;
+      if (bx - wx != c.x) continue;
+      const int wv = wall_at(cv, inf, iv, span, c);
+      if (wv != 0) {
+        res = {false, wv < 0, wall_name(cv), M_PI};
+        return true;
+      }
+    }
+    return false;
+  }
+
+  WalkResult walk(int dir, std::size_t s0, const std::optional<Root>& t0, bool t0_is_inf_after,
+                  const ExactPoint2& c, long span0) const {
+    // t0 inside segment s0 (t0 given), or t0 = infinity: the junction after segment s0
+    // (t0_is_inf_after; then the walk starts at s0 + 1 going up, at s0 going down).
+    const std::size_t m = segs.size();
+    WalkResult res;
+    long span = span0;
+    std::size_t s = s0;
+    bool first = true;
+    std::size_t steps = 0;
+    if (t0_is_inf_after && dir > 0) s = (s0 + 1) % m;
+    for (;;) {
+      const Seg& sg = segs[s];
+      std::optional<Root> lo = sg.lo, hi = sg.hi;
+      bool last = false;
+      if (!t0_is_inf_after) {
+        if (first) (dir > 0 ? lo : hi) = t0;
+        else if (s == s0) (dir > 0 ? hi : lo) = t0, last = true;
+      } else if (!first && ((dir > 0 && s == s0) || (dir < 0 && s == (s0 + 1) % m))) {
+        last = true;
+      }
+      if (walk_segment(sg, lo, hi, dir, c, span, res)) return res;
+      if (last || ++steps > 4 * m + 4) {
+        res = {true, false, "full turn without walls", 0};
+        return res;
+      }
+      first = false;
+      // junction
+      if (dir > 0) {
+        const Seg& nx = segs[(s + 1) % m];
+        if (sg.next == Junction::infinity) {
+          if (at_infinity(sg, c, span, res)) return res;
+        } else if (!space.intervals()[nx.interval].defined) {
+          const auto& ev = space.events()[space.intervals()[sg.interval].to_event];
+          return {false, false, "critical angle (P[theta] stops existing)", ev.angle.alpha()};
+        }
+        s = (s + 1) % m;
+      } else {
+        const std::size_t pv = (s + m - 1) % m;
+        const Seg& ps = segs[pv];
+        if (ps.next == Junction::infinity) {
+          if (at_infinity(ps, c, span, res)) return res;
+        } else if (!space.intervals()[ps.interval].defined) {
+          const auto& ev = space.events()[space.intervals()[sg.interval].from_event];
+          return {false, false, "critical angle (P[theta] stops existing)", ev.angle.alpha()};
+        }
+        s = pv;
+      }
+      if (t0_is_inf_after && s == (dir > 0 ? (s0 + 1) % m : s0) && !first) {
+        // came back around to the start junction
+      }
+    }
+  }
+
+  CanonicalDecision decide_canonical(const Orientation& o, const ExactPoint2& c) const {
+    if (!skipped.empty())
+      throw InputError(InputErrorCode::unsupported,
+                       "caging set: the polygon has degenerate two-finger equilibrium families "
+                       "(antiparallel edges or a perpendicular foot on a vertex) whose walls are "
+                       "not modelled: " + skipped.front());
+    const auto k = space.interval_of(o);
+    if (!k)
+      throw InputError(InputErrorCode::unsupported,
+                       "caging set at an event orientation of the canonical space");
+    const CanonicalInterval& iv = space.intervals()[*k];
+    if (!iv.defined)
+      throw InputError(InputErrorCode::bad_parameter,
+                       "P[alpha] does not exist at this orientation (base diameter < d)");
+    CanonicalDecision out;
+    Exact cs = o.cos(), sn = o.sin();
+    const Status st = status_at(iv, cs, sn, c);
+    if (st.kind == Kind::inside) {
+      out.verdict = CageVerdict::non_caging;
+      out.reason = "c inside P[alpha] (not a valid arrangement)";
+      return out;
+    }
+    if (st.on_boundary) {
+      out.verdict = CageVerdict::boundary;
+      out.reason = "c on the boundary of P[alpha]";
+      return out;
+    }
+    if (st.kind == Kind::outside) {
+      out.verdict = CageVerdict::non_caging;
+      out.reason = "not enclosing (Lemma 6.3.1): " + st.why;
+      return out;
+    }
+    // segment containing t0
+    std::size_t s0 = 0;
+    bool inf_after = false;
+    std::optional<Root> t0;
+    bool found = false;
+    if (!o.infinite) t0 = exact_root(o.t);
+    for (std::size_t s = 0; s < segs.size() && !found; ++s) {
+      if (segs[s].interval != *k) continue;
+      if (o.infinite) {
+        if (segs[s].next == Junction::infinity) s0 = s, inf_after = true, found = true;
+        continue;
+      }
+      Root tr = *t0;
+      std::optional<Root> lo = segs[s].lo, hi = segs[s].hi;
+      if (lo && compare_roots(*lo, tr) >= 0) continue;
+      if (hi && compare_roots(tr, *hi) >= 0) continue;
+      s0 = s, found = true;
+    }
+    if (!found) throw std::logic_error("caging set: orientation not located in the segments");
+    // equilibrium walls exactly at alpha
+    {
+      OrientationRoot r0;
+      if (o.infinite) r0.infinite = true;
+      else r0.p = o.t, r0.a = 0, r0.b = 1, r0.c = -o.t;
+      for (const auto& cv : curves) {
+        const Exact bx = cv.base_finger == 1 ? Exact(0) : d;
+        const Exact wx = cv.third_point.x - cv.base_point.x, wy = cv.third_point.y - cv.base_point.y;
+        if (bx + cs * wx - sn * wy != c.x) continue;
+        const int wv = wall_at(cv, r0, iv, st.span, c);
+        if (wv != 0) {
+          out.verdict = wv < 0 ? CageVerdict::boundary : CageVerdict::non_caging;
+          out.reason = wall_name(cv) + " at alpha";
+          return out;
+        }
+      }
+    }
+    const WalkResult up = walk(+1, s0, t0, inf_after, c, st.span);
+    const WalkResult dn = walk(-1, s0, t0, inf_after, c, st.span);
+    out.increasing = {up.blocked, up.witness, up.alpha};
+    out.decreasing = {dn.blocked, dn.witness, dn.alpha};
+    if (up.tie || dn.tie) out.verdict = CageVerdict::boundary;
+    else if (up.blocked && dn.blocked) out.verdict = CageVerdict::caging;
+    else out.verdict = CageVerdict::non_caging;
+    out.reason = "increasing: " + up.witness + "; decreasing: " + dn.witness;
+    return out;
+  }
+};
+
+namespace {
+
+std::vector<ExactPoint2> placed(const Polygon& P, const ExactPlacement& q) {
+  std::vector<ExactPoint2> w;
+  for (const auto& v : P.vertices()) w.push_back(q.apply(v));
+  return w;
+}
+
+bool strictly_inside(const std::vector<ExactPoint2>& w, const ExactPoint2& c) {
+  const std::size_t n = w.size();
+  for (std::size_t j = 0; j < n; ++j) {
+    const auto& a = w[j];
+    const auto& b = w[(j + 1) % n];
+    if (sgn((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x)) <= 0) return false;
+  }
+  return true;
+}
+
+// Upper boundary of the convex polygon w at x (x strictly inside its x-range).
+Exact upper_at(const std::vector<ExactPoint2>& w, const Exact& x) {
+  std::optional<Exact> best;
+  const std::size_t n = w.size();
+  for (std::size_t j = 0; j < n; ++j) {
+    const auto& a = w[j];
+    const auto& b = w[(j + 1) % n];
+    if (a.x == b.x) continue;
+    if (x < std::min(a.x, b.x) || x > std::max(a.x, b.x)) continue;
+    const Exact y = a.y + (b.y - a.y) * (x - a.x) / (b.x - a.x);
+    if (!best || y > *best) best = y;
+  }
+  return best ? *best : Exact(0);
+}
+
+}  // namespace
+
+CagingSolver::CagingSolver(const Polygon& polygon, double d, const CagingCurveOptions& options)
+    : impl_(std::make_unique<Impl>(polygon, d, options)) {}
+CagingSolver::~CagingSolver() = default;
+CagingSolver::CagingSolver(CagingSolver&&) noexcept = default;
+CagingSolver& CagingSolver::operator=(CagingSolver&&) noexcept = default;
+
+const CanonicalSpace& CagingSolver::space() const { return impl_->space; }
+const std::vector<std::string>& CagingSolver::skipped() const { return impl_->skipped; }
+
+CanonicalDecision CagingSolver::decide_canonical(const Orientation& o, const ExactPoint2& c) const {
+  return impl_->decide_canonical(o, c);
+}
+
+namespace {
+
+Orientation orientation_of(const ExactPlacement& q) {
+  if (q.cos == Exact(-1)) return Orientation::pi();
+  return Orientation::from_t(Exact(q.sin / (1 + q.cos)));
+}
+
+// Section 6.1: the thesis frame has the lower base line of P[q] above the x-axis; otherwise the
+// base fingers are renamed, i.e. the scene is turned by pi about (d/2, 0). Returns false when
+// the base line family meets the x-axis (then C(q) is empty or the fingers are inside).
+bool normalize(const Polygon& P, const Exact& d, ExactPlacement& q, bool& flipped) {
+  flipped = false;
+  const BaseDiameter bd = base_diameter(P, orientation_of(q));
+  const Exact lo = bd.lower_y + q.translation.y, up = bd.upper_y + q.translation.y;
+  if (sgn(lo) > 0) return true;
+  if (sgn(up) < 0) {
+    flipped = true;
+    ExactPlacement r;
+    r.cos = -q.cos;
+    r.sin = -q.sin;
+    r.translation = {Exact(d - q.translation.x), Exact(-q.translation.y)};
+    q = r;
+    return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+CanonicalDecision CagingSolver::decide(const ExactPlacement& q_in, const ExactPoint2& c_in) const {
+  const Polygon& P = impl_->space.polygon();
+  const Exact& d = impl_->d;
+  const auto w0 = placed(P, q_in);
+  if (strictly_inside(w0, ExactPoint2{Exact(0), Exact(0)}) || strictly_inside(w0, ExactPoint2{d, Exact(0)}))
+    throw InputError(InputErrorCode::bad_finger, "a base finger lies inside P[q]");
+  CanonicalDecision out;
+  if (strictly_inside(w0, c_in)) {
+    out.reason = "c inside P[q] (not a valid arrangement)";
+    return out;
+  }
+  ExactPlacement q = q_in;
+  bool flipped = false;
+  if (!normalize(P, d, q, flipped)) {
+    out.reason = "the base line of P[q] meets the line of the base fingers: C(q) is empty "
+                 "(Lemmas 6.2.6, 6.2.7)";
+    return out;
+  }
+  const ExactPoint2 c = flipped ? ExactPoint2{Exact(d - c_in.x), Exact(-c_in.y)} : c_in;
+  const EnclosureReport enc = vertical_enclosure(P, q, d, c);
+  if (!enc.encloses) {
+    out.reason = "(q, c) does not vertically enclose P[q] (Lemma 6.3.1)";
+    return out;
+  }
+  // Lemma 6.3.2 / Theorem 6.3.3: (q, c) and (q', c) are reachable from each other.
+  CanonicalDecision r = impl_->decide_canonical(orientation_of(q), c);
+  return r;
+}
+
+ConvexCagingSet CagingSolver::caging_set(const ExactPlacement& q_in) const {
+  const Polygon& P = impl_->space.polygon();
+  const Exact& d = impl_->d;
+  const auto& opt = impl_->options;
+  ConvexCagingSet out;
+  out.d = d;
+  ExactPlacement q = q_in;
+  bool flipped = false;
+  const bool ok = normalize(P, d, q, flipped);
+  out.placement = q;
+  out.swapped = flipped;
+  const auto w = placed(P, q);
+  for (const auto& v : w) out.polygon.push_back({to_double(v.x), to_double(v.y)});
+  if (!ok) return out;
+  {
+    const auto cp = canonical_placement(P, d, orientation_of(q));
+    out.canonical = cp && cp->placement.translation.x == q.translation.x &&
+                    cp->placement.translation.y == q.translation.y;
+  }
+  Exact xmin = w[0].x, xmax = w[0].x, ymin = w[0].y, ymax = w[0].y;
+  for (const auto& v : w) {
+    xmin = std::min(xmin, v.x), xmax = std::max(xmax, v.x);
+    ymin = std::min(ymin, v.y), ymax = std::max(ymax, v.y);
+  }
+  const double span = std::max(to_double(xmax - xmin), to_double(ymax - ymin));
+  const std::size_t N = std::max<std::size_t>(opt.columns, 2);
+  auto witness_of = [](const CanonicalDecision& r) {
+    if (!r.increasing.blocked && !r.increasing.witness.empty()) return r.increasing.witness;
+    if (!r.decreasing.blocked && !r.decreasing.witness.empty()) return r.decreasing.witness;
+    return r.reason;
+  };
+  for (std::size_t k = 0; k < N; ++k) {
+    const double xd = to_double(xmin) + (static_cast<double>(k) + 0.5) / static_cast<double>(N) *
+                                            to_double(xmax - xmin);
+    const Exact x(xd);
+    if (!(xmin < x && x < xmax)) continue;
+    CagingColumn col;
+    col.x = xd;
+    const Exact bottom = upper_at(w, x);
+    col.bottom = col.top = to_double(bottom);
+    Exact lo = bottom + Exact(1e-7 * span);
+    CanonicalDecision r0 = decide(q, ExactPoint2{x, lo});
+    ++out.decisions;
+    if (r0.verdict != CageVerdict::caging) {
+      col.witness = witness_of(r0);
+      out.columns.push_back(col);
+      continue;
+    }
+    Exact hi = bottom + Exact(4 * span);
+    CanonicalDecision rh = decide(q, ExactPoint2{x, hi});
+    ++out.decisions;
+    if (rh.verdict == CageVerdict::caging)
+      throw std::logic_error("caging set: a caging point far above P (C(q) is bounded by X[alpha])");
+    std::string wit = witness_of(rh);
+    for (int s = 0; s < opt.bisection_steps; ++s) {
+      Exact mid(0.5 * (lo.get_d() + hi.get_d()));
+      if (!(lo < mid && mid < hi)) mid = (lo + hi) / 2;
+      const CanonicalDecision rm = decide(q, ExactPoint2{x, mid});
+      ++out.decisions;
+      if (rm.verdict == CageVerdict::caging) lo = mid;
+      else hi = mid, wit = witness_of(rm);
+    }
+    col.top = to_double(lo);
+    col.witness = wit;
+    out.columns.push_back(col);
+  }
+  // pieces, polylines, area
+  std::vector<Point2> run_bottom, run_top;
+  auto flush = [&]() {
+    if (!run_top.empty()) {
+      out.curve.push_back(run_top);
+      std::vector<Point2> reg = run_bottom;
+      for (std::size_t i = run_top.size(); i-- > 0;) reg.push_back(run_top[i]);
+      out.regions.push_back(reg);
+    }
+    run_bottom.clear();
+    run_top.clear();
+  };
+  for (std::size_t i = 0; i < out.columns.size(); ++i) {
+    const auto& col = out.columns[i];
+    const bool nonempty = col.top > col.bottom;
+    if (!nonempty) {
+      flush();
+      continue;
+    }
+    run_bottom.push_back({col.x, col.bottom});
+    run_top.push_back({col.x, col.top});
+    if (!out.pieces.empty() && out.pieces.back().first_column + out.pieces.back().column_count == i &&
+        out.pieces.back().witness == col.witness)
+      ++out.pieces.back().column_count;
+    else
+      out.pieces.push_back({i, 1, col.witness});
+  }
+  flush();
+  const double dx = to_double(xmax - xmin) / static_cast<double>(N);
+  for (const auto& col : out.columns) out.area += (col.top - col.bottom) * dx;
+  return out;
+}
+
+ConvexCagingSet caging_curve(const Polygon& polygon, double d, const Orientation& o,
+                             const CagingCurveOptions& options) {
+  CagingSolver solver(polygon, d, options);
+  const auto cp = canonical_placement(polygon, Exact(d), o);
+  if (!cp)
+    throw InputError(InputErrorCode::bad_parameter,
+                     "P[alpha] does not exist at this orientation (base diameter < d)");
+  return solver.caging_set(cp->placement);
+}
+
+ConvexCagingSet caging_set(const Polygon& polygon, const Point2& a, const Point2& b,
+                           const CagingCurveOptions& options) {
+  const Exact ux = Exact(b.x) - Exact(a.x), uy = Exact(b.y) - Exact(a.y);
+  Exact r;
+  if (!is_square(Exact(ux * ux + uy * uy), r) || sgn(r) == 0)
+    throw InputError(InputErrorCode::unsupported,
+                     "convex caging set: |b - a| must be rational (the thesis frame needs a "
+                     "rotation with rational cosine and sine)");
+  if (Exact(r.get_d()) != r)
+    throw InputError(InputErrorCode::unsupported,
+                     "convex caging set: |b - a| is not representable as a double");
+  // thesis = R(-phi) (p - a), cos phi = ux / r, sin phi = uy / r
+  const Exact cph = ux / r, sph = uy / r;
+  ExactPlacement q;
+  q.cos = cph;
+  q.sin = -sph;
+  const Exact ax(a.x), ay(a.y);
+  q.translation = {Exact(-(cph * ax + sph * ay)), Exact(-(-sph * ax + cph * ay))};
+  CagingSolver solver(polygon, r.get_d(), options);
+  ConvexCagingSet out = solver.caging_set(q);
+  // back to the caller's frame: p = R(phi) thesis + a (after undoing the renaming)
+  const double c = cph.get_d(), s = sph.get_d(), dd = r.get_d();
+  auto back = [&](Point2 p) {
+    if (out.swapped) p = {dd - p.x, -p.y};
+    return Point2{c * p.x - s * p.y + a.x, s * p.x + c * p.y + a.y};
+  };
+  for (auto& reg : out.regions)
+    for (auto& p : reg) p = back(p);
+  for (auto& cu : out.curve)
+    for (auto& p : cu) p = back(p);
+  for (auto& p : out.polygon) p = back(p);
+  out.frame_cos = cph;
+  out.frame_sin = sph;
+  out.frame_origin = a;
+  return out;
+}
+
+}  // namespace cagekit::convex
