@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
@@ -30,6 +31,18 @@ namespace {
 // Univariate polynomials over Q (coefficient i of t^i) and their real roots.
 
 using Poly = std::vector<Exact>;
+
+bool is_square(const Exact& v, Exact& root) {
+  if (sgn(v) < 0) return false;
+  mpz_class num = v.get_num(), den = v.get_den();
+  if (!mpz_perfect_square_p(num.get_mpz_t()) || !mpz_perfect_square_p(den.get_mpz_t())) return false;
+  mpz_class rn, rd;
+  mpz_sqrt(rn.get_mpz_t(), num.get_mpz_t());
+  mpz_sqrt(rd.get_mpz_t(), den.get_mpz_t());
+  root = Exact(rn, rd);
+  root.canonicalize();
+  return true;
+}
 
 void trim(Poly& p) {
   while (!p.empty() && sgn(p.back()) == 0) p.pop_back();
@@ -58,30 +71,6 @@ Poly pmul(const Poly& a, const Poly& b) {
   trim(r);
   return r;
 }
-Poly pderiv(const Poly& a) {
-  Poly r;
-  for (std::size_t i = 1; i < a.size(); ++i) r.push_back(a[i] * Exact(static_cast<long>(i)));
-  trim(r);
-  return r;
-}
-Exact peval(const Poly& p, const Exact& t) {
-  Exact v = 0;
-  for (std::size_t i = p.size(); i-- > 0;) v = v * t + p[i];
-  return v;
-}
-int psign(const Poly& p, const Exact& t) { return sgn(peval(p, t)); }
-// a = q b + r
-Poly prem(Poly a, const Poly& b) {
-  const int db = degree(b);
-  while (degree(a) >= db && !a.empty()) {
-    const Exact k = a.back() / b.back();
-    const int shift = degree(a) - db;
-    for (int i = 0; i <= db; ++i) a[i + shift] -= k * b[i];
-    a.pop_back();
-    trim(a);
-  }
-  return a;
-}
 Poly pdiv(Poly a, const Poly& b) {
   const int db = degree(b);
   if (degree(a) < db) return {};
@@ -97,45 +86,104 @@ Poly pdiv(Poly a, const Poly& b) {
   trim(q);
   return q;
 }
-Poly monic(Poly p) {
-  if (!p.empty()) {
-    const Exact k = p.back();
-    for (auto& c : p) c /= k;
-  }
-  return p;
+// Integer polynomials (primitive, content removed) for the root machinery: signs at rational
+// points are evaluated homogeneously in Z (no rational canonicalization, i.e. no gcds).
+using ZPoly = std::vector<mpz_class>;
+
+void ztrim(ZPoly& p) {
+  while (!p.empty() && sgn(p.back()) == 0) p.pop_back();
 }
-Poly pgcd(Poly a, Poly b) {
-  trim(a), trim(b);
+int zdeg(const ZPoly& p) { return static_cast<int>(p.size()) - 1; }
+void zprimitive(ZPoly& p) {
+  mpz_class g = 0;
+  for (const auto& c : p) mpz_gcd(g.get_mpz_t(), g.get_mpz_t(), c.get_mpz_t());
+  if (sgn(g) == 0 || g == 1) return;
+  for (auto& c : p) mpz_divexact(c.get_mpz_t(), c.get_mpz_t(), g.get_mpz_t());
+}
+ZPoly to_z(const Poly& p) {
+  mpz_class l = 1;
+  for (const auto& c : p) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), c.get_den_mpz_t());
+  ZPoly z;
+  for (const auto& c : p) {
+    mpz_class v = c.get_num() * (l / c.get_den());
+    z.push_back(v);
+  }
+  ztrim(z);
+  zprimitive(z);
+  return z;
+}
+// sign of p(a/b), b > 0: sum p_i a^i b^(n-i)
+int zsign(const ZPoly& p, const Exact& t) {
+  if (p.empty()) return 0;
+  const mpz_class& a = t.get_num();
+  const mpz_class& b = t.get_den();
+  mpz_class v = p.back(), bp = 1;
+  for (std::size_t i = p.size() - 1; i-- > 0;) {
+    bp *= b;
+    v = v * a + p[i] * bp;
+  }
+  return sgn(v);
+}
+ZPoly zderiv(const ZPoly& a) {
+  ZPoly r;
+  for (std::size_t i = 1; i < a.size(); ++i) r.push_back(a[i] * static_cast<long>(i));
+  ztrim(r);
+  return r;
+}
+// pseudo-remainder with a positive multiplier (signs of Sturm sequences are preserved)
+ZPoly zprem(ZPoly a, const ZPoly& b) {
+  const int db = zdeg(b);
+  const mpz_class lb = b.back();
+  const mpz_class alb = abs(lb);
+  const int slb = sgn(lb);
+  while (!a.empty() && zdeg(a) >= db) {
+    const mpz_class la = a.back();
+    const int shift = zdeg(a) - db;
+    for (auto& c : a) c *= alb;
+    for (int i = 0; i <= db; ++i) {
+      if (slb > 0) a[i + shift] -= la * b[i];
+      else a[i + shift] += la * b[i];
+    }
+    ztrim(a);
+    zprimitive(a);
+  }
+  return a;
+}
+ZPoly zgcd(ZPoly a, ZPoly b) {
+  ztrim(a), ztrim(b);
   while (!b.empty()) {
-    Poly r = prem(a, b);
+    ZPoly r = zprem(a, b);
     a = std::move(b);
     b = std::move(r);
   }
-  return monic(a);
+  zprimitive(a);
+  return a;
 }
-Poly squarefree(const Poly& p) {
-  const Poly g = pgcd(p, pderiv(p));
-  if (degree(g) <= 0) return monic(p);
-  return monic(pdiv(p, g));
+Poly to_q(const ZPoly& z) {
+  Poly p;
+  for (const auto& c : z) p.push_back(Exact(c));
+  return p;
 }
 
 struct Sturm {
-  std::vector<Poly> seq;
-  explicit Sturm(const Poly& p) {
+  std::vector<ZPoly> seq;
+  explicit Sturm(const ZPoly& p) {
     seq.push_back(p);
-    Poly d = pderiv(p);
+    ZPoly d = zderiv(p);
     if (d.empty()) return;
+    zprimitive(d);
     seq.push_back(d);
     for (;;) {
-      Poly r = prem(seq[seq.size() - 2], seq.back());
+      ZPoly r = zprem(seq[seq.size() - 2], seq.back());
       if (r.empty()) break;
-      seq.push_back(pscale(r, Exact(-1)));
+      for (auto& c : r) c = -c;
+      seq.push_back(std::move(r));
     }
   }
   int changes(const Exact& t) const {
     int c = 0, last = 0;
     for (const auto& s : seq) {
-      const int v = psign(s, t);
+      const int v = zsign(s, t);
       if (v == 0) continue;
       if (last != 0 && v != last) ++c;
       last = v;
@@ -145,21 +193,21 @@ struct Sturm {
   // distinct roots in the open interval (lo, hi), lo < hi
   int count_open(const Exact& lo, const Exact& hi) const {
     int n = changes(lo) - changes(hi);  // roots in (lo, hi]
-    if (psign(seq[0], hi) == 0) --n;
+    if (zsign(seq[0], hi) == 0) --n;
     return n;
   }
 };
 
-Exact cauchy_bound(const Poly& p) {
-  Exact m = 0;
-  for (std::size_t i = 0; i + 1 < p.size(); ++i) m = std::max(m, Exact(abs(p[i] / p.back())));
-  return m + 1;
+Exact cauchy_bound(const ZPoly& p) {
+  mpz_class m = 0;
+  for (std::size_t i = 0; i + 1 < p.size(); ++i) m = std::max(m, mpz_class(abs(p[i])));
+  return Exact(m, abs(p.back())) + 1;
 }
 
 // A real root of a squarefree polynomial: exact rational (lo == hi, exact) or the unique root
 // in the open interval (lo, hi) whose ends are not roots.
 struct Root {
-  std::shared_ptr<const Poly> p;
+  std::shared_ptr<const ZPoly> p;
   std::shared_ptr<const Sturm> st;
   Exact lo, hi;
   bool exact = false;
@@ -167,7 +215,7 @@ struct Root {
   void refine() {
     if (exact) return;
     Exact m = (lo + hi) / 2;
-    const int s = psign(*p, m);
+    const int s = zsign(*p, m);
     if (s == 0) {
       lo = hi = m;
       exact = true;
@@ -179,46 +227,55 @@ struct Root {
   }
   const Exact& low() const { return lo; }
   const Exact& up() const { return hi; }
-  double approx() const { return 0.5 * (lo.get_d() + hi.get_d()); }
 };
 
-// Roots of p (not necessarily squarefree) in the open interval (lo, hi), increasing.
-std::vector<Root> isolate(const Poly& pin, const Exact& lo, const Exact& hi) {
+// The squarefree part with its Sturm sequence (the last Sturm element is gcd(p, p')).
+std::pair<std::shared_ptr<const ZPoly>, std::shared_ptr<const Sturm>> prepare(const ZPoly& z) {
+  auto st = std::make_shared<const Sturm>(z);
+  if (zdeg(st->seq.back()) >= 1) {
+    ZPoly q = to_z(pdiv(to_q(z), to_q(st->seq.back())));
+    return {std::make_shared<const ZPoly>(q), std::make_shared<const Sturm>(q)};
+  }
+  return {std::make_shared<const ZPoly>(z), st};
+}
+
+// Roots of p in the open interval (lo, hi), increasing.
+std::vector<Root> isolate_z(const ZPoly& z, const Exact& lo, const Exact& hi) {
   std::vector<Root> out;
-  if (degree(pin) <= 0) return out;
-  auto p = std::make_shared<const Poly>(squarefree(pin));
-  auto st = std::make_shared<const Sturm>(*p);
+  if (zdeg(z) <= 0) return out;
+  auto [p, st] = prepare(z);
   struct Job {
     Exact a, b;
+    int n;
   };
-  std::vector<Job> stack{{lo, hi}};
+  std::vector<Job> stack{{lo, hi, st->count_open(lo, hi)}};
   while (!stack.empty()) {
     Job j = stack.back();
     stack.pop_back();
-    const int n = st->count_open(j.a, j.b);
-    if (n == 0) continue;
-    if (n == 1 && psign(*p, j.a) != 0 && psign(*p, j.b) != 0) {
+    if (j.n == 0) continue;
+    if (j.n == 1 && zsign(*p, j.a) != 0 && zsign(*p, j.b) != 0) {
       Root r;
-      r.p = p, r.st = st, r.lo = j.a, r.hi = j.b, r.slo = psign(*p, j.a);
+      r.p = p, r.st = st, r.lo = j.a, r.hi = j.b, r.slo = zsign(*p, j.a);
       out.push_back(std::move(r));
       continue;
     }
     const Exact m = (j.a + j.b) / 2;
-    if (psign(*p, m) == 0) {
+    const bool at_m = zsign(*p, m) == 0;
+    if (at_m) {
       Root r;
       r.p = p, r.st = st, r.lo = m, r.hi = m, r.exact = true;
       out.push_back(std::move(r));
     }
-    stack.push_back({m, j.b});
-    stack.push_back({j.a, m});
+    const int nl = st->count_open(j.a, m);
+    stack.push_back({m, j.b, j.n - nl - (at_m ? 1 : 0)});
+    stack.push_back({j.a, m, nl});
   }
   std::sort(out.begin(), out.end(), [](const Root& x, const Root& y) { return x.lo < y.lo; });
   return out;
 }
-
 Root exact_root(const Exact& v) {
   Root r;
-  r.p = std::make_shared<const Poly>(Poly{Exact(-v), Exact(1)});
+  r.p = std::make_shared<const ZPoly>(to_z(Poly{Exact(-v), Exact(1)}));
   r.lo = r.hi = v;
   r.exact = true;
   return r;
@@ -234,12 +291,12 @@ int compare_roots(Root& a, Root& b) {
     if (!checked_equal) {
       checked_equal = true;
       if (a.exact) {
-        if (psign(*b.p, a.lo) == 0) return 0;  // a.lo is inside b's open interval here
+        if (zsign(*b.p, a.lo) == 0) return 0;  // a.lo is inside b's open interval here
       } else if (b.exact) {
-        if (psign(*a.p, b.lo) == 0) return 0;
+        if (zsign(*a.p, b.lo) == 0) return 0;
       } else {
-        const Poly g = pgcd(*a.p, *b.p);
-        if (degree(g) >= 1) {
+        const ZPoly g = zgcd(*a.p, *b.p);
+        if (zdeg(g) >= 1) {
           const Exact l = std::max(a.lo, b.lo), h = std::min(a.hi, b.hi);
           if (l < h && Sturm(g).count_open(l, h) > 0) return 0;
         }
@@ -250,56 +307,41 @@ int compare_roots(Root& a, Root& b) {
   }
 }
 
-// A rational strictly between two roots a < b.
-Exact rational_between(Root& a, Root& b) {
-  for (;;) {
-    if (a.up() < b.low()) {
-      // prefer a short number: the double midpoint if it is strictly inside
-      const double md = 0.5 * (a.up().get_d() + b.low().get_d());
-      if (std::isfinite(md)) {
-        const Exact m(md);
-        if (a.up() < m && m < b.low()) return m;
-      }
-      return (a.up() + b.low()) / 2;
-    }
-    if (a.up() == b.low() && !a.exact && !b.exact) return a.up();
-    a.refine();
-    b.refine();
-  }
-}
-
 // The root of a quadratic event (OrientationRoot, finite) as a Root.
 Root to_root(const OrientationRoot& r) {
   if (sgn(r.q) == 0 || sgn(r.D) == 0) return exact_root(r.p);
-  Poly p{r.c, r.b, r.a};
-  trim(p);
-  const Exact lo = rational_below(r) - 1, hi = rational_above(r) + 1;
-  for (auto& x : isolate(p, lo, hi)) {
-    for (;;) {
-      if (x.exact) {
-        if (compare(r, x.lo) == 0) return x;
-        break;
+  Exact rt;
+  if (is_square(r.D, rt)) return exact_root(Exact(r.p + r.q * rt));
+  // An isolating interval from the double value, verified exactly: it contains r and not the
+  // conjugate root p - q sqrt(D).
+  OrientationRoot conj = r;
+  conj.q = -r.q;
+  const double v = r.t_double();
+  double w = std::max(1e-12, 1e-12 * std::fabs(v));
+  Root out;
+  out.p = std::make_shared<const ZPoly>(to_z(Poly{r.c, r.b, r.a}));
+  for (int k = 0; k < 200; ++k, w *= 4) {
+    const Exact lo(v - w), hi(v + w);
+    if (!(compare(r, lo) > 0 && compare(r, hi) < 0)) continue;
+    if (compare(conj, lo) >= 0 && compare(conj, hi) <= 0) {
+      // too wide: fall back to bisection of a verified bracket
+      Exact a = lo, b = hi;
+      while (compare(conj, a) >= 0 && compare(conj, b) <= 0) {
+        const Exact m = (a + b) / 2;
+        if (compare(r, m) > 0) a = m;
+        else b = m;
       }
-      const int a = compare(r, x.lo), b = compare(r, x.hi);
-      if (a > 0 && b < 0) return x;
-      break;
+      out.lo = a, out.hi = b;
+    } else {
+      out.lo = lo, out.hi = hi;
     }
+    out.slo = zsign(*out.p, out.lo);
+    return out;
   }
-  throw std::logic_error("caging_curve: event root not found by isolation");
+  throw std::logic_error("caging_curve: event root not bracketed");
 }
 
 
-bool is_square(const Exact& v, Exact& root) {
-  if (sgn(v) < 0) return false;
-  mpz_class num = v.get_num(), den = v.get_den();
-  if (!mpz_perfect_square_p(num.get_mpz_t()) || !mpz_perfect_square_p(den.get_mpz_t())) return false;
-  mpz_class rn, rd;
-  mpz_sqrt(rn.get_mpz_t(), num.get_mpz_t());
-  mpz_sqrt(rd.get_mpz_t(), den.get_mpz_t());
-  root = Exact(rn, rd);
-  root.canonicalize();
-  return true;
-}
 
 // ---------------------------------------------------------------------------------------
 // Q(sqrt D) (D may be 0: then plain rationals), for walls at quadratic orientations.
@@ -373,7 +415,8 @@ WorldPts<F> world_vertices(const std::vector<EdgeData>& E, std::size_t e1, std::
 
 // The same placement as polynomials in t: world = Vnum(t) / (1 + t^2)^2.
 struct PolyWorld {
-  std::vector<Poly> x, y;
+  std::vector<Poly> x, y;    // Vnum: world vertex = Vnum / (1 + t^2)^2
+  std::vector<Poly> ux, uy;  // N(u): rotated edge direction = N(u) / (1 + t^2)
 };
 PolyWorld poly_world(const std::vector<EdgeData>& E, std::size_t e1, std::size_t e2, const Exact& d) {
   const Poly cN{Exact(1), Exact(0), Exact(-1)}, sN{Exact(0), Exact(2)}, w{Exact(1), Exact(0), Exact(1)};
@@ -399,6 +442,10 @@ PolyWorld poly_world(const std::vector<EdgeData>& E, std::size_t e1, std::size_t
     rot(e.ax, e.ay, vx, vy);
     out.x.push_back(padd(pmul(vx, w), tx));
     out.y.push_back(padd(pmul(vy, w), ty));
+    Poly dx, dy;
+    rot(e.ux, e.uy, dx, dy);
+    out.ux.push_back(dx);
+    out.uy.push_back(dy);
   }
   return out;
 }
@@ -427,6 +474,86 @@ struct CagingSolver::Impl {
   };
   std::vector<Seg> segs;
 
+  // Per interval (e1, e2 fixed): the canonical placement as integer polynomials in t, scaled
+  // by positive constants (only signs are used).
+  struct IntervalPolys {
+    std::vector<ZPoly> VX;       // s * Vnum_x(v) (world x = Vnum_x / (1 + t^2)^2)
+    ZPoly W2;                    // s * (1 + t^2)^2
+    std::vector<ZPoly> A, B, C;  // edge j: g_j = c_y A_j - c_x B_j - C_j (common scale per j)
+    std::vector<ZPoly> NX;       // edge j: x-component of the rotated direction (times w)
+  };
+  std::vector<IntervalPolys> ipolys;
+
+  // The polynomials of one θ-line (fixed c) in one interval.
+  struct LinePolys {
+    std::vector<ZPoly> f;  // vertex v: sign(world x - c.x)
+    std::vector<ZPoly> g;  // edge j: sign(c left of edge j) (> 0 for all j: c inside)
+  };
+
+  static std::vector<ZPoly> common_z(const std::vector<Poly>& ps) {
+    mpz_class l = 1;
+    for (const auto& p : ps)
+      for (const auto& c : p) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), c.get_den_mpz_t());
+    std::vector<ZPoly> out;
+    for (const auto& p : ps) {
+      ZPoly z;
+      for (const auto& c : p) z.push_back(mpz_class(c.get_num() * (l / c.get_den())));
+      ztrim(z);
+      out.push_back(std::move(z));
+    }
+    return out;
+  }
+
+  void build_polys() {
+    const Poly w2{Exact(1), Exact(0), Exact(2), Exact(0), Exact(1)};
+    for (const auto& iv : space.intervals()) {
+      IntervalPolys ip;
+      if (iv.defined) {
+        const PolyWorld pw = poly_world(E, iv.e1, iv.e2, d);
+        std::vector<Poly> vx = pw.x;
+        vx.push_back(w2);
+        auto z = common_z(vx);
+        ip.W2 = z.back();
+        z.pop_back();
+        ip.VX = std::move(z);
+        for (std::size_t j = 0; j < n; ++j) {
+          auto abc = common_z({pmul(pw.ux[j], w2), pmul(pw.uy[j], w2),
+                               psub(pmul(pw.ux[j], pw.y[j]), pmul(pw.uy[j], pw.x[j]))});
+          ip.A.push_back(abc[0]);
+          ip.B.push_back(abc[1]);
+          ip.C.push_back(abc[2]);
+          ip.NX.push_back(to_z(pw.ux[j]));
+        }
+      }
+      ipolys.push_back(std::move(ip));
+    }
+  }
+
+  LinePolys line_polys(std::size_t interval, const ExactPoint2& c) const {
+    const IntervalPolys& ip = ipolys[interval];
+    const mpz_class X = c.x.get_num(), Dx = c.x.get_den(), Y = c.y.get_num(), Dy = c.y.get_den();
+    LinePolys lp;
+    auto comb = [](const mpz_class& a, const ZPoly& p, const mpz_class& b, const ZPoly& q) {
+      ZPoly r(std::max(p.size(), q.size()));
+      for (std::size_t i = 0; i < p.size(); ++i) r[i] += a * p[i];
+      for (std::size_t i = 0; i < q.size(); ++i) r[i] += b * q[i];
+      ztrim(r);
+      return r;
+    };
+    for (std::size_t v = 0; v < n; ++v) {
+      lp.f.push_back(comb(Dx, ip.VX[v], mpz_class(-X), ip.W2));
+      zprimitive(lp.f.back());
+    }
+    const mpz_class DxDy = Dx * Dy;
+    for (std::size_t j = 0; j < n; ++j) {
+      ZPoly g = comb(mpz_class(Y * Dx), ip.A[j], mpz_class(-X * Dy), ip.B[j]);
+      g = comb(mpz_class(1), g, mpz_class(-DxDy), ip.C[j]);
+      zprimitive(g);
+      lp.g.push_back(std::move(g));
+    }
+    return lp;
+  }
+
   Impl(const Polygon& P, double dd, const CagingCurveOptions& opt) : space(P, dd), options(opt) {
     d = space.distance();
     n = P.size();
@@ -436,6 +563,7 @@ struct CagingSolver::Impl {
     }
     curves = two_finger_equilibrium_curves(space, options.equilibria, &skipped);
     build_segments();
+    build_polys();
   }
 
   void build_segments() {
@@ -473,18 +601,24 @@ struct CagingSolver::Impl {
     std::string why;
   };
 
-  Status status_at(const CanonicalInterval& iv, const Exact& cs, const Exact& sn,
-                   const ExactPoint2& c) const {
-    const WorldPts<Exact> w = world_vertices<Exact>(E, iv.e1, iv.e2, d, cs, sn);
+  // Status of c at t (rational), or at t = infinity (alpha = pi) when t is null. Signs of the
+  // line polynomials (nominal degrees: f 4, g 6, NX 2; at infinity the sign of the nominal
+  // leading coefficient).
+  Status status_at(std::size_t interval, const LinePolys& lp, const Exact* t) const {
+    const CanonicalInterval& iv = space.intervals()[interval];
+    const IntervalPolys& ip = ipolys[interval];
+    auto sg = [&](const ZPoly& p, std::size_t nominal) {
+      if (t) return zsign(p, *t);
+      return p.size() > nominal ? sgn(p[nominal]) : 0;
+    };
     Status st;
+    std::vector<int> o(n), f(n);
     bool all_pos = true;
-    std::vector<int> o(n);
+    for (std::size_t v = 0; v < n; ++v) f[v] = sg(lp.f[v], 4);
     for (std::size_t j = 0; j < n; ++j) {
-      const std::size_t k = (j + 1) % n;
-      o[j] = sgn((w.x[k] - w.x[j]) * (c.y - w.y[j]) - (w.y[k] - w.y[j]) * (c.x - w.x[j]));
+      o[j] = sg(lp.g[j], 6);
       if (o[j] <= 0) all_pos = false;
-      if (o[j] == 0 && ((w.x[j] - c.x) * (w.x[k] - c.x) <= 0) && ((w.y[j] - c.y) * (w.y[k] - c.y) <= 0))
-        st.on_boundary = true;
+      if (o[j] == 0 && f[j] * f[(j + 1) % n] <= 0) st.on_boundary = true;
     }
     if (all_pos) {
       st.kind = Kind::inside;
@@ -493,9 +627,9 @@ struct CagingSolver::Impl {
     bool above_some = false;
     for (std::size_t j = 0; j < n; ++j) {
       const std::size_t k = (j + 1) % n;
-      if (!(w.x[k] < w.x[j])) continue;  // upper chain: edges running leftwards (CCW)
-      if (c.x < w.x[k] || c.x > w.x[j]) continue;
-      if (o[j] > 0) continue;  // c below this upper edge (and outside P): below P
+      if (sg(ip.NX[j], 2) >= 0) continue;  // upper chain: edges running leftwards (CCW)
+      if (f[k] > 0 || f[j] < 0) continue;  // x not in [x_k, x_j]
+      if (o[j] > 0) continue;              // c below this upper edge (and outside P): below P
       above_some = true;
       if (st.span < 0) st.span = static_cast<long>(j);
       if (std::find(iv.triangular_edges.begin(), iv.triangular_edges.end(), j) !=
@@ -513,9 +647,31 @@ struct CagingSolver::Impl {
     return st;
   }
 
+  // Floating-point filter for comparing quadratic roots: t = p + q sqrt(D) evaluated in
+  // double has absolute error below 16 eps (|p| + |q| sqrt(D)) (each of the conversions, the
+  // square root, the product and the sum adds at most about one eps relative to its operand);
+  // the exact comparison runs only when the error intervals overlap.
+  static bool approx(const OrientationRoot& r, double& v, double& e) {
+    if (r.infinite) return false;
+    const double p = r.p.get_d(), q = r.q.get_d(), D = r.D.get_d();
+    if (!std::isfinite(p) || !std::isfinite(q) || !std::isfinite(D)) return false;
+    const double sq = std::sqrt(D);
+    v = p + q * sq;
+    e = 16 * std::numeric_limits<double>::epsilon() * (std::fabs(p) + std::fabs(q) * sq) +
+        4 * std::numeric_limits<double>::denorm_min();
+    return std::isfinite(v) && std::isfinite(e);
+  }
+  static int fcompare(const OrientationRoot& x, const OrientationRoot& y) {
+    double vx, ex, vy, ey;
+    if (approx(x, vx, ex) && approx(y, vy, ey)) {
+      if (vx + ex < vy - ey) return -1;
+      if (vx - ex > vy + ey) return 1;
+    }
+    return compare(x, y);
+  }
   static bool piece_contains(const EquilibriumCurve::Piece& p, const OrientationRoot& r) {
-    const int cf = compare(r, p.from), ct = compare(r, p.to);
-    if (compare(p.from, p.to) < 0) return cf > 0 && ct < 0;
+    const int cf = fcompare(r, p.from), ct = fcompare(r, p.to);
+    if (fcompare(p.from, p.to) < 0) return cf > 0 && ct < 0;
     return cf > 0 || ct < 0;
   }
 
@@ -568,177 +724,123 @@ struct CagingSolver::Impl {
            to_string(cv.base_contact) + " - " + to_string(cv.third_contact);
   }
 
-  // ---- the walk ----
-  struct Bound {  // a walk boundary point inside a segment
-    Root r;
-    std::vector<std::size_t> walls;           // equilibrium curves with c_x = x here
-    std::vector<OrientationRoot> wall_roots;  // their exact orientation
-  };
-
+  // ---- the walk (lazy: only the edge below c and its two end vertices matter) ----
   struct WalkResult {
     bool blocked = false;
     bool tie = false;
     std::string witness;
     double alpha = 0;
   };
+  struct EqRoot {
+    std::size_t curve;
+    OrientationRoot orr;
+    Root r;
+  };
 
-  // Roots inside the open segment (lo, hi) of every condition that can change along the
-  // θ-line through c: vertex x-coordinates (deg 4), c against each edge (deg 6), c on an
-  // equilibrium circle (deg 2). Sorted increasing, equal roots merged.
-  std::vector<Bound> segment_bounds(const Seg& sg, const std::optional<Root>& lo_in,
-                                    const std::optional<Root>& hi_in, const ExactPoint2& c) const {
-    const CanonicalInterval& iv = space.intervals()[sg.interval];
-    const PolyWorld pw = poly_world(E, iv.e1, iv.e2, d);
-    const Poly w2{Exact(1), Exact(0), Exact(2), Exact(0), Exact(1)};  // (1 + t^2)^2
-    std::vector<Poly> polys;
-    for (std::size_t j = 0; j < n; ++j) polys.push_back(psub(pw.x[j], pscale(w2, c.x)));
-    for (std::size_t j = 0; j < n; ++j) {
-      const std::size_t k = (j + 1) % n;
-      // cross(V_k - V_j, c w^2 - V_j) up to the positive factor (1 + t^2)^... : degree 8
-      // numerator; divide out nothing (signs only matter).
-      const Poly dx = psub(pw.x[k], pw.x[j]), dy = psub(pw.y[k], pw.y[j]);
-      const Poly qx = psub(pscale(w2, c.x), pw.x[j]), qy = psub(pscale(w2, c.y), pw.y[j]);
-      polys.push_back(psub(pmul(dx, qy), pmul(dy, qx)));
-    }
-    std::optional<Root> lo = lo_in, hi = hi_in;
-    Exact L, H;
-    Exact bound = 1;
-    for (const auto& p : polys)
-      if (degree(p) >= 1) bound = std::max(bound, cauchy_bound(p));
-    L = lo ? lo->low() : Exact(-bound - 1);
-    H = hi ? hi->up() : Exact(bound + 1);
-    if (lo && hi && !(L < H)) {
-      // degenerate bracket (exact equal ends cannot happen for a segment)
-      L = lo->low();
-      H = hi->up();
-    }
-    std::vector<Bound> out;
-    auto inside = [&](Root& r) {
-      if (lo && compare_roots(*lo, r) >= 0) return false;
-      if (hi && compare_roots(r, *hi) >= 0) return false;
-      return true;
-    };
-    auto add = [&](Root r, long wall, const OrientationRoot* orr) {
-      if (!inside(r)) return;
-      for (auto& b : out) {
-        if (compare_roots(b.r, r) == 0) {
-          if (wall >= 0) b.walls.push_back(static_cast<std::size_t>(wall)), b.wall_roots.push_back(*orr);
-          return;
-        }
-      }
-      Bound b{std::move(r), {}, {}};
-      if (wall >= 0) b.walls.push_back(static_cast<std::size_t>(wall)), b.wall_roots.push_back(*orr);
-      out.push_back(std::move(b));
-    };
-    for (const auto& p : polys) {
-      if (degree(p) < 1) continue;
-      for (auto& r : isolate(p, L, H)) add(std::move(r), -1, nullptr);
-    }
+  // c_x(t) = x for every two-finger equilibrium curve (finite roots; t = inf is checked at the
+  // infinity junction).
+  std::vector<EqRoot> equilibrium_roots(const ExactPoint2& c) const {
+    std::vector<EqRoot> out;
     for (std::size_t ci = 0; ci < curves.size(); ++ci) {
       const auto& cv = curves[ci];
       const Exact wx = cv.third_point.x - cv.base_point.x, wy = cv.third_point.y - cv.base_point.y;
       const Exact bx = cv.base_finger == 1 ? Exact(0) : d;
-      // c_x = bx + cos wx - sin wy = x  <=>  A cos + B sin + C = 0
-      const Exact A = wx, B = -wy, C = bx - c.x;
+      const Exact A = wx, B = -wy, C = bx - c.x;  // c_x = x  <=>  A cos + B sin + C = 0
+      // |c_x - bx| <= r: no root otherwise (cheap exact reject)
+      if ((c.x - bx) * (c.x - bx) > cv.radius_squared) continue;
       if (sgn(C - A) == 0 && sgn(B) == 0 && sgn(A + C) == 0) continue;
       for (const auto& r : real_roots(C - A, 2 * B, A + C)) {
-        if (r.infinite) continue;  // handled at the infinity junction
-        add(to_root(r), static_cast<long>(ci), &r);
+        if (r.infinite) continue;
+        bool in_piece = false;
+        for (const auto& p : cv.pieces) in_piece = in_piece || piece_contains(p, r);
+        if (!in_piece) continue;
+        out.push_back({ci, r, to_root(r)});
       }
     }
-    // sort increasing (insertion sort: compare_roots refines in place)
-    for (std::size_t i = 1; i < out.size(); ++i)
-      for (std::size_t j = i; j > 0 && compare_roots(out[j].r, out[j - 1].r) < 0; --j)
-        std::swap(out[j], out[j - 1]);
     return out;
   }
 
-  static Exact sample_between(std::optional<Root>& a, std::optional<Root>& b) {
-    if (a && b) return rational_between(*a, *b);
-    if (a) return a->up() + 1;
-    if (b) return b->low() - 1;
-    return Exact(0);
+  static int mult_parity_sign_change(const ZPoly& p, Root& r) {
+    // 1 if p changes sign at its root r (odd multiplicity), 0 otherwise.
+    if (!r.exact) return zsign(p, r.lo) != zsign(p, r.hi) ? 1 : 0;
+    Poly q = to_q(p);
+    int k = 0;
+    const Poly lin{Exact(-r.lo), Exact(1)};
+    while (degree(q) >= 1 && sgn(peval_q(q, r.lo)) == 0) {
+      q = pdiv(q, lin);
+      ++k;
+    }
+    return k % 2;
+  }
+  static Exact peval_q(const Poly& p, const Exact& t) {
+    Exact v = 0;
+    for (std::size_t i = p.size(); i-- > 0;) v = v * t + p[i];
+    return v;
   }
 
-  static void trig(const Exact& t, Exact& cs, Exact& sn) {
-    const Exact t2 = t * t;
-    cs = (1 - t2) / (1 + t2);
-    sn = 2 * t / (1 + t2);
+  bool triangular_in(std::size_t interval, std::size_t e) const {
+    const auto& tri = space.intervals()[interval].triangular_edges;
+    return std::find(tri.begin(), tri.end(), e) != tri.end();
+  }
+  bool leftward(std::size_t interval, std::size_t e) const {
+    // NX is constant in sign inside an interval (edge_vertical is an event)
+    return zsign(ipolys[interval].NX[e], space.intervals()[interval].sample_t) < 0;
   }
 
-  // Walk one segment in direction dir over (lo, hi). Returns true when the walk ended.
-  bool walk_segment(const Seg& sg, std::optional<Root> lo, std::optional<Root> hi, int dir,
-                    const ExactPoint2& c, long& span, WalkResult& res) const {
-    const CanonicalInterval& iv = space.intervals()[sg.interval];
-    std::vector<Bound> bs = segment_bounds(sg, lo, hi, c);
-    if (dir < 0) std::reverse(bs.begin(), bs.end());
-    // cell boundaries in walk order
-    std::optional<Root> prev = dir > 0 ? lo : hi;
-    for (std::size_t i = 0; i <= bs.size(); ++i) {
-      std::optional<Root> next;
-      if (i < bs.size()) next = bs[i].r;
-      else next = dir > 0 ? hi : lo;
-      Exact s;
-      {
-        std::optional<Root> a = dir > 0 ? prev : next, b = dir > 0 ? next : prev;
-        s = sample_between(a, b);
-      }
-      Exact cs, sn;
-      trig(s, cs, sn);
-      const Status st = status_at(iv, cs, sn, c);
-      const double al = alpha_of_t(s.get_d());
-      if (st.kind == Kind::inside) {
-        res.blocked = true;
-        res.witness = "blocked: c enters P[theta]";
-        res.alpha = al;
-        return true;
-      }
-      if (st.kind == Kind::outside) {
-        res.blocked = false;
-        res.witness = st.why;
-        res.alpha = al;
-        return true;
-      }
-      span = st.span;
-      if (i < bs.size()) {
-        for (std::size_t k = 0; k < bs[i].walls.size(); ++k) {
-          const int wv = wall_at(curves[bs[i].walls[k]], bs[i].wall_roots[k], iv, span, c);
-          if (wv != 0) {
-            res.blocked = false;
-            res.tie = wv < 0;
-            res.witness = wall_name(curves[bs[i].walls[k]]);
-            res.alpha = bs[i].wall_roots[k].alpha();
-            return true;
-          }
-        }
-        prev = bs[i].r;
-      }
+  // Nearest root of p strictly beyond cur (in walk direction), before `end` (nullopt: ±inf).
+  std::optional<Root> nearest_root(const ZPoly& p, Root& cur, std::optional<Root>& end, int dir) const {
+    if (zdeg(p) < 1) return std::nullopt;
+    Exact L, H;
+    if (dir > 0) {
+      L = cur.low();
+      H = end ? end->up() : cauchy_bound(p) + 1;
+      if (!(L < H)) H = L + 1;
+    } else {
+      H = cur.up();
+      L = end ? end->low() : -(cauchy_bound(p) + 1);
+      if (!(L < H)) L = H - 1;
     }
-    return false;
+    auto rs = isolate_z(p, L, H);
+    if (dir < 0) std::reverse(rs.begin(), rs.end());
+    for (auto& r : rs) {
+      const int a = compare_roots(r, cur);
+      if ((dir > 0 && a <= 0) || (dir < 0 && a >= 0)) continue;
+      if (end) {
+        const int b = compare_roots(r, *end);
+        if ((dir > 0 && b >= 0) || (dir < 0 && b <= 0)) return std::nullopt;
+      }
+      return r;
+    }
+    return std::nullopt;
   }
 
-  // The point alpha = pi inside an interval.
-  bool at_infinity(const Seg& sg, const ExactPoint2& c, long& span, WalkResult& res) const {
-    const CanonicalInterval& iv = space.intervals()[sg.interval];
-    const Status st = status_at(iv, Exact(-1), Exact(0), c);
-    if (st.kind == Kind::inside) {
-      res = {true, false, "blocked: c enters P[theta]", M_PI};
-      return true;
+  // Equilibrium walls strictly between cur and lim (lim nullopt: up to `end`, or ±inf).
+  bool walls_between(std::vector<EqRoot>& eq, Root& cur, std::optional<Root>& lim,
+                     std::optional<Root>& end, int dir, std::size_t interval, long span,
+                     const ExactPoint2& c, WalkResult& res) const {
+    std::vector<EqRoot*> hit;
+    for (auto& e : eq) {
+      const int a = compare_roots(e.r, cur);
+      if ((dir > 0 && a <= 0) || (dir < 0 && a >= 0)) continue;
+      std::optional<Root>& b = lim ? lim : end;
+      if (b) {
+        const int k = compare_roots(e.r, *b);
+        if ((dir > 0 && k > 0) || (dir < 0 && k < 0)) continue;
+        if (k == 0 && !lim) continue;  // at the segment end (an event): measure zero
+      }
+      hit.push_back(&e);
     }
-    if (st.kind == Kind::outside) {
-      res = {false, false, st.why, M_PI};
-      return true;
-    }
-    span = st.span;
-    OrientationRoot inf;
-    inf.infinite = true;
-    for (const auto& cv : curves) {
-      const Exact wx = cv.third_point.x - cv.base_point.x;
-      const Exact bx = cv.base_finger == 1 ? Exact(0) : d;
-      if (bx - wx != c.x) continue;
-      const int wv = wall_at(cv, inf, iv, span, c);
+    for (std::size_t i = 1; i < hit.size(); ++i)
+      for (std::size_t j = i; j > 0; --j) {
+        const int k = compare_roots(hit[j]->r, hit[j - 1]->r);
+        if ((dir > 0 && k < 0) || (dir < 0 && k > 0)) std::swap(hit[j], hit[j - 1]);
+        else break;
+      }
+    const CanonicalInterval& iv = space.intervals()[interval];
+    for (auto* e : hit) {
+      const int wv = wall_at(curves[e->curve], e->orr, iv, span, c);
       if (wv != 0) {
-        res = {false, wv < 0, wall_name(cv), M_PI};
+        res = {false, wv < 0, wall_name(curves[e->curve]), e->orr.alpha()};
         return true;
       }
     }
@@ -746,18 +848,16 @@ struct CagingSolver::Impl {
   }
 
   WalkResult walk(int dir, std::size_t s0, const std::optional<Root>& t0, bool t0_is_inf_after,
-                  const ExactPoint2& c, long span0) const {
-    // t0 inside segment s0 (t0 given), or t0 = infinity: the junction after segment s0
-    // (t0_is_inf_after; then the walk starts at s0 + 1 going up, at s0 going down).
+                  const ExactPoint2& c, long span0, std::vector<EqRoot>& eq) const {
     const std::size_t m = segs.size();
     WalkResult res;
-    long span = span0;
+    std::size_t span = static_cast<std::size_t>(span0);
     std::size_t s = s0;
-    bool first = true;
-    std::size_t steps = 0;
     if (t0_is_inf_after && dir > 0) s = (s0 + 1) % m;
-    for (;;) {
+    bool first = true;
+    for (std::size_t laps = 0; laps <= 2 * m + 2; ++laps) {
       const Seg& sg = segs[s];
+      const std::size_t iv = sg.interval;
       std::optional<Root> lo = sg.lo, hi = sg.hi;
       bool last = false;
       if (!t0_is_inf_after) {
@@ -766,37 +866,102 @@ struct CagingSolver::Impl {
       } else if (!first && ((dir > 0 && s == s0) || (dir < 0 && s == (s0 + 1) % m))) {
         last = true;
       }
-      if (walk_segment(sg, lo, hi, dir, c, span, res)) return res;
-      if (last || ++steps > 4 * m + 4) {
-        res = {true, false, "full turn without walls", 0};
-        return res;
+      std::optional<Root> end = dir > 0 ? hi : lo;
+      // the start of this segment as a cursor (±inf: a rational beyond every root)
+      std::optional<Root> start = dir > 0 ? lo : hi;
+      const LinePolys lp = line_polys(iv, c);
+      Root cur;
+      if (start) cur = *start;
+      else {
+        Exact bnd = 1;
+        for (const auto* p : {&lp.g[span], &lp.f[span], &lp.f[(span + 1) % n]})
+          if (zdeg(*p) >= 1) bnd = std::max(bnd, cauchy_bound(*p));
+        for (auto& e : eq) bnd = std::max(bnd, Exact(abs(e.r.lo) + abs(e.r.hi) + 1));
+        cur = exact_root(dir > 0 ? Exact(-bnd - 1) : Exact(bnd + 1));
       }
+      for (;;) {
+        const std::size_t jl = (span + 1) % n;  // left end vertex of the span edge
+        std::optional<Root> rg = nearest_root(lp.g[span], cur, end, dir);
+        std::optional<Root> rl = nearest_root(lp.f[jl], cur, end, dir);
+        std::optional<Root> rr = nearest_root(lp.f[span], cur, end, dir);
+        // the nearest event and its kind
+        std::optional<Root> best;
+        int kind = -1;  // 0: g, 1: left vertex, 2: right vertex
+        bool tie = false;
+        auto consider = [&](std::optional<Root>& r, int k) {
+          if (!r) return;
+          if (!best) {
+            best = r, kind = k;
+            return;
+          }
+          const int cmpv = compare_roots(*r, *best);
+          if (cmpv == 0) tie = true;
+          else if ((dir > 0 && cmpv < 0) || (dir < 0 && cmpv > 0)) best = r, kind = k, tie = false;
+        };
+        consider(rg, 0);
+        consider(rl, 1);
+        consider(rr, 2);
+        if (walls_between(eq, cur, best, end, dir, iv, static_cast<long>(span), c, res)) return res;
+        if (!best) break;  // to the segment end
+        const double al = alpha_of_t(0.5 * (best->lo.get_d() + best->hi.get_d()));
+        if (tie) return {false, true, "simultaneous events (c passes a vertex of P exactly)", al};
+        if (kind == 0) {
+          if (mult_parity_sign_change(lp.g[span], *best))
+            return {true, false, "blocked: c enters P[theta] through edge " + std::to_string(span), al};
+        } else {
+          const ZPoly& fp = kind == 1 ? lp.f[jl] : lp.f[span];
+          if (mult_parity_sign_change(fp, *best)) {
+            const std::size_t nj = kind == 1 ? jl : (span + n - 1) % n;
+            if (!leftward(iv, nj))
+              return {false, false, "c not vertically above P[theta] (leaves its x-range)", al};
+            if (!triangular_in(iv, nj))
+              return {false, false,
+                      "triangular border: vertex " + std::to_string(kind == 1 ? jl : span) +
+                          " (edge " + std::to_string(nj) + " below c is not triangular)",
+                      al};
+            span = nj;
+          }
+        }
+        cur = *best;
+      }
+      if (last) return {true, false, "full turn without walls", 0};
       first = false;
       // junction
-      if (dir > 0) {
-        const Seg& nx = segs[(s + 1) % m];
-        if (sg.next == Junction::infinity) {
-          if (at_infinity(sg, c, span, res)) return res;
-        } else if (!space.intervals()[nx.interval].defined) {
-          const auto& ev = space.events()[space.intervals()[sg.interval].to_event];
-          return {false, false, "critical angle (P[theta] stops existing)", ev.angle.alpha()};
+      const std::size_t ns = dir > 0 ? (s + 1) % m : (s + m - 1) % m;
+      const Seg& jseg = dir > 0 ? sg : segs[ns];  // the segment whose `next` is this junction
+      if (jseg.next == Junction::infinity) {
+        // t = inf inside the same interval: zero values there are ties
+        for (const auto* p : {&lp.g[span], &lp.f[span], &lp.f[(span + 1) % n]}) {
+          const std::size_t nominal = p == &lp.g[span] ? 6 : 4;
+          if (!(p->size() > nominal && sgn((*p)[nominal]) != 0))
+            return {false, true, "event exactly at alpha = pi", M_PI};
         }
-        s = (s + 1) % m;
+        OrientationRoot inf;
+        inf.infinite = true;
+        for (const auto& cv : curves) {
+          const Exact wx = cv.third_point.x - cv.base_point.x;
+          const Exact bx = cv.base_finger == 1 ? Exact(0) : d;
+          if (bx - wx != c.x) continue;
+          const int wv = wall_at(cv, inf, space.intervals()[iv], static_cast<long>(span), c);
+          if (wv != 0) return {false, wv < 0, wall_name(cv), M_PI};
+        }
       } else {
-        const std::size_t pv = (s + m - 1) % m;
-        const Seg& ps = segs[pv];
-        if (ps.next == Junction::infinity) {
-          if (at_infinity(ps, c, span, res)) return res;
-        } else if (!space.intervals()[ps.interval].defined) {
-          const auto& ev = space.events()[space.intervals()[sg.interval].from_event];
+        const std::size_t niv = segs[ns].interval;
+        const auto& ev = space.events()[dir > 0 ? space.intervals()[iv].to_event
+                                                : space.intervals()[iv].from_event];
+        if (!space.intervals()[niv].defined)
           return {false, false, "critical angle (P[theta] stops existing)", ev.angle.alpha()};
-        }
-        s = pv;
+        if (!leftward(niv, span))
+          return {false, true, "event: the edge below c turns vertical", ev.angle.alpha()};
+        if (!triangular_in(niv, span))
+          return {false, false,
+                  "triangular border at an event (edge " + std::to_string(span) +
+                      " not triangular with the new touched edges)",
+                  ev.angle.alpha()};
       }
-      if (t0_is_inf_after && s == (dir > 0 ? (s0 + 1) % m : s0) && !first) {
-        // came back around to the start junction
-      }
+      s = ns;
     }
+    return {true, false, "full turn without walls", 0};
   }
 
   CanonicalDecision decide_canonical(const Orientation& o, const ExactPoint2& c) const {
@@ -815,7 +980,8 @@ struct CagingSolver::Impl {
                        "P[alpha] does not exist at this orientation (base diameter < d)");
     CanonicalDecision out;
     Exact cs = o.cos(), sn = o.sin();
-    const Status st = status_at(iv, cs, sn, c);
+    const LinePolys lp0 = line_polys(*k, c);
+    const Status st = status_at(*k, lp0, o.infinite ? nullptr : &o.t);
     if (st.kind == Kind::inside) {
       out.verdict = CageVerdict::non_caging;
       out.reason = "c inside P[alpha] (not a valid arrangement)";
@@ -867,8 +1033,9 @@ struct CagingSolver::Impl {
         }
       }
     }
-    const WalkResult up = walk(+1, s0, t0, inf_after, c, st.span);
-    const WalkResult dn = walk(-1, s0, t0, inf_after, c, st.span);
+    std::vector<EqRoot> eq = equilibrium_roots(c);
+    const WalkResult up = walk(+1, s0, t0, inf_after, c, st.span, eq);
+    const WalkResult dn = walk(-1, s0, t0, inf_after, c, st.span, eq);
     out.increasing = {up.blocked, up.witness, up.alpha};
     out.decreasing = {dn.blocked, dn.witness, dn.alpha};
     if (up.tie || dn.tie) out.verdict = CageVerdict::boundary;
