@@ -14,6 +14,7 @@
 #include "cagekit/convex/translation.hpp"
 #include "cagekit/geometry/errors.hpp"
 #include "cagekit/geometry/polygon_io.hpp"
+#include "cagekit/convex/caging_curve.hpp"
 #include "cagekit/render/svg.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
@@ -32,7 +33,45 @@ struct CanonicalArgs {
   double width = 900;
   std::vector<double> at;     // optional orientation alpha: report P[alpha]
   std::vector<double> third;  // optional third finger (x, y) at P[alpha]
+  bool caging_set = false;    // with --at: K(alpha) and C(alpha)
+  std::string caging_svg;     // with --at: draw C(alpha) shaded, K bold
+  std::size_t columns = 160;  // x samples of the traced K
 };
+
+// P[alpha], C(alpha) shaded, K(alpha) bold, the fingers (thesis frame).
+std::string draw_caging_set(const ConvexCagingSet& cs, const std::vector<double>& third, double width) {
+  render::SvgCanvas cv;
+  cv.set_title("caging set C(alpha) (shaded) and caging curve K(alpha) (bold)");
+  render::Style poly;
+  poly.fill = "#d8d8d8";
+  poly.stroke = "#333333";
+  cv.layer("polygon");
+  cv.polygon(cs.polygon, poly);
+  render::Style reg;
+  reg.fill = "#7fb3e6";
+  reg.stroke = "none";
+  reg.fill_opacity = 0.8;
+  render::Style k;
+  k.stroke = "#0b3d91";
+  k.stroke_px = 2.6;
+  cv.layer("caging_set");
+  for (const auto& r : cs.regions) cv.polygon(r, reg);
+  cv.layer("caging_curve");
+  for (const auto& c : cs.curve) cv.polyline(c, k);
+  cv.layer("fingers");
+  render::MarkerStyle m;
+  cv.marker({0, 0}, m);
+  cv.marker({to_double(cs.d), 0}, m);
+  if (third.size() == 2) {
+    render::MarkerStyle t;
+    t.fill = "#c0392b";
+    cv.marker({third[0], third[1]}, t);
+  }
+  cv.legend({render::SwatchKind::area, poly, {}, "P[alpha]"});
+  cv.legend({render::SwatchKind::area, reg, {}, "C(alpha) (traced by exact membership)"});
+  cv.legend({render::SwatchKind::line, k, {}, "K(alpha)"});
+  return cv.to_svg(width);
+}
 
 std::string q_str(const Exact& v) {
   std::ostringstream o;
@@ -287,6 +326,12 @@ void add_canonical_command(CLI::App& app) {
   sub->add_option("--third", a->third, "with --at: third finger X Y; report vertical enclosure (6.3.1) and "
                                        "whether it blocks escape by translation (Lemma 7.3.1)")
       ->expected(2);
+  sub->add_flag("--caging-set", a->caging_set,
+                "with --at: the caging set C(alpha) and caging curve K(alpha) of P[alpha] (exact "
+                "membership, Lemma 7.4.2; K traced by bisection for reports); with --third also the "
+                "exact verdict of that finger");
+  sub->add_option("--caging-svg", a->caging_svg, "with --at: draw C(alpha) shaded and K(alpha) bold");
+  sub->add_option("--columns", a->columns, "x samples of the traced K(alpha) (default 160)");
   set_example(sub, "cagekit canonical hexagon.json --distance 1.2 --svg canonical.svg --json");
   sub->callback([a] {
     const Polygon P = read_polygon(a->path);
@@ -352,6 +397,8 @@ void add_canonical_command(CLI::App& app) {
                                {"enclosing_pieces", enclosing}, {"skipped_degenerate", skipped}};
     if (!a->third.empty() && a->at.empty())
       throw InputError(InputErrorCode::bad_parameter, "--third needs --at");
+    if ((a->caging_set || !a->caging_svg.empty()) && a->at.empty())
+      throw InputError(InputErrorCode::bad_parameter, "--caging-set / --caging-svg need --at");
     if (!a->at.empty()) {
       const Orientation o = Orientation::from_alpha(a->at[0]);
       nlohmann::json pj = {{"alpha", o.alpha()}, {"t", q_str(o.t)}};
@@ -381,6 +428,38 @@ void add_canonical_command(CLI::App& app) {
                          {"above_upper_base_line", c.y >= cp->upper_base_y},
                          {"blocks_translation", blocks_translation(P, cp->placement, cs.distance(), c)}};
         }
+        if (a->caging_set || !a->caging_svg.empty()) {
+          if (a->columns < 2 || a->columns > 100000)
+            throw InputError(InputErrorCode::bad_parameter, "--columns must be in [2, 100000]");
+          CagingCurveOptions co;
+          co.columns = a->columns;
+          const CagingSolver solver(P, a->distance, co);
+          if (!a->third.empty()) {
+            const ExactPoint2 c{Exact(a->third[0]), Exact(a->third[1])};
+            const CanonicalDecision dec = solver.decide_canonical(o, c);
+            pj["third"]["caging"] = to_string(dec.verdict);
+            pj["third"]["caging_reason"] = dec.reason;
+          }
+          const ConvexCagingSet set = solver.caging_set(cp->placement);
+          nlohmann::json sj = {{"area", set.area}, {"columns", set.columns.size()},
+                               {"decisions", set.decisions},
+                               {"model", "exact membership per probe (Lemma 7.4.2 walk); K traced by "
+                                         "bisection at sampled x: a picture, not exact break points"}};
+          sj["pieces"] = nlohmann::json::array();
+          for (const auto& pc : set.pieces)
+            sj["pieces"].push_back({{"x_from", set.columns[pc.first_column].x},
+                                    {"x_to", set.columns[pc.first_column + pc.column_count - 1].x},
+                                    {"columns", pc.column_count}, {"witness", pc.witness}});
+          nlohmann::json kj = nlohmann::json::array();
+          for (const auto& c : set.curve) {
+            nlohmann::json line = nlohmann::json::array();
+            for (const auto& q : c) line.push_back({q.x, q.y});
+            kj.push_back(line);
+          }
+          sj["curve"] = kj;
+          j["caging_set"] = sj;
+          if (!a->caging_svg.empty()) write_text_file(a->caging_svg, draw_caging_set(set, a->third, a->width));
+        }
       }
       j["placement"] = pj;
     }
@@ -403,6 +482,15 @@ void add_canonical_command(CLI::App& app) {
                 << "two-finger equilibrium curves: " << curves.size() << " (" << pieces << " pieces)\n";
       if (!skipped.empty()) std::cout << "not modelled (degenerate families): " << skipped.size() << "\n";
       if (j.contains("placement")) std::cout << "placement: " << j["placement"].dump() << "\n";
+      if (j.contains("caging_set")) {
+        const auto& sj = j["caging_set"];
+        std::cout << "caging set: area " << sj["area"].get<double>() << " (traced, " << sj["columns"]
+                  << " columns, " << sj["decisions"] << " exact decisions)\n";
+        for (const auto& pc : sj["pieces"])
+          std::cout << "  K over x in [" << pc["x_from"].get<double>() << ", " << pc["x_to"].get<double>()
+                    << "]: " << pc["witness"].get<std::string>() << "\n";
+      }
+      if (!a->caging_svg.empty()) std::cout << "wrote " << a->caging_svg << "\n";
       if (!a->svg.empty()) std::cout << "wrote " << a->svg << "\n";
     }
     exit_code_slot() = kExitOk;
