@@ -1153,9 +1153,12 @@ CanonicalDecision CagingSolver::decide(const ExactPlacement& q_in, const ExactPo
 }
 
 ConvexCagingSet CagingSolver::caging_set(const ExactPlacement& q_in) const {
+  return caging_set(q_in, impl_->options);
+}
+
+ConvexCagingSet CagingSolver::caging_set(const ExactPlacement& q_in, const CagingCurveOptions& opt) const {
   const Polygon& P = impl_->space.polygon();
   const Exact& d = impl_->d;
-  const auto& opt = impl_->options;
   ConvexCagingSet out;
   out.d = d;
   ExactPlacement q = q_in;

@@ -131,6 +131,9 @@ class CagingSolver {
 
   /// K(q) and C(q), traced by bisection of `decide` (drawing/reports; see file comment).
   ConvexCagingSet caging_set(const ExactPlacement& q) const;
+  /// The same with other sampling options (`columns`, `bisection_steps`; `equilibria` is fixed
+  /// at construction).
+  ConvexCagingSet caging_set(const ExactPlacement& q, const CagingCurveOptions& options) const;
 
  private:
   struct Impl;
