@@ -1,0 +1,109 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Timing of the convex caging set (convex/caging_curve.hpp, thesis chapters 6-7) on random
+// convex n-gons, n = 8 ... 256: building the structure (canonical space, two-finger
+// equilibrium curves, per-interval polynomials), one exact membership decision (median third
+// finger just above P[alpha]), and the traced caging set C(alpha) with 64 columns x 16
+// bisection steps. Fit the growth exponents with scripts in docs/convex.md ("Cost").
+#include <benchmark/benchmark.h>
+
+#include <random>
+
+#include "cagekit/convex/caging_curve.hpp"
+#include "support/test_support.hpp"
+
+using namespace cagekit;
+using namespace cagekit::convex;
+
+namespace {
+
+struct Setup {
+  Polygon P;
+  double d = 0;
+  Orientation o;
+};
+
+Setup make(std::size_t n) {
+  std::mt19937_64 rng(1000 + n);
+  Setup s{test::random_convex_polygon(rng, n), 0, {}};
+  double lo = 1e300, hi = 0;
+  for (int k = 0; k < 90; ++k) {
+    const double w =
+        to_double(base_diameter(s.P, Orientation::from_alpha(-M_PI + 2 * M_PI * (k + 0.5) / 90)).length);
+    lo = std::min(lo, w), hi = std::max(hi, w);
+  }
+  s.d = lo + 0.5 * (hi - lo);
+  // an orientation where P[alpha] exists: the one of the widest sampled base diameter
+  double best = 0;
+  for (int k = 0; k < 90; ++k) {
+    const Orientation o = Orientation::from_alpha(-M_PI + 2 * M_PI * (k + 0.37) / 90);
+    const double w = to_double(base_diameter(s.P, o).length);
+    if (w > best) best = w, s.o = o;
+  }
+  return s;
+}
+
+void BM_Build(benchmark::State& state) {
+  const Setup s = make(static_cast<std::size_t>(state.range(0)));
+  for (auto _ : state) {
+    CagingSolver solver(s.P, s.d);
+    benchmark::DoNotOptimize(solver);
+    state.counters["intervals"] = static_cast<double>(solver.space().intervals().size());
+  }
+  state.counters["n"] = static_cast<double>(state.range(0));
+}
+
+void BM_Decide(benchmark::State& state) {
+  const Setup s = make(static_cast<std::size_t>(state.range(0)));
+  const CagingSolver solver(s.P, s.d);
+  const auto cp = canonical_placement(s.P, Exact(s.d), s.o);
+  // third fingers just above the top of P[alpha] at several x
+  std::vector<ExactPoint2> cs;
+  Exact xmin = cp->vertices[0].x, xmax = xmin;
+  for (const auto& v : cp->vertices) xmin = std::min(xmin, v.x), xmax = std::max(xmax, v.x);
+  for (int k = 1; k <= 8; ++k) {
+    const Exact x = xmin + (xmax - xmin) * Exact(k, 9);
+    Exact top = -1e9;
+    const auto& w = cp->vertices;
+    for (std::size_t j = 0; j < w.size(); ++j) {
+      const auto& a = w[j];
+      const auto& b = w[(j + 1) % w.size()];
+      if (a.x == b.x || x < std::min(a.x, b.x) || x > std::max(a.x, b.x)) continue;
+      top = std::max(top, Exact(a.y + (b.y - a.y) * (x - a.x) / (b.x - a.x)));
+    }
+    cs.push_back({Exact(x.get_d()), Exact(top.get_d() + 1e-3 * Exact(xmax - xmin).get_d())});
+  }
+  std::size_t caging = 0;
+  for (auto _ : state) {
+    caging = 0;
+    for (const auto& c : cs) caging += solver.decide_canonical(s.o, c).verdict == CageVerdict::caging;
+  }
+  state.counters["n"] = static_cast<double>(state.range(0));
+  state.counters["per_decision_ms"] = benchmark::Counter(8e3, benchmark::Counter::kIsIterationInvariantRate |
+                                                                  benchmark::Counter::kInvert);
+  state.counters["caging_of_8"] = static_cast<double>(caging);
+}
+
+void BM_CagingSet(benchmark::State& state) {
+  const Setup s = make(static_cast<std::size_t>(state.range(0)));
+  CagingCurveOptions opt;
+  opt.columns = 64;
+  opt.bisection_steps = 16;
+  const CagingSolver solver(s.P, s.d, opt);
+  const auto cp = canonical_placement(s.P, Exact(s.d), s.o);
+  double area = 0;
+  std::size_t decisions = 0;
+  for (auto _ : state) {
+    const auto set = solver.caging_set(cp->placement);
+    area = set.area, decisions = set.decisions;
+  }
+  state.counters["n"] = static_cast<double>(state.range(0));
+  state.counters["area"] = area;
+  state.counters["decisions"] = static_cast<double>(decisions);
+}
+
+}  // namespace
+
+BENCHMARK(BM_Build)->RangeMultiplier(2)->Range(8, 256)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_Decide)->RangeMultiplier(2)->Range(8, 256)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_CagingSet)->RangeMultiplier(2)->Range(8, 256)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_MAIN();
