@@ -5,6 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
 #include <iostream>
 #include <random>
 
@@ -331,3 +334,26 @@ TEST(ConvexCagingCurve, CagingSetFramesAndErrors) {
   }
 }
 
+
+// `cagekit canonical --at ALPHA --caging-set --caging-svg F --third X Y`
+TEST(ConvexCagingCurve, Cli) {
+  const std::string poly = std::string(CAGEKIT_SOURCE_DIR) + "/docs/examples/convex-hexagon.json";
+  const std::string svg = test::temp_file("", ".svg");
+  const auto r = test::run_cli({"canonical", poly, "--distance", "1.75", "--at", "0.05", "--caging-set", "--columns",
+                                "24", "--caging-svg", svg, "--third", "0.9", "0.9", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_TRUE(j.contains("caging_set"));
+  EXPECT_GT(j["caging_set"]["area"].get<double>(), 0);
+  EXPECT_EQ(j["caging_set"]["columns"].get<int>(), 24);
+  EXPECT_FALSE(j["caging_set"]["pieces"].empty());
+  EXPECT_EQ(j["placement"]["third"]["caging"], "caging");
+  std::ifstream in(svg);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  EXPECT_NE(ss.str().find("<svg"), std::string::npos);
+  EXPECT_NE(ss.str().find("K(alpha)"), std::string::npos);
+  // --caging-set without --at is a usage error (exit 2)
+  const auto bad = test::run_cli({"canonical", poly, "--distance", "1.75", "--caging-set"});
+  EXPECT_EQ(bad.exit_code, 2);
+}
