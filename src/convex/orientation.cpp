@@ -4,6 +4,7 @@
 #include "cagekit/convex/orientation.hpp"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -92,8 +93,32 @@ std::string OrientationRoot::describe() const {
   return o.str();
 }
 
+namespace {
+// Floating-point filter (docs/convex.md, "Cost"): t = p + q sqrt(D) evaluated in double has
+// absolute error below 16 eps (|p| + |q| sqrt(D)) plus underflow slack (the conversions to
+// double, the square root, the product and the sum each add at most one rounding relative to
+// their operands, and no cancellation bound is needed because the bound is on |p| + |q|√D).
+// The exact comparison runs only when the two error intervals overlap.
+bool approx_root(const OrientationRoot& r, double& v, double& e) {
+  const double p = r.p.get_d(), q = r.q.get_d(), D = r.D.get_d();
+  if (!std::isfinite(p) || !std::isfinite(q) || !std::isfinite(D) || D < 0) return false;
+  const double sq = std::sqrt(D);
+  v = p + q * sq;
+  e = 16 * std::numeric_limits<double>::epsilon() * (std::fabs(p) + std::fabs(q) * sq) +
+      8 * std::numeric_limits<double>::min();
+  return std::isfinite(v) && std::isfinite(e);
+}
+}  // namespace
+
 int compare(const OrientationRoot& x, const OrientationRoot& y) {
   if (x.infinite || y.infinite) return (x.infinite ? 1 : 0) - (y.infinite ? 1 : 0);
+  {
+    double vx, ex, vy, ey;
+    if (approx_root(x, vx, ex) && approx_root(y, vy, ey)) {
+      if (vx + ex < vy - ey) return -1;
+      if (vx - ex > vy + ey) return 1;
+    }
+  }
   // sign((px - py) + qx sqrt(Dx) - qy sqrt(Dy))
   if (x.D == y.D) return sign_sqrt1(x.p - y.p, x.q - y.q, x.D);
   return sign_sqrt2(x.p - y.p, x.q, x.D, Exact(-y.q), y.D);
@@ -101,6 +126,15 @@ int compare(const OrientationRoot& x, const OrientationRoot& y) {
 
 int compare(const OrientationRoot& x, const Exact& r) {
   if (x.infinite) return 1;
+  {
+    double vx, ex;
+    const double vr = r.get_d();
+    if (approx_root(x, vx, ex) && std::isfinite(vr)) {
+      const double er = std::numeric_limits<double>::epsilon() * std::fabs(vr) + 8 * std::numeric_limits<double>::min();
+      if (vx + ex < vr - er) return -1;
+      if (vx - ex > vr + er) return 1;
+    }
+  }
   return sign_sqrt1(x.p - r, x.q, x.D);
 }
 
