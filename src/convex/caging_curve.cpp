@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
+#include <mutex>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
@@ -482,12 +484,42 @@ struct CagingSolver::Impl {
     std::vector<ZPoly> A, B, C;  // edge j: g_j = c_y A_j - c_x B_j - C_j (common scale per j)
     std::vector<ZPoly> NX;       // edge j: x-component of the rotated direction (times w)
   };
-  std::vector<IntervalPolys> ipolys;
+  // Built on first use (a decision visits few intervals); guarded for concurrent decisions.
+  mutable std::vector<std::unique_ptr<IntervalPolys>> ipolys;
+  mutable std::mutex ipolys_mutex;
 
-  // The polynomials of one θ-line (fixed c) in one interval.
+  // The polynomials of one θ-line (fixed c) in one interval, each built on first use: a
+  // walk needs only the edge below c and its two end vertices.
   struct LinePolys {
-    std::vector<ZPoly> f;  // vertex v: sign(world x - c.x)
-    std::vector<ZPoly> g;  // edge j: sign(c left of edge j) (> 0 for all j: c inside)
+    const IntervalPolys* ip = nullptr;
+    mpz_class X, Dx, Y, Dy;
+    mutable std::vector<std::optional<ZPoly>> fc, gc;
+    static ZPoly comb(const mpz_class& a, const ZPoly& p, const mpz_class& b, const ZPoly& q) {
+      ZPoly r(std::max(p.size(), q.size()));
+      for (std::size_t i = 0; i < p.size(); ++i) r[i] += a * p[i];
+      for (std::size_t i = 0; i < q.size(); ++i) r[i] += b * q[i];
+      ztrim(r);
+      return r;
+    }
+    // vertex v: sign(world x - c.x)
+    const ZPoly& f(std::size_t v) const {
+      if (!fc[v]) {
+        ZPoly z = comb(Dx, ip->VX[v], mpz_class(-X), ip->W2);
+        zprimitive(z);
+        fc[v] = std::move(z);
+      }
+      return *fc[v];
+    }
+    // edge j: sign(c left of edge j) (> 0 for all j: c inside)
+    const ZPoly& g(std::size_t j) const {
+      if (!gc[j]) {
+        ZPoly z = comb(mpz_class(Y * Dx), ip->A[j], mpz_class(-X * Dy), ip->B[j]);
+        z = comb(mpz_class(1), z, mpz_class(-(Dx * Dy)), ip->C[j]);
+        zprimitive(z);
+        gc[j] = std::move(z);
+      }
+      return *gc[j];
+    }
   };
 
   static std::vector<ZPoly> common_z(const std::vector<Poly>& ps) {
@@ -504,53 +536,41 @@ struct CagingSolver::Impl {
     return out;
   }
 
-  void build_polys() {
-    const Poly w2{Exact(1), Exact(0), Exact(2), Exact(0), Exact(1)};
-    for (const auto& iv : space.intervals()) {
-      IntervalPolys ip;
+  const IntervalPolys& interval_polys(std::size_t interval) const {
+    std::lock_guard<std::mutex> lock(ipolys_mutex);
+    if (ipolys.empty()) ipolys.resize(space.intervals().size());
+    if (!ipolys[interval]) {
+      const CanonicalInterval& iv = space.intervals()[interval];
+      auto ip = std::make_unique<IntervalPolys>();
       if (iv.defined) {
+        const Poly w2{Exact(1), Exact(0), Exact(2), Exact(0), Exact(1)};
         const PolyWorld pw = poly_world(E, iv.e1, iv.e2, d);
         std::vector<Poly> vx = pw.x;
         vx.push_back(w2);
         auto z = common_z(vx);
-        ip.W2 = z.back();
+        ip->W2 = z.back();
         z.pop_back();
-        ip.VX = std::move(z);
+        ip->VX = std::move(z);
         for (std::size_t j = 0; j < n; ++j) {
           auto abc = common_z({pmul(pw.ux[j], w2), pmul(pw.uy[j], w2),
                                psub(pmul(pw.ux[j], pw.y[j]), pmul(pw.uy[j], pw.x[j]))});
-          ip.A.push_back(abc[0]);
-          ip.B.push_back(abc[1]);
-          ip.C.push_back(abc[2]);
-          ip.NX.push_back(to_z(pw.ux[j]));
+          ip->A.push_back(abc[0]);
+          ip->B.push_back(abc[1]);
+          ip->C.push_back(abc[2]);
+          ip->NX.push_back(to_z(pw.ux[j]));
         }
       }
-      ipolys.push_back(std::move(ip));
+      ipolys[interval] = std::move(ip);
     }
+    return *ipolys[interval];
   }
 
   LinePolys line_polys(std::size_t interval, const ExactPoint2& c) const {
-    const IntervalPolys& ip = ipolys[interval];
-    const mpz_class X = c.x.get_num(), Dx = c.x.get_den(), Y = c.y.get_num(), Dy = c.y.get_den();
     LinePolys lp;
-    auto comb = [](const mpz_class& a, const ZPoly& p, const mpz_class& b, const ZPoly& q) {
-      ZPoly r(std::max(p.size(), q.size()));
-      for (std::size_t i = 0; i < p.size(); ++i) r[i] += a * p[i];
-      for (std::size_t i = 0; i < q.size(); ++i) r[i] += b * q[i];
-      ztrim(r);
-      return r;
-    };
-    for (std::size_t v = 0; v < n; ++v) {
-      lp.f.push_back(comb(Dx, ip.VX[v], mpz_class(-X), ip.W2));
-      zprimitive(lp.f.back());
-    }
-    const mpz_class DxDy = Dx * Dy;
-    for (std::size_t j = 0; j < n; ++j) {
-      ZPoly g = comb(mpz_class(Y * Dx), ip.A[j], mpz_class(-X * Dy), ip.B[j]);
-      g = comb(mpz_class(1), g, mpz_class(-DxDy), ip.C[j]);
-      zprimitive(g);
-      lp.g.push_back(std::move(g));
-    }
+    lp.ip = &interval_polys(interval);
+    lp.X = c.x.get_num(), lp.Dx = c.x.get_den(), lp.Y = c.y.get_num(), lp.Dy = c.y.get_den();
+    lp.fc.resize(n);
+    lp.gc.resize(n);
     return lp;
   }
 
@@ -563,7 +583,6 @@ struct CagingSolver::Impl {
     }
     curves = two_finger_equilibrium_curves(space, options.equilibria, &skipped);
     build_segments();
-    build_polys();
   }
 
   void build_segments() {
@@ -606,7 +625,7 @@ struct CagingSolver::Impl {
   // leading coefficient).
   Status status_at(std::size_t interval, const LinePolys& lp, const Exact* t) const {
     const CanonicalInterval& iv = space.intervals()[interval];
-    const IntervalPolys& ip = ipolys[interval];
+    const IntervalPolys& ip = interval_polys(interval);
     auto sg = [&](const ZPoly& p, std::size_t nominal) {
       if (t) return zsign(p, *t);
       return p.size() > nominal ? sgn(p[nominal]) : 0;
@@ -614,9 +633,9 @@ struct CagingSolver::Impl {
     Status st;
     std::vector<int> o(n), f(n);
     bool all_pos = true;
-    for (std::size_t v = 0; v < n; ++v) f[v] = sg(lp.f[v], 4);
+    for (std::size_t v = 0; v < n; ++v) f[v] = sg(lp.f(v), 4);
     for (std::size_t j = 0; j < n; ++j) {
-      o[j] = sg(lp.g[j], 6);
+      o[j] = sg(lp.g(j), 6);
       if (o[j] <= 0) all_pos = false;
       if (o[j] == 0 && f[j] * f[(j + 1) % n] <= 0) st.on_boundary = true;
     }
@@ -784,7 +803,7 @@ struct CagingSolver::Impl {
   }
   bool leftward(std::size_t interval, std::size_t e) const {
     // NX is constant in sign inside an interval (edge_vertical is an event)
-    return zsign(ipolys[interval].NX[e], space.intervals()[interval].sample_t) < 0;
+    return zsign(interval_polys(interval).NX[e], space.intervals()[interval].sample_t) < 0;
   }
 
   // Nearest root of p strictly beyond cur (in walk direction), before `end` (nullopt: ±inf).
@@ -874,16 +893,16 @@ struct CagingSolver::Impl {
       if (start) cur = *start;
       else {
         Exact bnd = 1;
-        for (const auto* p : {&lp.g[span], &lp.f[span], &lp.f[(span + 1) % n]})
+        for (const auto* p : {&lp.g(span), &lp.f(span), &lp.f((span + 1) % n)})
           if (zdeg(*p) >= 1) bnd = std::max(bnd, cauchy_bound(*p));
         for (auto& e : eq) bnd = std::max(bnd, Exact(abs(e.r.lo) + abs(e.r.hi) + 1));
         cur = exact_root(dir > 0 ? Exact(-bnd - 1) : Exact(bnd + 1));
       }
       for (;;) {
         const std::size_t jl = (span + 1) % n;  // left end vertex of the span edge
-        std::optional<Root> rg = nearest_root(lp.g[span], cur, end, dir);
-        std::optional<Root> rl = nearest_root(lp.f[jl], cur, end, dir);
-        std::optional<Root> rr = nearest_root(lp.f[span], cur, end, dir);
+        std::optional<Root> rg = nearest_root(lp.g(span), cur, end, dir);
+        std::optional<Root> rl = nearest_root(lp.f(jl), cur, end, dir);
+        std::optional<Root> rr = nearest_root(lp.f(span), cur, end, dir);
         // the nearest event and its kind
         std::optional<Root> best;
         int kind = -1;  // 0: g, 1: left vertex, 2: right vertex
@@ -906,10 +925,10 @@ struct CagingSolver::Impl {
         const double al = alpha_of_t(0.5 * (best->lo.get_d() + best->hi.get_d()));
         if (tie) return {false, true, "simultaneous events (c passes a vertex of P exactly)", al};
         if (kind == 0) {
-          if (mult_parity_sign_change(lp.g[span], *best))
+          if (mult_parity_sign_change(lp.g(span), *best))
             return {true, false, "blocked: c enters P[theta] through edge " + std::to_string(span), al};
         } else {
-          const ZPoly& fp = kind == 1 ? lp.f[jl] : lp.f[span];
+          const ZPoly& fp = kind == 1 ? lp.f(jl) : lp.f(span);
           if (mult_parity_sign_change(fp, *best)) {
             const std::size_t nj = kind == 1 ? jl : (span + n - 1) % n;
             if (!leftward(iv, nj))
@@ -931,8 +950,8 @@ struct CagingSolver::Impl {
       const Seg& jseg = dir > 0 ? sg : segs[ns];  // the segment whose `next` is this junction
       if (jseg.next == Junction::infinity) {
         // t = inf inside the same interval: zero values there are ties
-        for (const auto* p : {&lp.g[span], &lp.f[span], &lp.f[(span + 1) % n]}) {
-          const std::size_t nominal = p == &lp.g[span] ? 6 : 4;
+        for (const auto* p : {&lp.g(span), &lp.f(span), &lp.f((span + 1) % n)}) {
+          const std::size_t nominal = p == &lp.g(span) ? 6 : 4;
           if (!(p->size() > nominal && sgn((*p)[nominal]) != 0))
             return {false, true, "event exactly at alpha = pi", M_PI};
         }

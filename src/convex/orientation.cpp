@@ -168,6 +168,28 @@ std::vector<OrientationRoot> real_roots(const Exact& a, const Exact& b, const Ex
 
 int sign_trig_at(const OrientationRoot& r, const Exact& A, const Exact& B, const Exact& C) {
   if (r.infinite) return sgn(C - A);
+  {
+    // Filter: f(t) = k2 t^2 + k1 t + k0 at the double t~ with |t~ - t| <= et; the error is at
+    // most |f'(t~)| et + 3 |k2| et^2 (Taylor, exact for a quadratic; doubled for the rounding of k_i) plus the rounding of the
+    // coefficients (one truncation each) and of Horner's scheme (a few eps of the absolute
+    // terms): bounded by 16 eps sum |k_i| |t~|^i; the exact evaluation runs otherwise.
+    double t, et;
+    const double a = A.get_d(), b = B.get_d(), c = C.get_d();
+    if (approx_root(r, t, et) && std::isfinite(a) && std::isfinite(b) && std::isfinite(c)) {
+      const double k2 = c - a, k1 = 2 * b, k0 = a + c;
+      const double v = (k2 * t + k1) * t + k0;
+      const double at = std::fabs(t);
+      const double eps = std::numeric_limits<double>::epsilon();
+      const double abs_terms = (std::fabs(a) + std::fabs(c)) * at * at + 2 * std::fabs(b) * at +
+                               std::fabs(a) + std::fabs(c);
+      const double err = 2 * ((2 * std::fabs(k2) * at + std::fabs(k1)) * et + 3 * std::fabs(k2) * et * et) +
+                         16 * eps * abs_terms + 8 * std::numeric_limits<double>::min();
+      if (std::isfinite(v) && std::isfinite(err)) {
+        if (v > err) return 1;
+        if (v < -err) return -1;
+      }
+    }
+  }
   // (1 + t^2) > 0, so the sign is that of (C - A) t^2 + 2 B t + (A + C) at t = p + q sqrt D.
   const QD t{r.p, r.q};
   const QD t2 = mul(t, t, r.D);
