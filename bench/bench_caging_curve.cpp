@@ -73,13 +73,14 @@ void BM_Decide(benchmark::State& state) {
     cs.push_back({Exact(x.get_d()), Exact(top.get_d() + 1e-3 * Exact(xmax - xmin).get_d())});
   }
   std::size_t caging = 0;
+  // warm: the per-interval polynomials are built on first use (their cost is in BM_CagingSet)
+  for (const auto& c : cs) benchmark::DoNotOptimize(solver.decide_canonical(s.o, c));
   for (auto _ : state) {
     caging = 0;
     for (const auto& c : cs) caging += solver.decide_canonical(s.o, c).verdict == CageVerdict::caging;
   }
   state.counters["n"] = static_cast<double>(state.range(0));
-  state.counters["per_decision_ms"] = benchmark::Counter(8e3, benchmark::Counter::kIsIterationInvariantRate |
-                                                                  benchmark::Counter::kInvert);
+  state.counters["decisions"] = 8;
   state.counters["caging_of_8"] = static_cast<double>(caging);
 }
 

@@ -620,24 +620,20 @@ struct CagingSolver::Impl {
     std::string why;
   };
 
-  // Status of c at t (rational), or at t = infinity (alpha = pi) when t is null. Signs of the
-  // line polynomials (nominal degrees: f 4, g 6, NX 2; at infinity the sign of the nominal
-  // leading coefficient).
-  Status status_at(std::size_t interval, const LinePolys& lp, const Exact* t) const {
+  // Status of c at a rational orientation (cos, sin) of an interval, from the exact world
+  // vertices (used once per decision, at alpha itself; the walk uses the line polynomials).
+  Status status_exact(std::size_t interval, const Exact& cs, const Exact& sn, const ExactPoint2& c) const {
     const CanonicalInterval& iv = space.intervals()[interval];
-    const IntervalPolys& ip = interval_polys(interval);
-    auto sg = [&](const ZPoly& p, std::size_t nominal) {
-      if (t) return zsign(p, *t);
-      return p.size() > nominal ? sgn(p[nominal]) : 0;
-    };
+    const WorldPts<Exact> w = world_vertices<Exact>(E, iv.e1, iv.e2, d, cs, sn);
     Status st;
     std::vector<int> o(n), f(n);
     bool all_pos = true;
-    for (std::size_t v = 0; v < n; ++v) f[v] = sg(lp.f(v), 4);
+    for (std::size_t v = 0; v < n; ++v) f[v] = sgn(w.x[v] - c.x);
     for (std::size_t j = 0; j < n; ++j) {
-      o[j] = sg(lp.g(j), 6);
+      const std::size_t k = (j + 1) % n;
+      o[j] = sgn((w.x[k] - w.x[j]) * (c.y - w.y[j]) - (w.y[k] - w.y[j]) * (c.x - w.x[j]));
       if (o[j] <= 0) all_pos = false;
-      if (o[j] == 0 && f[j] * f[(j + 1) % n] <= 0) st.on_boundary = true;
+      if (o[j] == 0 && f[j] * f[k] <= 0) st.on_boundary = true;
     }
     if (all_pos) {
       st.kind = Kind::inside;
@@ -646,13 +642,12 @@ struct CagingSolver::Impl {
     bool above_some = false;
     for (std::size_t j = 0; j < n; ++j) {
       const std::size_t k = (j + 1) % n;
-      if (sg(ip.NX[j], 2) >= 0) continue;  // upper chain: edges running leftwards (CCW)
-      if (f[k] > 0 || f[j] < 0) continue;  // x not in [x_k, x_j]
-      if (o[j] > 0) continue;              // c below this upper edge (and outside P): below P
+      if (!(w.x[k] < w.x[j])) continue;  // upper chain: edges running leftwards (CCW)
+      if (f[k] > 0 || f[j] < 0) continue;
+      if (o[j] > 0) continue;
       above_some = true;
       if (st.span < 0) st.span = static_cast<long>(j);
-      if (std::find(iv.triangular_edges.begin(), iv.triangular_edges.end(), j) !=
-          iv.triangular_edges.end()) {
+      if (triangular_in(interval, j)) {
         st.kind = Kind::enclosing;
         st.span = static_cast<long>(j);
         return st;
@@ -999,8 +994,7 @@ struct CagingSolver::Impl {
                        "P[alpha] does not exist at this orientation (base diameter < d)");
     CanonicalDecision out;
     Exact cs = o.cos(), sn = o.sin();
-    const LinePolys lp0 = line_polys(*k, c);
-    const Status st = status_at(*k, lp0, o.infinite ? nullptr : &o.t);
+    const Status st = status_exact(*k, cs, sn, c);
     if (st.kind == Kind::inside) {
       out.verdict = CageVerdict::non_caging;
       out.reason = "c inside P[alpha] (not a valid arrangement)";
