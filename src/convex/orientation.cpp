@@ -221,32 +221,46 @@ void bracket(const OrientationRoot& x, const Exact& width, Exact& lo, Exact& hi)
 }
 }  // namespace
 
+namespace {
+Exact floor_q(const Exact& v) {
+  mpz_class f;
+  mpz_fdiv_q(f.get_mpz_t(), v.get_num_mpz_t(), v.get_den_mpz_t());
+  return Exact(f);
+}
+// The simplest rational (smallest denominator, then numerator) strictly inside (lo, hi),
+// lo < hi, by the continued-fraction walk of the Stern-Brocot tree. Short samples keep the
+// rotated coordinates of every later exact evaluation small (docs/convex.md, "Cost").
+Exact simplest_between(const Exact& lo, const Exact& hi) {
+  const Exact fl = floor_q(lo);
+  if (fl + 1 < hi) return fl + 1;
+  // lo, hi in [fl, fl + 1]: fl + 1 / (simplest in (1 / (hi - fl), 1 / (lo - fl)))
+  const Exact a = 1 / (hi - fl);
+  if (lo == fl) return Exact(fl + 1 / (floor_q(a) + 1));
+  const Exact b = 1 / (lo - fl);
+  return Exact(fl + 1 / simplest_between(a, b));
+}
+}  // namespace
+
 Exact rational_above(const OrientationRoot& x) {
   Exact lo, hi;
   bracket(x, Exact(1), lo, hi);
-  return hi;
+  return floor_q(hi) + 1;
 }
 Exact rational_below(const OrientationRoot& x) {
   Exact lo, hi;
   bracket(x, Exact(1), lo, hi);
-  return lo;
+  return floor_q(lo);
 }
 
 Exact rational_between(const OrientationRoot& x, const OrientationRoot& y) {
   if (y.infinite) return rational_above(x) + 1;
   if (compare(x, y) >= 0) throw std::invalid_argument("rational_between: x >= y");
-  // Shrink brackets until they separate; prefer short dyadic-looking numbers from doubles.
-  const double mid = 0.5 * (x.t_double() + y.t_double());
-  if (std::isfinite(mid)) {
-    const Exact m(mid);
-    if (compare(x, m) < 0 && compare(y, m) > 0) return m;
-  }
   Exact w(1);
   for (;;) {
     Exact xl, xh, yl, yh;
     bracket(x, w, xl, xh);
     bracket(y, w, yl, yh);
-    if (xh < yl) return (xh + yl) / 2;
+    if (xh < yl) return simplest_between(xh, yl);  // x < xh < result < yl < y
     w /= 1024;
   }
 }
