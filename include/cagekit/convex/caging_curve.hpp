@@ -25,8 +25,9 @@
 // decides every cell between roots at a rational sample. No floating-point number decides.
 //
 // This is an exact simpler algorithm than the thesis's divide-and-conquer envelope (7.5),
-// justified by the same lemmas: it decides one placement of the third finger exactly in
-// O(n) polynomial root isolations per visited interval of canonical space. K(α) itself is
+// justified by the same lemmas: it decides one placement of the third finger exactly; the
+// walk follows the edge of P[θ] below c and isolates only the roots of its three polynomials
+// (the edge and its two end vertices) at a time, plus the O(n) equilibrium circles at c's x. K(α) itself is
 // then traced (drawing/reports only, doubles) by bisection in y of the exact membership at
 // sampled x (Lemma 6.2.10 makes every column of C(α) an interval above P[α]). The exact
 // break points and algebraic pieces of K(α) (Theorem 7.5.9) are NOT computed: the traced
