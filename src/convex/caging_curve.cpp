@@ -1199,6 +1199,7 @@ ConvexCagingSet CagingSolver::caging_set(const ExactPlacement& q_in, const Cagin
     if (!r.decreasing.blocked && !r.decreasing.witness.empty()) return r.decreasing.witness;
     return r.reason;
   };
+  std::optional<Exact> prev_top;
   for (std::size_t k = 0; k < N; ++k) {
     const double xd = to_double(xmin) + (static_cast<double>(k) + 0.5) / static_cast<double>(N) *
                                             to_double(xmax - xmin);
@@ -1208,28 +1209,62 @@ ConvexCagingSet CagingSolver::caging_set(const ExactPlacement& q_in, const Cagin
     col.x = xd;
     const Exact bottom = upper_at(w, x);
     col.bottom = col.top = to_double(bottom);
-    Exact lo = bottom + Exact(1e-7 * span);
-    CanonicalDecision r0 = decide(q, ExactPoint2{x, lo});
-    ++out.decisions;
-    if (r0.verdict != CageVerdict::caging) {
-      col.witness = witness_of(r0);
-      out.columns.push_back(col);
-      continue;
+    // Bracket K at x, starting from the previous column's top when there is one (K is
+    // continuous between its break points, so this usually saves most bisection steps), then
+    // bisect to the same final width as a plain bisection of [P, P + 4 span] in
+    // `bisection_steps` steps. Every probe is an exact decision.
+    const Exact floor_y = bottom + Exact(1e-7 * span);
+    const Exact tol = Exact(std::ldexp(4 * span, -opt.bisection_steps));
+    auto probe = [&](const Exact& y, std::string* wit) {
+      const CanonicalDecision r = decide(q, ExactPoint2{x, y});
+      ++out.decisions;
+      if (r.verdict == CageVerdict::caging) return true;
+      if (wit) *wit = witness_of(r);
+      return false;
+    };
+    std::string wit;
+    Exact lo, hi;
+    bool have = false;
+    if (prev_top && *prev_top > floor_y) {
+      Exact step = Exact(1e-3 * span);
+      if (probe(*prev_top, &wit)) {
+        lo = *prev_top;
+        for (hi = lo + step; probe(hi, &wit); hi = lo + step) {
+          lo = hi;
+          step *= 4;
+          if (step > Exact(8 * span))
+            throw std::logic_error("caging set: a caging point far above P (C(q) is bounded by X[alpha])");
+        }
+        have = true;
+      } else {
+        hi = *prev_top;
+        for (lo = hi - step; lo > floor_y && !probe(lo, &wit); lo = hi - step) {
+          hi = lo;
+          step *= 4;
+        }
+        if (lo > floor_y) have = true;
+      }
     }
-    Exact hi = bottom + Exact(4 * span);
-    CanonicalDecision rh = decide(q, ExactPoint2{x, hi});
-    ++out.decisions;
-    if (rh.verdict == CageVerdict::caging)
-      throw std::logic_error("caging set: a caging point far above P (C(q) is bounded by X[alpha])");
-    std::string wit = witness_of(rh);
-    for (int s = 0; s < opt.bisection_steps; ++s) {
+    if (!have) {
+      lo = floor_y;
+      std::string w0;
+      if (!probe(lo, &w0)) {
+        col.witness = w0;
+        out.columns.push_back(col);
+        prev_top.reset();
+        continue;
+      }
+      hi = bottom + Exact(4 * span);
+      if (probe(hi, &wit))
+        throw std::logic_error("caging set: a caging point far above P (C(q) is bounded by X[alpha])");
+    }
+    while (hi - lo > tol) {
       Exact mid(0.5 * (lo.get_d() + hi.get_d()));
       if (!(lo < mid && mid < hi)) mid = (lo + hi) / 2;
-      const CanonicalDecision rm = decide(q, ExactPoint2{x, mid});
-      ++out.decisions;
-      if (rm.verdict == CageVerdict::caging) lo = mid;
-      else hi = mid, wit = witness_of(rm);
+      if (probe(mid, &wit)) lo = mid;
+      else hi = mid;
     }
+    prev_top = lo;
     col.top = to_double(lo);
     col.witness = wit;
     out.columns.push_back(col);
