@@ -35,7 +35,7 @@ struct CanonicalArgs {
   std::vector<double> third;  // optional third finger (x, y) at P[alpha]
   bool caging_set = false;    // with --at: K(alpha) and C(alpha)
   std::string caging_svg;     // with --at: draw C(alpha) shaded, K bold
-  std::size_t columns = 160;  // x samples of the traced K
+  std::size_t columns = 96;   // x samples of the traced K
 };
 
 // P[alpha], C(alpha) shaded, K(alpha) bold, the fingers (thesis frame).
@@ -331,7 +331,7 @@ void add_canonical_command(CLI::App& app) {
                 "membership, Lemma 7.4.2; K traced by bisection for reports); with --third also the "
                 "exact verdict of that finger");
   sub->add_option("--caging-svg", a->caging_svg, "with --at: draw C(alpha) shaded and K(alpha) bold");
-  sub->add_option("--columns", a->columns, "x samples of the traced K(alpha) (default 160)");
+  sub->add_option("--columns", a->columns, "x samples of the traced K(alpha) (default 96)");
   set_example(sub, "cagekit canonical hexagon.json --distance 1.2 --svg canonical.svg --json");
   sub->callback([a] {
     const Polygon P = read_polygon(a->path);

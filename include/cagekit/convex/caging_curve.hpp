@@ -101,8 +101,9 @@ struct ConvexCagingSet {
 };
 
 struct CagingCurveOptions {
-  std::size_t columns = 160;        // x samples over P[q]'s x-range
-  int bisection_steps = 30;         // per column (each is one exact decision)
+  std::size_t columns = 96;         // x samples over P[q]'s x-range
+  int bisection_steps = 20;         // final width of K at a column: 4 * size(P) * 2^-steps
+                                    // (each probe is one exact decision)
   EquilibriumOptions equilibria{true};  // skip antiparallel families (listed in `skipped`)
 };
 
