@@ -4,6 +4,7 @@
 #include "cagekit/convex/orientation.hpp"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -92,8 +93,32 @@ std::string OrientationRoot::describe() const {
   return o.str();
 }
 
+namespace {
+// Floating-point filter (docs/convex.md, "Cost"): t = p + q sqrt(D) evaluated in double has
+// absolute error below 16 eps (|p| + |q| sqrt(D)) plus underflow slack (the conversions to
+// double, the square root, the product and the sum each add at most one rounding relative to
+// their operands, and no cancellation bound is needed because the bound is on |p| + |q|√D).
+// The exact comparison runs only when the two error intervals overlap.
+bool approx_root(const OrientationRoot& r, double& v, double& e) {
+  const double p = r.p.get_d(), q = r.q.get_d(), D = r.D.get_d();
+  if (!std::isfinite(p) || !std::isfinite(q) || !std::isfinite(D) || D < 0) return false;
+  const double sq = std::sqrt(D);
+  v = p + q * sq;
+  e = 16 * std::numeric_limits<double>::epsilon() * (std::fabs(p) + std::fabs(q) * sq) +
+      8 * std::numeric_limits<double>::min();
+  return std::isfinite(v) && std::isfinite(e);
+}
+}  // namespace
+
 int compare(const OrientationRoot& x, const OrientationRoot& y) {
   if (x.infinite || y.infinite) return (x.infinite ? 1 : 0) - (y.infinite ? 1 : 0);
+  {
+    double vx, ex, vy, ey;
+    if (approx_root(x, vx, ex) && approx_root(y, vy, ey)) {
+      if (vx + ex < vy - ey) return -1;
+      if (vx - ex > vy + ey) return 1;
+    }
+  }
   // sign((px - py) + qx sqrt(Dx) - qy sqrt(Dy))
   if (x.D == y.D) return sign_sqrt1(x.p - y.p, x.q - y.q, x.D);
   return sign_sqrt2(x.p - y.p, x.q, x.D, Exact(-y.q), y.D);
@@ -101,6 +126,15 @@ int compare(const OrientationRoot& x, const OrientationRoot& y) {
 
 int compare(const OrientationRoot& x, const Exact& r) {
   if (x.infinite) return 1;
+  {
+    double vx, ex;
+    const double vr = r.get_d();
+    if (approx_root(x, vx, ex) && std::isfinite(vr)) {
+      const double er = std::numeric_limits<double>::epsilon() * std::fabs(vr) + 8 * std::numeric_limits<double>::min();
+      if (vx + ex < vr - er) return -1;
+      if (vx - ex > vr + er) return 1;
+    }
+  }
   return sign_sqrt1(x.p - r, x.q, x.D);
 }
 
@@ -134,6 +168,28 @@ std::vector<OrientationRoot> real_roots(const Exact& a, const Exact& b, const Ex
 
 int sign_trig_at(const OrientationRoot& r, const Exact& A, const Exact& B, const Exact& C) {
   if (r.infinite) return sgn(C - A);
+  {
+    // Filter: f(t) = k2 t^2 + k1 t + k0 at the double t~ with |t~ - t| <= et; the error is at
+    // most |f'(t~)| et + 3 |k2| et^2 (Taylor, exact for a quadratic; doubled for the rounding of k_i) plus the rounding of the
+    // coefficients (one truncation each) and of Horner's scheme (a few eps of the absolute
+    // terms): bounded by 16 eps sum |k_i| |t~|^i; the exact evaluation runs otherwise.
+    double t, et;
+    const double a = A.get_d(), b = B.get_d(), c = C.get_d();
+    if (approx_root(r, t, et) && std::isfinite(a) && std::isfinite(b) && std::isfinite(c)) {
+      const double k2 = c - a, k1 = 2 * b, k0 = a + c;
+      const double v = (k2 * t + k1) * t + k0;
+      const double at = std::fabs(t);
+      const double eps = std::numeric_limits<double>::epsilon();
+      const double abs_terms = (std::fabs(a) + std::fabs(c)) * at * at + 2 * std::fabs(b) * at +
+                               std::fabs(a) + std::fabs(c);
+      const double err = 2 * ((2 * std::fabs(k2) * at + std::fabs(k1)) * et + 3 * std::fabs(k2) * et * et) +
+                         16 * eps * abs_terms + 8 * std::numeric_limits<double>::min();
+      if (std::isfinite(v) && std::isfinite(err)) {
+        if (v > err) return 1;
+        if (v < -err) return -1;
+      }
+    }
+  }
   // (1 + t^2) > 0, so the sign is that of (C - A) t^2 + 2 B t + (A + C) at t = p + q sqrt D.
   const QD t{r.p, r.q};
   const QD t2 = mul(t, t, r.D);
@@ -165,32 +221,46 @@ void bracket(const OrientationRoot& x, const Exact& width, Exact& lo, Exact& hi)
 }
 }  // namespace
 
+namespace {
+Exact floor_q(const Exact& v) {
+  mpz_class f;
+  mpz_fdiv_q(f.get_mpz_t(), v.get_num_mpz_t(), v.get_den_mpz_t());
+  return Exact(f);
+}
+// The simplest rational (smallest denominator, then numerator) strictly inside (lo, hi),
+// lo < hi, by the continued-fraction walk of the Stern-Brocot tree. Short samples keep the
+// rotated coordinates of every later exact evaluation small (docs/convex.md, "Cost").
+Exact simplest_between(const Exact& lo, const Exact& hi) {
+  const Exact fl = floor_q(lo);
+  if (fl + 1 < hi) return fl + 1;
+  // lo, hi in [fl, fl + 1]: fl + 1 / (simplest in (1 / (hi - fl), 1 / (lo - fl)))
+  const Exact a = 1 / (hi - fl);
+  if (lo == fl) return Exact(fl + 1 / (floor_q(a) + 1));
+  const Exact b = 1 / (lo - fl);
+  return Exact(fl + 1 / simplest_between(a, b));
+}
+}  // namespace
+
 Exact rational_above(const OrientationRoot& x) {
   Exact lo, hi;
   bracket(x, Exact(1), lo, hi);
-  return hi;
+  return floor_q(hi) + 1;
 }
 Exact rational_below(const OrientationRoot& x) {
   Exact lo, hi;
   bracket(x, Exact(1), lo, hi);
-  return lo;
+  return floor_q(lo);
 }
 
 Exact rational_between(const OrientationRoot& x, const OrientationRoot& y) {
   if (y.infinite) return rational_above(x) + 1;
   if (compare(x, y) >= 0) throw std::invalid_argument("rational_between: x >= y");
-  // Shrink brackets until they separate; prefer short dyadic-looking numbers from doubles.
-  const double mid = 0.5 * (x.t_double() + y.t_double());
-  if (std::isfinite(mid)) {
-    const Exact m(mid);
-    if (compare(x, m) < 0 && compare(y, m) > 0) return m;
-  }
   Exact w(1);
   for (;;) {
     Exact xl, xh, yl, yh;
     bracket(x, w, xl, xh);
     bracket(y, w, yl, yh);
-    if (xh < yl) return (xh + yl) / 2;
+    if (xh < yl) return simplest_between(xh, yl);  // x < xh < result < yl < y
     w /= 1024;
   }
 }
