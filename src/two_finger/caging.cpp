@@ -200,21 +200,13 @@ struct CagingQuery::Impl {
     if (a == b || t < -dot_err) branch = 0;
     else if (t > len2 + dot_err) branch = 1;
     else if (t > dot_err && t < len2 - dot_err) branch = 2;
-    else {
-      const P2<Exact>& Pe = X[p];
-      const P2<Exact>& Ae = X[a];
-      const P2<Exact>& Be = X[b];
-      const Exact ex = Be.x - Ae.x, ey = Be.y - Ae.y;
-      const Exact te = ex * (Pe.x - Ae.x) + ey * (Pe.y - Ae.y);
-      const Exact le = ex * ex + ey * ey;
-      branch = sgn(te) <= 0 ? 0 : te >= le ? 1 : 2;
-    }
+    else branch = exact_branch(p, a, b);
     Witness w;
     double d;
     if (branch <= 1) {
       const int q = branch == 0 ? a : b;
       const P2<double>& Q = D[q];
-      if (P.y == Q.y && X[p].y == X[q].y) {
+      if (yrank[p] == yrank[q]) {
         // Same ordinate: the horizontal gap (the same value also arises from walls).
         w = {-2, std::min(xrep[p], xrep[q]), std::max(xrep[p], xrep[q])};
         d = (P.x - Q.x) * (P.x - Q.x);
@@ -244,6 +236,33 @@ struct CagingQuery::Impl {
   }
   void finish(WDist& m) const { m.sure = m.second - m.w > 2 * err; }
   std::vector<int> xrep;  // per vertex: the smallest vertex id with the same abscissa
+  std::vector<int> yrank;  // per vertex: rank of its exact ordinate (equal ordinates, equal rank)
+
+  // Exact nearest feature of segment [a, b] (a != b) to p: 0 endpoint a, 1 endpoint b,
+  // 2 interior; with te = (b-a).(p-a), le = |b-a|^2: te <= 0 -> 0, te >= le -> 1, else 2.
+  // Abscissae are doubles (exact) and ordinates are ranked exactly once, so vertical and
+  // horizontal segments -- walls, box sides, and nearly all near-degenerate cases -- need no
+  // rational arithmetic: there te = (yb-ya)(yp-ya) and te >= le iff (yb-ya)(yp-yb) >= 0
+  // (resp. with abscissae).
+  int exact_branch(int p, int a, int b) const {
+    auto sg = [](auto u, auto v) { return (u > v) - (u < v); };
+    int s_ab, s_ap, s_bp;
+    if (D[a].x == D[b].x) {
+      s_ab = sg(yrank[b], yrank[a]), s_ap = sg(yrank[p], yrank[a]), s_bp = sg(yrank[p], yrank[b]);
+    } else if (yrank[a] == yrank[b]) {
+      s_ab = sg(D[b].x, D[a].x), s_ap = sg(D[p].x, D[a].x), s_bp = sg(D[p].x, D[b].x);
+    } else {
+      const P2<Exact>& Pe = X[p];
+      const P2<Exact>& Ae = X[a];
+      const P2<Exact>& Be = X[b];
+      const Exact ex = Be.x - Ae.x, ey = Be.y - Ae.y;
+      const Exact te = ex * (Pe.x - Ae.x) + ey * (Pe.y - Ae.y);
+      const Exact le = ex * ex + ey * ey;
+      return sgn(te) <= 0 ? 0 : te >= le ? 1 : 2;
+    }
+    if (s_ab * s_ap <= 0) return 0;
+    return s_ab * s_bp >= 0 ? 1 : 2;
+  }
   Exact exact_ps(const Witness& w) const {
     if (w.p == -2) {
       const Exact g = X[w.a].x - X[w.b].x;
@@ -458,10 +477,8 @@ void CagingQuery::Impl::build_stretching() {
     const double d2 = (Q.x - W.x) * (U.x - W.x) + (Q.y - W.y) * (U.y - W.y);
     if (d1 < -dot_err || d2 < -dot_err) return false;
     if (d1 > dot_err && d2 > dot_err) return true;
-    const P2<Exact> Qe = xv(static_cast<int>(q)), Ue = xv(u), We = xv(w);
-    const Exact e1 = (Qe.x - Ue.x) * (We.x - Ue.x) + (Qe.y - Ue.y) * (We.y - Ue.y);
-    const Exact e2 = (Qe.x - We.x) * (Ue.x - We.x) + (Qe.y - We.y) * (Ue.y - We.y);
-    return sgn(e1) > 0 && sgn(e2) > 0;
+    // Exact: the projection is strictly inside iff the nearest feature is the interior.
+    return exact_branch(static_cast<int>(q), u, w) == 2;
   };
   std::vector<Event> ev;
   ev.reserve(N + N / 2);
@@ -694,6 +711,18 @@ CagingQuery CagingQuery::build(const Polygon& polygon, const TwoFingerOptions& o
   for (const auto& v : m.vd.vertices()) {
     m.D.push_back({v.approx.x, v.approx.y});
     m.X.push_back({to_exact(v.x), v.y});
+  }
+  {
+    // Exact ranks of the ordinates: sorted by the nearest doubles (rounding is monotone, so
+    // different doubles order the exact values the same way), exact comparison on equal ones.
+    std::vector<int> order(m.X.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [&](int u, int w) {
+      return m.D[u].y != m.D[w].y ? m.D[u].y < m.D[w].y : m.X[u].y < m.X[w].y;
+    });
+    m.yrank.assign(m.X.size(), 0);
+    for (std::size_t k = 1; k < order.size(); ++k)
+      m.yrank[order[k]] = m.yrank[order[k - 1]] + (m.X[order[k]].y == m.X[order[k - 1]].y ? 0 : 1);
   }
   m.stats.seconds_decomposition = seconds_since(t0);
   // Node indices of the sweeps are 32-bit (4 bytes per node keeps n = 1000 at ~40 MB).
