@@ -149,6 +149,16 @@ struct Event {
   std::uint64_t ref;  // what it is (recomputable exactly)
 };
 
+/// |u - v| for doubles u, v as the pair (s, e) with s = fl(|u - v|) and e = |u - v| - s exactly
+/// (TwoSum, error-free under round-to-nearest). s is the rounding of the exact value, so equal
+/// exact values give equal pairs, and lexicographic order on (s, e) is the exact order of
+/// |u - v| (rounding is monotone; e breaks ties of s).
+inline std::pair<double, double> abs_diff_exact(double u, double v) {
+  if (u < v) std::swap(u, v);
+  const double s = u - v, bb = s - u;
+  return {s, (u - (s - bb)) + (-v - bb)};
+}
+
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -263,6 +273,21 @@ struct CagingQuery::Impl {
     if (s_ab * s_ap <= 0) return 0;
     return s_ab * s_bp >= 0 ? 1 : 2;
   }
+  std::vector<std::uint8_t> y_is_double;  // per vertex: the exact ordinate is its double
+  /// When the exact value of w is (u - v)^2 for two doubles u, v -- a horizontal gap between
+  /// two abscissae, or two vertices on one vertical line with double ordinates -- its exact
+  /// sort key |u - v| as an error-free pair (no rational arithmetic needed).
+  bool diff_key(const Witness& w, std::pair<double, double>& key) const {
+    if (w.p == -2) {
+      key = abs_diff_exact(D[w.a].x, D[w.b].x);
+      return true;
+    }
+    if (w.a == w.b && D[w.p].x == D[w.a].x && y_is_double[w.p] && y_is_double[w.a]) {
+      key = abs_diff_exact(D[w.p].y, D[w.a].y);
+      return true;
+    }
+    return false;
+  }
   Exact exact_ps(const Witness& w) const {
     if (w.p == -2) {
       const Exact g = X[w.a].x - X[w.b].x;
@@ -375,6 +400,8 @@ void CagingQuery::Impl::sort_events(std::vector<Event>& ev, bool decreasing, boo
     Exact x;
   };
   std::vector<Item> buf;
+  std::vector<std::pair<double, double>> key_buf;
+  std::vector<std::size_t> idx_buf;
   while (i < ev.size()) {
     std::size_t j = i + 1;
     while (j < ev.size() && std::fabs(ev[j].w - ev[j - 1].w) <= 2 * err) ++j;
@@ -385,7 +412,21 @@ void CagingQuery::Impl::sort_events(std::vector<Event>& ev, bool decreasing, boo
         buf.push_back({squeezing ? sq_wdist(ev[k].ref) : st_wdist(ev[k].ref), ev[k], Exact()});
         if (!buf.back().wd.sure || !(buf.back().wd.wit == buf.front().wd.wit)) uniform = false;
       }
-      if (!uniform) {
+      bool keyed = !uniform;
+      std::vector<std::pair<double, double>>& keys = key_buf;
+      keys.resize(buf.size());
+      for (std::size_t k = 0; k < buf.size() && keyed; ++k) keyed = buf[k].wd.sure && diff_key(buf[k].wd.wit, keys[k]);
+      if (keyed) {
+        // Every value is the square of a difference of two doubles: exact order without GMP.
+        std::vector<std::size_t>& idx = idx_buf;
+        idx.resize(buf.size());
+        std::iota(idx.begin(), idx.end(), std::size_t{0});
+        std::sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) {
+          return decreasing ? keys[b] < keys[a] : keys[a] < keys[b];
+        });
+        for (std::size_t k = i; k < j; ++k) ev[k] = buf[idx[k - i]].e;
+        stats.keyed_resolutions += buf.size();
+      } else if (!uniform) {
         std::sort(buf.begin(), buf.end(), [](const Item& a, const Item& b) { return a.wd.wit < b.wd.wit; });
         for (std::size_t k = 0; k < buf.size(); ++k) {
           if (k > 0 && buf[k].wd.sure && buf[k - 1].wd.sure && buf[k].wd.wit == buf[k - 1].wd.wit) {
@@ -712,6 +753,7 @@ CagingQuery CagingQuery::build(const Polygon& polygon, const TwoFingerOptions& o
     m.D.push_back({v.approx.x, v.approx.y});
     m.X.push_back({to_exact(v.x), v.y});
   }
+  for (const auto& v : m.vd.vertices()) m.y_is_double.push_back(v.y == Exact(v.approx.y) ? 1 : 0);
   {
     // Exact ranks of the ordinates: sorted by the nearest doubles (rounding is monotone, so
     // different doubles order the exact values the same way), exact comparison on equal ones.
