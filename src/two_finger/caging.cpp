@@ -21,6 +21,7 @@
 #include "cagekit/geometry/errors.hpp"
 #include "cagekit/geometry/predicates.hpp"
 #include "cagekit/geometry/vertical_decomposition.hpp"
+#include "cagekit/two_finger/extremal_grasps.hpp"
 
 namespace cagekit::two_finger {
 
@@ -32,6 +33,17 @@ const char* to_string(CageKind k) {
     case CageKind::both: return "both";
   }
   return "none";
+}
+
+const char* to_string(BuildPath p) {
+  switch (p) {
+    case BuildPath::full: return "full";
+    case BuildPath::squeezing_only: return "squeezing-only";
+    case BuildPath::stretching_only: return "stretching-only";
+    case BuildPath::no_extremal_grasp: return "no-extremal-grasp";
+    case BuildPath::convex: return "convex";
+  }
+  return "full";
 }
 
 namespace {
@@ -170,6 +182,8 @@ struct CagingQuery::Impl {
   BoundingBox box;
   VerticalDecomposition vd;
   bool fast_path = false;
+  bool sq_skip = false, st_skip = false;  // sweeps proven empty by the chapter 4 scan
+  bool filtered_ties = true;
   BuildStats stats;
   double err = 0;  // absolute error bound of every double squared distance below (see docs)
 
@@ -257,9 +271,9 @@ struct CagingQuery::Impl {
   int exact_branch(int p, int a, int b) const {
     auto sg = [](auto u, auto v) { return (u > v) - (u < v); };
     int s_ab, s_ap, s_bp;
-    if (D[a].x == D[b].x) {
+    if (filtered_ties && D[a].x == D[b].x) {
       s_ab = sg(yrank[b], yrank[a]), s_ap = sg(yrank[p], yrank[a]), s_bp = sg(yrank[p], yrank[b]);
-    } else if (yrank[a] == yrank[b]) {
+    } else if (filtered_ties && yrank[a] == yrank[b]) {
       s_ab = sg(D[b].x, D[a].x), s_ap = sg(D[p].x, D[a].x), s_bp = sg(D[p].x, D[b].x);
     } else {
       const P2<Exact>& Pe = X[p];
@@ -412,7 +426,7 @@ void CagingQuery::Impl::sort_events(std::vector<Event>& ev, bool decreasing, boo
         buf.push_back({squeezing ? sq_wdist(ev[k].ref) : st_wdist(ev[k].ref), ev[k], Exact()});
         if (!buf.back().wd.sure || !(buf.back().wd.wit == buf.front().wd.wit)) uniform = false;
       }
-      bool keyed = !uniform;
+      bool keyed = !uniform && filtered_ties;
       std::vector<std::pair<double, double>>& keys = key_buf;
       keys.resize(buf.size());
       for (std::size_t k = 0; k < buf.size() && keyed; ++k) keyed = buf[k].wd.sure && diff_key(buf[k].wd.wit, keys[k]);
@@ -730,7 +744,27 @@ CagingQuery CagingQuery::build(const Polygon& polygon, const TwoFingerOptions& o
     // chapter 4): every arrangement is answered "not caging" without the O(n^2) structure.
     m.fast_path = true;
     m.stats.fast_path = true;
+    m.stats.path = BuildPath::convex;
     return CagingQuery(std::move(impl));
+  }
+  m.filtered_ties = options.filtered_ties;
+  if (options.extremal_fast_path) {
+    // Chapter 4: a squeezing (stretching) cage needs a minimum (maximum) grasp; without a
+    // candidate the corresponding sweep would report nothing (proof: extremal_grasps.hpp).
+    const auto ts = std::chrono::steady_clock::now();
+    const ExtremalGraspScan scan = scan_extremal_grasps(polygon);
+    m.stats.seconds_extremal_scan = seconds_since(ts);
+    m.stats.minimum_witness = scan.minimum_witness;
+    m.stats.maximum_witness = scan.maximum_witness;
+    m.sq_skip = !scan.minimum_candidate;
+    m.st_skip = !scan.maximum_candidate;
+    if (m.sq_skip && m.st_skip) {
+      m.fast_path = true;
+      m.stats.fast_path = true;
+      m.stats.path = BuildPath::no_extremal_grasp;
+      return CagingQuery(std::move(impl));
+    }
+    m.stats.path = m.sq_skip ? BuildPath::stretching_only : m.st_skip ? BuildPath::squeezing_only : BuildPath::full;
   }
   auto t0 = std::chrono::steady_clock::now();
   m.vd = VerticalDecomposition::build(polygon, m.box);
@@ -777,10 +811,10 @@ CagingQuery CagingQuery::build(const Polygon& polygon, const TwoFingerOptions& o
   m.stats.cells = m.vd.cells().size();
   m.stats.edges = m.vd.edges().size();
   t0 = std::chrono::steady_clock::now();
-  m.build_squeezing();
+  if (!m.sq_skip) m.build_squeezing();
   m.stats.seconds_squeezing = seconds_since(t0);
   t0 = std::chrono::steady_clock::now();
-  m.build_stretching();
+  if (!m.st_skip) m.build_stretching();
   m.stats.seconds_stretching = seconds_since(t0);
   m.stats.bytes = (m.sq_level.size() + m.st_level.size()) * sizeof(std::uint32_t) +
                   (m.sq_levels.size() + m.st_levels.size()) * sizeof(Event);
@@ -829,7 +863,7 @@ QueryResult CagingQuery::query(const Point2& a, const Point2& b, const QueryOpti
   const int ta = m.vd.locate(pa), tb = m.vd.locate(pb);
   if (ta < 0 || tb < 0) throw std::logic_error("two-finger query: point location failed");
   bool squeezing = false, stretching = false;
-  {
+  if (!m.sq_skip) {
     const std::uint32_t lev = m.sq_level[pair_index(ta, tb)];
     const double w = m.sq_levels[lev].w;
     const int c = m.compare_level(w, [&] { return m.sq_exact(lev); }, d2, d2a, d2e);
@@ -843,7 +877,7 @@ QueryResult CagingQuery::query(const Point2& a, const Point2& b, const QueryOpti
   auto inside_box = [&](const Point2& p) {
     return p.x > m.box.xmin && p.x < m.box.xmax && p.y > m.box.ymin && p.y < m.box.ymax;
   };
-  if (inside_box(a) && inside_box(b) && !(a == b)) {
+  if (!m.st_skip && inside_box(a) && inside_box(b) && !(a == b)) {
     int p = qo.exact_only ? -1 : m.ascend_fast({a.x, a.y}, {b.x, b.y}, ta);
     int q = p >= 0 ? m.ascend_fast({b.x, b.y}, m.D[p], tb) : -1;
     if (p < 0 || q < 0) std::tie(p, q) = m.ascend(a, b, ta, tb);
@@ -867,7 +901,7 @@ QueryResult CagingQuery::query(const Point2& a, const Point2& b, const QueryOpti
 std::vector<ReportedNode> CagingQuery::squeezing_report() const {
   const Impl& m = *impl_;
   std::vector<ReportedNode> out;
-  if (m.fast_path) return out;
+  if (m.fast_path || m.sq_skip) return out;
   const std::size_t C = m.vd.cells().size();
   for (std::size_t j = 0; j < C; ++j)
     for (std::size_t i = 0; i <= j; ++i) {
@@ -893,7 +927,7 @@ std::vector<ReportedNode> CagingQuery::squeezing_report() const {
 std::vector<ReportedNode> CagingQuery::stretching_report() const {
   const Impl& m = *impl_;
   std::vector<ReportedNode> out;
-  if (m.fast_path) return out;
+  if (m.fast_path || m.st_skip) return out;
   const std::size_t nv = m.vd.vertices().size();
   for (std::size_t j = 0; j < nv; ++j)
     for (std::size_t i = 0; i <= j; ++i) {

@@ -23,7 +23,24 @@ struct TwoFingerOptions {
   double box_margin_rel = 0.1;  // box Q = bbox(P) grown by margin_rel * diagonal + margin_abs
   double box_margin_abs = 1.0;
   bool convex_fast_path = true; // convex P: no two-finger cage (thesis ch. 1/4), skip the O(n^2) build
+  /// Chapter 4: skip the squeezing (stretching) sweep when P has no minimum (maximum) grasp
+  /// candidate, which proves that no arrangement is squeezing (stretching) caging
+  /// (extremal_grasps.hpp); both absent: no structure at all.
+  bool extremal_fast_path = true;
+  /// Near ties of sort keys ordered by exact ordinate ranks and error-free double keys where
+  /// they apply (false: rational arithmetic for every near tie; for testing the shortcut).
+  bool filtered_ties = true;
 };
+
+/// Which structure CagingQuery::build made (BuildStats::path).
+enum class BuildPath {
+  full,              // both sweeps (thesis chapter 3)
+  squeezing_only,    // no maximum-grasp candidate: no stretching cage exists (chapter 4)
+  stretching_only,   // no minimum-grasp candidate: no squeezing cage exists (chapter 4)
+  no_extremal_grasp, // neither: P cannot be caged by two point fingers (chapter 4)
+  convex             // P convex: no two-finger cage (chapters 1, 4)
+};
+const char* to_string(BuildPath p);
 
 enum class CageKind { none, squeezing, stretching, both };
 const char* to_string(CageKind k);
@@ -69,7 +86,10 @@ struct BuildStats {
   std::size_t keyed_resolutions = 0;   // near ties ordered exactly by error-free double keys
   double seconds_decomposition = 0, seconds_squeezing = 0, seconds_stretching = 0;
   std::size_t bytes = 0;               // approximate size of the query structure
-  bool fast_path = false;              // answered by the convex fast path
+  bool fast_path = false;              // no structure built (convex, or no extremal grasp)
+  BuildPath path = BuildPath::full;
+  double seconds_extremal_scan = 0;    // the chapter 4 minimum/maximum grasp scan
+  std::string minimum_witness, maximum_witness;  // first candidates found by the scan
 };
 
 /// The preprocessed query structure (Theorem 3.3.4): O(n^2) space, O(log n) query.
