@@ -1,131 +1,264 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Two-finger caging (thesis chapter 3): preprocessing time and size for n ~ 50, 200, 1000
-// (countries and glyphs), the fitted exponent of the build time, and the query time per
-// placement at n ~ 1000. Run: build/bench_two_finger [--benchmark_filter=...]
-#include <benchmark/benchmark.h>
+// Two-finger caging (thesis chapters 3-4): preprocessing CPU time and memory for n ~ 50, 200,
+// 1000 (and 5000 with CAGEKIT_BENCH_BIG=1: about 3 GB), the fitted growth exponent, the query
+// time per placement, `query` against `check` (the certifier) on the same placements, and the
+// chapter 4 scan against the sweeps it skips. Medians of repeated runs (the machine is shared:
+// CPU times of this process, not wall times).
+// Run: build/bench/bench_two_finger [--quick] [--only=builds|queries|chapter4|check]
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <ctime>
 #include <random>
+#include <string>
+#include <vector>
 
+#include "cagekit/certify/escape_search.hpp"
 #include "cagekit/two_finger/caging.hpp"
+#include "cagekit/two_finger/extremal_grasps.hpp"
 #include "support/test_support.hpp"
 
 using namespace cagekit;
 
 namespace {
 
-struct Case {
-  const char* sub;
-  const char* file;
-};
-const Case kCases[] = {
-    {"countries", "italy_ITA_n50.json"},    {"countries", "italy_ITA_n200.json"},
-    {"countries", "italy_ITA_n972.json"},   {"countries", "japan_JPN_n50.json"},
-    {"countries", "japan_JPN_n200.json"},   {"countries", "japan_JPN_n1012.json"},
-    {"countries", "norway_NOR_n50.json"},   {"countries", "norway_NOR_n197.json"},
-    {"countries", "norway_NOR_n989.json"},
-};
-
+double cpu_now() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t k = v.size();
+  return k % 2 ? v[k / 2] : 0.5 * (v[k / 2 - 1] + v[k / 2]);
+}
 long peak_rss_kb() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
   return u.ru_maxrss;
 }
-
-void BM_Build(benchmark::State& state, Case c) {
-  const Polygon p = test::load_shape(c.sub, c.file);
-  two_finger::BuildStats st;
-  for (auto _ : state) {
-    auto q = two_finger::CagingQuery::build(p);
-    st = q.stats();
-    benchmark::DoNotOptimize(q);
+double fit_exponent(const std::vector<double>& n, const std::vector<double>& t) {
+  double mx = 0, my = 0;
+  for (std::size_t k = 0; k < n.size(); ++k) mx += std::log(n[k]), my += std::log(t[k]);
+  mx /= static_cast<double>(n.size());
+  my /= static_cast<double>(n.size());
+  double sxy = 0, sxx = 0;
+  for (std::size_t k = 0; k < n.size(); ++k) {
+    sxy += (std::log(n[k]) - mx) * (std::log(t[k]) - my);
+    sxx += (std::log(n[k]) - mx) * (std::log(n[k]) - mx);
   }
-  state.counters["n"] = static_cast<double>(p.size());
-  state.counters["cells"] = static_cast<double>(st.cells);
-  state.counters["nodes"] = static_cast<double>(st.squeezing_nodes + st.stretching_nodes);
-  state.counters["events"] = static_cast<double>(st.squeezing_events + st.stretching_events);
-  state.counters["MB"] = static_cast<double>(st.bytes) / 1e6;
-  state.counters["exact"] = static_cast<double>(st.exact_resolutions);
-  state.counters["peakRSS_MB"] = static_cast<double>(peak_rss_kb()) / 1e3;
+  return sxy / sxx;
 }
 
-void BM_Query(benchmark::State& state, Case c) {
-  const Polygon p = test::load_shape(c.sub, c.file);
-  const auto q = two_finger::CagingQuery::build(p);
-  std::mt19937_64 rng(1);
+struct Case {
+  const char* sub;
+  const char* file;
+};
+
+std::vector<Point2> free_placements(const Polygon& p, std::mt19937_64& rng, std::size_t count) {
   const auto& b = p.bbox();
   std::uniform_real_distribution<double> ux(b.xmin, b.xmax), uy(b.ymin, b.ymax);
   std::vector<Point2> pts;
-  while (pts.size() < 4096) {
+  while (pts.size() < count) {
     const Point2 x{ux(rng), uy(rng)};
     if (p.locate(x) > 0) pts.push_back(x);
   }
-  std::size_t i = 0, caging = 0;
-  for (auto _ : state) {
-    const auto r = q.query(pts[i % pts.size()], pts[(i * 7 + 1) % pts.size()]);
-    caging += r.caging;
-    ++i;
-  }
-  state.counters["caging_frac"] = static_cast<double>(caging) / static_cast<double>(i);
+  return pts;
 }
 
-// Chapter 4 fast path: convex polygons have no two-finger cage (thesis chapter 1/4); the
-// build is skipped. Measured against the full build on the same polygon.
-void BM_ConvexBuild(benchmark::State& state) {
-  // A regular polygon (test::random_convex_polygon rounds to 1e-6 and rarely stays convex at
-  // n = 1000); turns of 2*pi/n are far above the rounding of cos/sin.
-  const std::size_t n = static_cast<std::size_t>(state.range(0));
-  std::vector<Point2> v;
-  for (std::size_t k = 0; k < n; ++k) {
-    const double t = 2 * M_PI * static_cast<double>(k) / static_cast<double>(n);
-    v.push_back({50 * std::cos(t), 50 * std::sin(t)});
+// Preprocessing: median CPU time of `reps` builds, structure size, peak RSS (cases run in
+// increasing n, so the process peak after a case is that case's peak).
+void bench_builds(bool big, bool quick) {
+  std::vector<Case> cases = {
+      {"countries", "italy_ITA_n50.json"},     {"countries", "japan_JPN_n50.json"},
+      {"countries", "norway_NOR_n50.json"},    {"glyphs", "dejavusans_u273A_uni273A_n48.json"},
+      {"countries", "italy_ITA_n200.json"},    {"countries", "japan_JPN_n200.json"},
+      {"countries", "norway_NOR_n197.json"},   {"glyphs", "dejavusans-bold_u0047_G_n494.json"},
+      {"glyphs", "dejavusans_u0043_C_n488.json"}, {"countries", "italy_ITA_n972.json"},
+      {"countries", "japan_JPN_n1012.json"},   {"countries", "norway_NOR_n989.json"},
+      {"countries", "croatia_HRV_n1000.json"}, {"countries", "australia_AUS_n994.json"},
+  };
+  if (big) {
+    cases.push_back({"countries", "australia_AUS_n4978.json"});
+    cases.push_back({"countries", "norway_NOR_n5000.json"});
   }
-  const Polygon p = Polygon::from_vertices(v);
-  two_finger::TwoFingerOptions o;
-  o.convex_fast_path = state.range(1) != 0;
-  for (auto _ : state) benchmark::DoNotOptimize(two_finger::CagingQuery::build(p, o));
-  state.counters["n"] = static_cast<double>(p.size());
-}
-BENCHMARK(BM_ConvexBuild)->Args({200, 0})->Args({200, 1})->Args({1000, 0})->Args({1000, 1})->Unit(benchmark::kMillisecond)->Iterations(1);
-
-// Fitted exponent of the build time over the cases (least squares on log t vs log n).
-void fit_exponent() {
-  std::vector<double> lx, ly;
-  std::fprintf(stderr, "%-26s %6s %8s %10s\n", "shape", "n", "build_s", "struct_MB");
-  for (const Case& c : kCases) {
+  std::printf("\n== preprocessing (CagingQuery::build), median CPU seconds ==\n");
+  std::printf("%-36s %5s %6s %8s %8s %9s %9s %8s %8s %s\n", "shape", "n", "reps", "cpu_s", "wall_s", "struct_MB",
+              "peakRSS_MB", "exact", "keyed", "path");
+  std::vector<double> cn, ct;
+  for (const Case& c : cases) {
     const Polygon p = test::load_shape(c.sub, c.file);
-    const auto t0 = std::chrono::steady_clock::now();
-    const auto q = two_finger::CagingQuery::build(p);
-    const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::fprintf(stderr, "%-26s %6zu %8.3f %10.1f\n", c.file, p.size(), t, q.stats().bytes / 1e6);
-    lx.push_back(std::log(static_cast<double>(p.size())));
-    ly.push_back(std::log(t));
+    const int reps = quick ? 1 : p.size() <= 250 ? 7 : p.size() <= 1100 ? 5 : 1;
+    std::vector<double> cpu, wall;
+    two_finger::BuildStats st;
+    for (int r = 0; r < reps; ++r) {
+      const double c0 = cpu_now();
+      const auto w0 = std::chrono::steady_clock::now();
+      auto q = two_finger::CagingQuery::build(p);
+      cpu.push_back(cpu_now() - c0);
+      wall.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count());
+      st = q.stats();
+    }
+    const double t = median(cpu);
+    std::printf("%-36s %5zu %6d %8.3f %8.3f %9.1f %9.1f %8zu %8zu %s\n", c.file, p.size(), reps, t, median(wall),
+                static_cast<double>(st.bytes) / 1e6, static_cast<double>(peak_rss_kb()) / 1e3, st.exact_resolutions,
+                st.keyed_resolutions, two_finger::to_string(st.path));
+    std::fflush(stdout);
+    if (std::string(c.sub) == "countries") cn.push_back(static_cast<double>(p.size())), ct.push_back(t);
   }
-  double mx = 0, my = 0;
-  for (std::size_t k = 0; k < lx.size(); ++k) mx += lx[k], my += ly[k];
-  mx /= lx.size();
-  my /= ly.size();
-  double sxy = 0, sxx = 0;
-  for (std::size_t k = 0; k < lx.size(); ++k) sxy += (lx[k] - mx) * (ly[k] - my), sxx += (lx[k] - mx) * (lx[k] - mx);
-  std::fprintf(stderr, "fitted build-time exponent: t ~ n^%.2f\n", sxy / sxx);
+  std::printf("fitted growth exponent of the build CPU time over the countries (n = %.0f ... %.0f): t ~ n^%.2f\n",
+              cn.front(), cn.back(), fit_exponent(cn, ct));
+}
+
+// Query time per placement at n ~ 1000: 4096 random free placements, paired (i, 7i+1);
+// median over 7 passes of the per-placement mean.
+void bench_queries(bool quick) {
+  std::printf("\n== query time per placement (CagingQuery::query), median of 7 passes ==\n");
+  for (const Case& c : {Case{"countries", "italy_ITA_n972.json"}, Case{"countries", "japan_JPN_n1012.json"},
+                        Case{"countries", "norway_NOR_n989.json"}}) {
+    const Polygon p = test::load_shape(c.sub, c.file);
+    const auto q = two_finger::CagingQuery::build(p);
+    std::mt19937_64 rng(1);
+    const auto pts = free_placements(p, rng, 4096);
+    std::vector<double> per;
+    std::size_t caging = 0, total = 0;
+    for (int pass = 0; pass < (quick ? 1 : 7); ++pass) {
+      const double c0 = cpu_now();
+      for (std::size_t i = 0; i < pts.size(); ++i) {
+        const auto r = q.query(pts[i], pts[(i * 7 + 1) % pts.size()]);
+        caging += r.caging;
+        ++total;
+      }
+      per.push_back((cpu_now() - c0) / static_cast<double>(pts.size()));
+    }
+    std::printf("%-24s n=%5zu  %.3f us/placement  (caging fraction %.3f)\n", c.file, p.size(), 1e6 * median(per),
+                static_cast<double>(caging) / static_cast<double>(total));
+  }
+}
+
+// query vs check on the same placements, side by side: random free pairs and pairs inside
+// reported caging cells. check = certify::certify_cage with default options (one run each;
+// query: median of 2000 repetitions).
+void bench_query_vs_check(bool quick) {
+  std::printf("\n== query vs check (certifier) on the same placements ==\n");
+  for (const Case& c : {Case{"glyphs", "dejavusans_u0055_U_n114.json"}, Case{"countries", "italy_ITA_n200.json"}}) {
+    const Polygon p = test::load_shape(c.sub, c.file);
+    const auto q = two_finger::CagingQuery::build(p);
+    std::mt19937_64 rng(7);
+    auto pts = free_placements(p, rng, quick ? 6 : 12);
+    std::vector<std::pair<Point2, Point2>> pl;
+    for (std::size_t i = 0; i + 1 < pts.size(); i += 2) pl.push_back({pts[i], pts[i + 1]});
+    // Caging placements: centres of reported squeezing cell pairs, when admissible.
+    const auto rep = q.squeezing_report();
+    for (std::size_t k = 0; k < rep.size() && pl.size() < (quick ? 6u : 12u); k += std::max<std::size_t>(1, rep.size() / 6)) {
+      auto centre = [&](int cell) {
+        const auto o = q.cell_outline(cell);
+        Point2 s{0, 0};
+        for (const auto& v : o) s.x += v.x / static_cast<double>(o.size()), s.y += v.y / static_cast<double>(o.size());
+        return s;
+      };
+      const Point2 a = centre(rep[k].first), b = centre(rep[k].second);
+      if (p.locate(a) > 0 && p.locate(b) > 0 && q.query(a, b).caging) pl.push_back({a, b});
+    }
+    std::printf("%s (n=%zu)\n%4s %-10s %-12s %12s %12s %10s\n", c.file, p.size(), "#", "query", "check", "query_us",
+                "check_ms", "ratio");
+    std::vector<double> tq, tc;
+    int agree = 0, decided = 0;
+    for (std::size_t k = 0; k < pl.size(); ++k) {
+      const auto [a, b] = pl[k];
+      std::vector<double> rq;
+      two_finger::QueryResult r;
+      for (int rep2 = 0; rep2 < 5; ++rep2) {
+        const double c0 = cpu_now();
+        for (int it = 0; it < 400; ++it) r = q.query(a, b);
+        rq.push_back((cpu_now() - c0) / 400);
+      }
+      const double c1 = cpu_now();
+      const auto cr = certify::certify_cage(p, {a, b}, 0.0);
+      const double t_check = cpu_now() - c1;
+      const double t_query = median(rq);
+      tq.push_back(t_query);
+      tc.push_back(t_check);
+      if (cr.verdict != certify::CageVerdict::unknown) {
+        ++decided;
+        agree += (cr.verdict == certify::CageVerdict::caging) == r.caging;
+      }
+      std::printf("%4zu %-10s %-12s %12.3f %12.3f %10.0f\n", k, r.caging ? "caging" : "not-caging",
+                  certify::to_string(cr.verdict), 1e6 * t_query, 1e3 * t_check, t_check / t_query);
+      std::fflush(stdout);
+    }
+    std::printf("median: query %.3f us, check %.3f ms, ratio check/query %.0f; verdicts agree on %d of %d decided\n",
+                1e6 * median(tq), 1e3 * median(tc), median(tc) / median(tq), agree, decided);
+  }
+}
+
+// Chapter 4: the minimum/maximum grasp scan against the sweeps it lets the build skip.
+void bench_chapter4(bool quick) {
+  std::printf("\n== chapter 4 scan: build with the scan vs the full structure, median CPU seconds ==\n");
+  std::vector<std::pair<std::string, Polygon>> polys;
+  for (const char* f : {"dejavusans-bold_u0047_G_n494.json", "dejavusans-bold_u004A_J_n486.json",
+                        "dejavusans_u2660_spade_n475.json", "dejavusans_u0028_parenleft_n514.json",
+                        "dejavusans_u2726_uni2726_n512.json", "dejavusans_u27A4_uni27A4_n4.json"})
+    polys.push_back({f, test::load_shape("glyphs", f)});
+  polys.push_back({"italy_ITA_n972.json", test::load_shape("countries", "italy_ITA_n972.json")});
+  // A 1000-gon on a circle (angles jittered so that no two sides are parallel, except that
+  // vertices 0 and n/2 sit at angles 0 and pi) with vertex 0 pushed inward past its chord by
+  // 5 % of pi/n of the half chord: a reflex corner whose normal cone is narrower than the
+  // angle under which it sees any side perpendicularly; opposite it only a convex corner. Not
+  // convex, not cageable.
+  {
+    const int n = 1000;
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> jit(-0.2, 0.2);
+    std::vector<double> ang(n);
+    for (int k = 0; k < n; ++k) ang[k] = 2 * M_PI * k / n + (k % (n / 2) == 0 ? 0.0 : jit(rng) * 2 * M_PI / n);
+    std::vector<Point2> v;
+    for (int k = 0; k < n; ++k) v.push_back({50 * std::cos(ang[k]), 50 * std::sin(ang[k])});
+    const Point2 a = v[n - 1], b = v[1];
+    const double xc = a.x + (b.x - a.x) * (0 - a.y) / (b.y - a.y);  // chord meets the x axis
+    const double half = 0.5 * std::hypot(b.x - a.x, b.y - a.y);
+    v[0] = {xc - 0.05 * (M_PI / n) * half, 0};
+    polys.push_back({"dented 1000-gon", Polygon::from_vertices(v)});
+  }
+  std::printf("%-36s %5s %-18s %10s %10s %10s\n", "shape", "n", "path", "scan_s", "with_scan_s", "full_s");
+  for (const auto& [name, p] : polys) {
+    two_finger::TwoFingerOptions full;
+    full.extremal_fast_path = false;
+    std::vector<double> a, b;
+    two_finger::BuildStats st;
+    for (int r = 0; r < (quick ? 1 : 3); ++r) {
+      double c0 = cpu_now();
+      auto q1 = two_finger::CagingQuery::build(p);
+      a.push_back(cpu_now() - c0);
+      st = q1.stats();
+      c0 = cpu_now();
+      auto q2 = two_finger::CagingQuery::build(p, full);
+      b.push_back(cpu_now() - c0);
+    }
+    std::printf("%-36s %5zu %-18s %10.2e %10.3f %10.3f\n", name.c_str(), p.size(), two_finger::to_string(st.path),
+                st.seconds_extremal_scan, median(a), median(b));
+    std::fflush(stdout);
+  }
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  fit_exponent();
-  for (const Case& c : kCases)
-    benchmark::RegisterBenchmark((std::string("BM_Build/") + c.file).c_str(), BM_Build, c)
-        ->Unit(benchmark::kMillisecond)
-        ->Iterations(1);
-  for (const Case& c : {kCases[2], kCases[5]})
-    benchmark::RegisterBenchmark((std::string("BM_Query/") + c.file).c_str(), BM_Query, c)
-        ->Unit(benchmark::kMicrosecond);
-  benchmark::Initialize(&argc, argv);
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
+  bool quick = false;
+  std::string only;  // --only=builds|queries|chapter4|check
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--quick") quick = true;
+    if (a.rfind("--only=", 0) == 0) only = a.substr(7);
+  }
+  const char* big = std::getenv("CAGEKIT_BENCH_BIG");
+  if (only.empty() || only == "builds") bench_builds(big && std::string(big) == "1", quick);
+  if (only.empty() || only == "queries") bench_queries(quick);
+  if (only.empty() || only == "chapter4") bench_chapter4(quick);
+  if (only.empty() || only == "check") bench_query_vs_check(quick);
   return 0;
 }

@@ -142,12 +142,19 @@ void add_two_finger_command(CLI::App& app) {
     opt.radius_a = *r;
     opt.radius_b = s_val;
     const auto t0 = std::chrono::steady_clock::now();
-    const auto sum = two_finger::caging_set(p, opt);
+    const auto query = two_finger::CagingQuery::build(p, opt);
+    const double t_build = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const auto sum = two_finger::caging_set(query);
     const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const auto& st = sum.stats;
     nlohmann::json j = {{"vertices", p.size()},
                         {"cageable", sum.cageable},
                         {"fast_path", st.fast_path},
+                        {"path", two_finger::to_string(st.path)},
+                        {"extremal_scan",
+                         {{"minimum_candidate", st.minimum_witness},
+                          {"maximum_candidate", st.maximum_witness},
+                          {"seconds", st.seconds_extremal_scan}}},
                         {"squeezing_nodes", sum.squeezing_nodes},
                         {"stretching_nodes", sum.stretching_nodes},
                         {"max_squeezing_critical_distance", sum.max_squeezing_critical},
@@ -158,14 +165,15 @@ void add_two_finger_command(CLI::App& app) {
                           {"stretching_nodes", st.stretching_nodes},
                           {"stretching_events", st.stretching_events},
                           {"exact_resolutions", st.exact_resolutions},
+                          {"keyed_resolutions", st.keyed_resolutions},
                           {"bytes", st.bytes}}},
                         {"seconds",
                          {{"decomposition", st.seconds_decomposition},
                           {"squeezing", st.seconds_squeezing},
                           {"stretching", st.seconds_stretching},
+                          {"build", t_build},
                           {"total", total}}}};
     // Capture ranges of the immobilizing grasps (point fingers; the structure refuses disks).
-    const auto query = two_finger::CagingQuery::build(p, opt);
     const auto immobilizing = grasps::immobilizing_grasps(p, *r, s_val);
     const auto ranges = two_finger::capture_ranges(p, query, immobilizing);
     nlohmann::json jr = nlohmann::json::array();
@@ -181,8 +189,23 @@ void add_two_finger_command(CLI::App& app) {
     if (*json) {
       std::cout << j.dump() << "\n";
     } else {
+      const char* why = "";
+      switch (st.path) {
+        case two_finger::BuildPath::full: why = "full structure (squeezing and stretching sweeps)"; break;
+        case two_finger::BuildPath::squeezing_only:
+          why = "squeezing sweep only: no maximum-grasp candidate, so no stretching cage (chapter 4)";
+          break;
+        case two_finger::BuildPath::stretching_only:
+          why = "stretching sweep only: no minimum-grasp candidate, so no squeezing cage (chapter 4)";
+          break;
+        case two_finger::BuildPath::no_extremal_grasp:
+          why = "no structure: no minimum or maximum grasp candidate, so no cage (chapter 4)";
+          break;
+        case two_finger::BuildPath::convex: why = "no structure: convex polygon"; break;
+      }
       std::cout << "cageable by two point fingers: " << (sum.cageable ? "yes" : "no")
-                << (st.fast_path ? " (convex polygon)" : "") << "\n"
+                << (st.path == two_finger::BuildPath::convex ? " (convex polygon)" : "") << "\n"
+                << "path: " << why << "\n"
                 << "squeezing cell pairs with cages: " << sum.squeezing_nodes << "\n"
                 << "stretching vertex pairs with cages: " << sum.stretching_nodes << "\n"
                 << "complex: " << st.vertices << " vertices, " << st.cells << " cells, " << st.edges

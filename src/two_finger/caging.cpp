@@ -948,7 +948,10 @@ std::vector<ReportedNode> CagingQuery::stretching_report() const {
 }
 
 CagingSetSummary caging_set(const Polygon& polygon, const TwoFingerOptions& options) {
-  const CagingQuery q = CagingQuery::build(polygon, options);
+  return caging_set(CagingQuery::build(polygon, options));
+}
+
+CagingSetSummary caging_set(const CagingQuery& q) {
   CagingSetSummary s;
   s.squeezing = q.squeezing_report();
   s.stretching = q.stretching_report();

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "cagekit/two_finger/capture_range.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 
@@ -12,7 +13,22 @@ Exact cross(const Exact& ax, const Exact& ay, const Exact& bx, const Exact& by) 
 // Smallest t > 0 with u + t d on ∂P (exact; a ray running along an edge does not stop).
 std::optional<Exact> first_hit(const Polygon& P, const ExactPoint2& u, const Exact& dx, const Exact& dy) {
   std::optional<Exact> best;
+  // Double filter: an edge whose endpoints lie clearly on one side of the ray's supporting
+  // line cannot meet the ray. "Clearly": beyond 1e-9 of the scale, far above the rounding of
+  // u and d to doubles and of the cross products (relative 1e-15), so a skipped edge is one
+  // the exact test would also reject. Only the few edges near the line are tested exactly.
+  const double ux = u.x.get_d(), uy = u.y.get_d(), ddx = dx.get_d(), ddy = dy.get_d();
+  const auto& bb = P.bbox();
+  const double scale = std::max({std::fabs(bb.xmin), std::fabs(bb.xmax), std::fabs(bb.ymin), std::fabs(bb.ymax),
+                                 std::fabs(ux), std::fabs(uy), bb.diagonal()});
+  const double tol = 1e-9 * scale * (std::fabs(ddx) + std::fabs(ddy));
+  auto side = [&](const Point2& p) {
+    const double c = ddx * (p.y - uy) - ddy * (p.x - ux);
+    return c > tol ? 1 : c < -tol ? -1 : 0;
+  };
   for (std::size_t i = 0; i < P.size(); ++i) {
+    const int s0 = side(P.vertex(i)), s1 = side(P.vertex(i + 1));
+    if (s0 != 0 && s0 == s1) continue;
     const ExactPoint2 p(P.vertex(i)), q(P.vertex(i + 1));
     const Exact ex = q.x - p.x, ey = q.y - p.y;
     const Exact den = cross(dx, dy, ex, ey);

@@ -111,6 +111,7 @@ TEST(TwoFinger, ConvexPolygonsHaveNoCages) {
     const Polygon p = test::random_convex_polygon(rng, 3 + 2 * k);
     TwoFingerOptions full;
     full.convex_fast_path = false;
+    full.extremal_fast_path = false;
     const auto s = caging_set(p, full);
     EXPECT_FALSE(s.cageable);
     const auto q = CagingQuery::build(p, full);

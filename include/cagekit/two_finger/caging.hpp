@@ -141,5 +141,7 @@ struct CagingSetSummary {
 /// One-shot: all squeezing and stretching caging cells with their critical distances
 /// (Theorem 3.3.3). Same preconditions and complexity as CagingQuery::build.
 CagingSetSummary caging_set(const Polygon& polygon, const TwoFingerOptions& options = {});
+/// The same summary from an already built structure (no second build).
+CagingSetSummary caging_set(const CagingQuery& query);
 
 }  // namespace cagekit::two_finger
