@@ -538,7 +538,7 @@ void CagingQuery::Impl::build_stretching() {
   std::vector<Event> ev;
   ev.reserve(N + N / 2);
   for (std::size_t j = 0; j < nv; ++j)
-    for (std::size_t i = 0; i <= j; ++i) ev.push_back({st_wdist(pair_index(i, j)).w, pair_index(i, j)});
+    for (std::size_t i = 0; i <= j; ++i) ev.push_back({dist2_pp(D[i], D[j]), pair_index(i, j)});
   for (std::size_t e = 0; e < edges.size(); ++e)
     for (std::size_t q = 0; q < nv; ++q)
       if (dip(q, e)) {
