@@ -302,6 +302,88 @@ struct CagingQuery::Impl {
     }
     return false;
   }
+  // Scaled integer coordinates: every double coordinate is an integer multiple of 2^emin
+  // (frexp mantissa times a power of two), XI = x / 2^emin exactly; YI likewise for vertices
+  // whose ordinate is a double. Squared distances then scale by 2^(-2 emin).
+  int emin = 0;
+  std::vector<mpz_class> XI, YI;
+  void init_scaled() {
+    auto low_exp = [](double v, int& out) {
+      if (v == 0) return;
+      int ex = 0;
+      const double m = std::frexp(v, &ex);
+      const long long M = static_cast<long long>(std::ldexp(m, 53));
+      out = std::min(out, ex - 53 + __builtin_ctzll(static_cast<unsigned long long>(M < 0 ? -M : M)));
+    };
+    int e = std::numeric_limits<int>::max();
+    for (std::size_t v = 0; v < D.size(); ++v) {
+      low_exp(D[v].x, e);
+      if (y_is_double[v]) low_exp(D[v].y, e);
+    }
+    emin = e == std::numeric_limits<int>::max() ? 0 : e;
+    auto scaled = [&](double v) {
+      if (v == 0) return mpz_class(0);
+      int ex = 0;
+      const double m = std::frexp(v, &ex);
+      long long M = static_cast<long long>(std::ldexp(m, 53));
+      const int tz = __builtin_ctzll(static_cast<unsigned long long>(M < 0 ? -M : M));
+      M /= (1LL << tz);  // exact: M is an odd multiple of 2^tz
+      mpz_class z(static_cast<long>(M));
+      mpz_mul_2exp(z.get_mpz_t(), z.get_mpz_t(), static_cast<mp_bitcnt_t>(ex - 53 + tz - emin));  // >= 0 by emin
+      return z;
+    };
+    XI.resize(D.size());
+    YI.resize(D.size());
+    for (std::size_t v = 0; v < D.size(); ++v) {
+      XI[v] = scaled(D[v].x);
+      if (y_is_double[v]) YI[v] = scaled(D[v].y);
+    }
+  }
+  mutable mpz_class t_ax, t_ay, t_px, t_py, t_cr, t_m1, t_m2;  // scratch (the build is single-threaded)
+  /// The exact value of w times 2^(-2 emin) as num/den (den > 0), when all coordinates
+  /// involved are doubles; false otherwise.
+  bool int_value(const Witness& w, mpz_class& num, mpz_class& den) const {
+    if (w.p == -2) {
+      mpz_sub(t_ax.get_mpz_t(), XI[w.a].get_mpz_t(), XI[w.b].get_mpz_t());
+      mpz_mul(num.get_mpz_t(), t_ax.get_mpz_t(), t_ax.get_mpz_t());
+      den = 1;
+      return true;
+    }
+    if (!y_is_double[w.p] || !y_is_double[w.a] || !y_is_double[w.b]) return false;
+    if (w.a == w.b) {
+      mpz_sub(t_ax.get_mpz_t(), XI[w.p].get_mpz_t(), XI[w.a].get_mpz_t());
+      mpz_sub(t_ay.get_mpz_t(), YI[w.p].get_mpz_t(), YI[w.a].get_mpz_t());
+      mpz_mul(num.get_mpz_t(), t_ax.get_mpz_t(), t_ax.get_mpz_t());
+      mpz_addmul(num.get_mpz_t(), t_ay.get_mpz_t(), t_ay.get_mpz_t());
+      den = 1;
+      return true;
+    }
+    // Interior witness: cross(b - a, p - a)^2 / |b - a|^2.
+    mpz_sub(t_ax.get_mpz_t(), XI[w.b].get_mpz_t(), XI[w.a].get_mpz_t());
+    mpz_sub(t_ay.get_mpz_t(), YI[w.b].get_mpz_t(), YI[w.a].get_mpz_t());
+    mpz_sub(t_px.get_mpz_t(), XI[w.p].get_mpz_t(), XI[w.a].get_mpz_t());
+    mpz_sub(t_py.get_mpz_t(), YI[w.p].get_mpz_t(), YI[w.a].get_mpz_t());
+    mpz_mul(t_cr.get_mpz_t(), t_ax.get_mpz_t(), t_py.get_mpz_t());
+    mpz_submul(t_cr.get_mpz_t(), t_ay.get_mpz_t(), t_px.get_mpz_t());
+    mpz_mul(num.get_mpz_t(), t_cr.get_mpz_t(), t_cr.get_mpz_t());
+    mpz_mul(den.get_mpz_t(), t_ax.get_mpz_t(), t_ax.get_mpz_t());
+    mpz_addmul(den.get_mpz_t(), t_ay.get_mpz_t(), t_ay.get_mpz_t());
+    return true;
+  }
+  /// x * 2^(-2 emin) as num/den.
+  void scale_rational(const Exact& x, mpz_class& num, mpz_class& den) const {
+    num = x.get_num();
+    den = x.get_den();
+    if (emin <= 0) mpz_mul_2exp(num.get_mpz_t(), num.get_mpz_t(), static_cast<mp_bitcnt_t>(-2 * emin));
+    else mpz_mul_2exp(den.get_mpz_t(), den.get_mpz_t(), static_cast<mp_bitcnt_t>(2 * emin));
+  }
+  int frac_cmp(const mpz_class& n1, const mpz_class& d1, const mpz_class& n2, const mpz_class& d2) const {
+    if (d1 == 1 && d2 == 1) return mpz_cmp(n1.get_mpz_t(), n2.get_mpz_t());
+    mpz_mul(t_m1.get_mpz_t(), n1.get_mpz_t(), d2.get_mpz_t());
+    mpz_mul(t_m2.get_mpz_t(), n2.get_mpz_t(), d1.get_mpz_t());
+    return mpz_cmp(t_m1.get_mpz_t(), t_m2.get_mpz_t());
+  }
+  std::vector<mpz_class> fnum, fden;  // per-run buffers of sort_events
   Exact exact_ps(const Witness& w) const {
     if (w.p == -2) {
       const Exact g = X[w.a].x - X[w.b].x;
@@ -440,6 +522,33 @@ void CagingQuery::Impl::sort_events(std::vector<Event>& ev, bool decreasing, boo
         });
         for (std::size_t k = i; k < j; ++k) ev[k] = buf[idx[k - i]].e;
         stats.keyed_resolutions += buf.size();
+      } else if (!uniform && filtered_ties) {
+        // Exact values as fractions num/den of scaled integers (all doubles are integer
+        // multiples of 2^emin, so witnesses on double coordinates need only integer products
+        // and no gcd); witnesses on rational ordinates (wall endpoints on sloped edges) are
+        // computed in rationals and scaled. Sorted by exact cross-multiplication.
+        std::sort(buf.begin(), buf.end(), [](const Item& a, const Item& b) { return a.wd.wit < b.wd.wit; });
+        if (fnum.size() < buf.size()) fnum.resize(buf.size()), fden.resize(buf.size());
+        for (std::size_t k = 0; k < buf.size(); ++k) {
+          if (k > 0 && buf[k].wd.sure && buf[k - 1].wd.sure && buf[k].wd.wit == buf[k - 1].wd.wit) {
+            fnum[k] = fnum[k - 1];
+            fden[k] = fden[k - 1];
+            continue;
+          }
+          if (!buf[k].wd.sure || !int_value(buf[k].wd.wit, fnum[k], fden[k])) {
+            const Exact x = squeezing ? sq_exact_ref(buf[k].e.ref) : st_exact_ref(buf[k].e.ref);
+            scale_rational(x, fnum[k], fden[k]);
+          }
+          ++stats.exact_resolutions;
+        }
+        std::vector<std::size_t>& idx = idx_buf;
+        idx.resize(buf.size());
+        std::iota(idx.begin(), idx.end(), std::size_t{0});
+        std::sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) {
+          const int c = frac_cmp(fnum[a], fden[a], fnum[b], fden[b]);
+          return decreasing ? c > 0 : c < 0;
+        });
+        for (std::size_t k = i; k < j; ++k) ev[k] = buf[idx[k - i]].e;
       } else if (!uniform) {
         std::sort(buf.begin(), buf.end(), [](const Item& a, const Item& b) { return a.wd.wit < b.wd.wit; });
         for (std::size_t k = 0; k < buf.size(); ++k) {
@@ -788,6 +897,7 @@ CagingQuery CagingQuery::build(const Polygon& polygon, const TwoFingerOptions& o
     m.X.push_back({to_exact(v.x), v.y});
   }
   for (const auto& v : m.vd.vertices()) m.y_is_double.push_back(v.y == Exact(v.approx.y) ? 1 : 0);
+  m.init_scaled();
   {
     // Exact ranks of the ordinates: sorted by the nearest doubles (rounding is monotone, so
     // different doubles order the exact values the same way), exact comparison on equal ones.
