@@ -152,6 +152,13 @@ void bench_query_vs_check(bool quick) {
     auto pts = free_placements(p, rng, quick ? 6 : 12);
     std::vector<std::pair<Point2, Point2>> pl;
     for (std::size_t i = 0; i + 1 < pts.size(); i += 2) pl.push_back({pts[i], pts[i + 1]});
+    if (std::string(c.file).find("_U_") != std::string::npos) {
+      // bench_check.cpp's hand-picked point-finger placements of this U: two squeezing cages
+      // across its bottom, three escapes (off downwards, up an arm, above the U).
+      for (const auto& ab : {std::pair<Point2, Point2>{{0, -28}, {0, -37.5}}, {{0, -28}, {0, -38}},
+                             {{-18, 20}, {18, 20}}, {{0, -25}, {0, -40}}, {{-5, 50}, {5, 50}}})
+        pl.push_back(ab);
+    }
     // Caging placements: centres of reported squeezing cell pairs, when admissible.
     const auto rep = q.squeezing_report();
     for (std::size_t k = 0; k < rep.size() && pl.size() < (quick ? 6u : 12u); k += std::max<std::size_t>(1, rep.size() / 6)) {
