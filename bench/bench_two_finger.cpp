@@ -4,7 +4,7 @@
 // time per placement, `query` against `check` (the certifier) on the same placements, and the
 // chapter 4 scan against the sweeps it skips. Medians of repeated runs (the machine is shared:
 // CPU times of this process, not wall times).
-// Run: build/bench/bench_two_finger [--quick] [--only=builds|queries|chapter4|check]
+// Run: build/bench/bench_two_finger [--quick] [--only=builds|queries|chapter4|check|big]
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -72,7 +72,7 @@ std::vector<Point2> free_placements(const Polygon& p, std::mt19937_64& rng, std:
 
 // Preprocessing: median CPU time of `reps` builds, structure size, peak RSS (cases run in
 // increasing n, so the process peak after a case is that case's peak).
-void bench_builds(bool big, bool quick) {
+void bench_builds(bool big, bool quick, bool big_only = false) {
   std::vector<Case> cases = {
       {"countries", "italy_ITA_n50.json"},     {"countries", "japan_JPN_n50.json"},
       {"countries", "norway_NOR_n50.json"},    {"glyphs", "dejavusans_u273A_uni273A_n48.json"},
@@ -82,7 +82,8 @@ void bench_builds(bool big, bool quick) {
       {"countries", "japan_JPN_n1012.json"},   {"countries", "norway_NOR_n989.json"},
       {"countries", "croatia_HRV_n1000.json"}, {"countries", "australia_AUS_n994.json"},
   };
-  if (big) {
+  if (big_only) cases.clear();
+  if (big || big_only) {
     cases.push_back({"countries", "australia_AUS_n4978.json"});
     cases.push_back({"countries", "norway_NOR_n5000.json"});
   }
@@ -256,7 +257,7 @@ void bench_chapter4(bool quick) {
 
 int main(int argc, char** argv) {
   bool quick = false;
-  std::string only;  // --only=builds|queries|chapter4|check
+  std::string only;  // --only=builds|queries|chapter4|check|big
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--quick") quick = true;
@@ -264,6 +265,7 @@ int main(int argc, char** argv) {
   }
   const char* big = std::getenv("CAGEKIT_BENCH_BIG");
   if (only.empty() || only == "builds") bench_builds(big && std::string(big) == "1", quick);
+  if (only == "big") bench_builds(true, quick, true);  // only the n ~ 5000 cases (about 3 GB)
   if (only.empty() || only == "queries") bench_queries(quick);
   if (only.empty() || only == "chapter4") bench_chapter4(quick);
   if (only.empty() || only == "check") bench_query_vs_check(quick);

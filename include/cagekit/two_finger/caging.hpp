@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // All two-finger caging arrangements of a simple polygon and O(log n) caging queries
-// (thesis chapter 3: Theorems 3.2.2, 3.3.1-3.3.4; the "no cage" fast path of chapter 4 only
-// where the thesis proves it). Method and correctness argument: docs/two-finger.md.
+// (thesis chapter 3: Theorems 3.2.2, 3.3.1-3.3.4; from chapter 4 the minimum/maximum grasp
+// scan of extremal_grasps.hpp, which skips a sweep only where a lemma proves it would report
+// nothing). Method and correctness argument: docs/two-finger.md.
 //
 // Point fingers (radius 0) are supported exactly. Disk fingers (r > 0 or s > 0) are not yet:
 // the builders throw InputError(unsupported, ...).
@@ -97,7 +98,8 @@ class CagingQuery {
  public:
   /// Preconditions: P valid. Throws InputError(unsupported) for disk fingers.
   /// Complexity: O(N log N) with N = O(n^2) nodes and events (expected; exact tie breaking
-  /// only for near-equal keys).
+  /// only for near-equal keys); O(n^2) exact signs at most, usually far less, when the
+  /// chapter 4 scan proves that no cage exists (stats().path says what was built).
   static CagingQuery build(const Polygon& polygon, const TwoFingerOptions& options = {});
 
   /// Query an arrangement of two point fingers; both must lie in F_0 (not in int P), else
