@@ -21,6 +21,7 @@
 #include "cagekit/geometry/errors.hpp"
 #include "cagekit/geometry/predicates.hpp"
 #include "cagekit/geometry/vertical_decomposition.hpp"
+#include "cagekit/two_finger/extremal_grasps.hpp"
 
 namespace cagekit::two_finger {
 
@@ -32,6 +33,17 @@ const char* to_string(CageKind k) {
     case CageKind::both: return "both";
   }
   return "none";
+}
+
+const char* to_string(BuildPath p) {
+  switch (p) {
+    case BuildPath::full: return "full";
+    case BuildPath::squeezing_only: return "squeezing-only";
+    case BuildPath::stretching_only: return "stretching-only";
+    case BuildPath::no_extremal_grasp: return "no-extremal-grasp";
+    case BuildPath::convex: return "convex";
+  }
+  return "full";
 }
 
 namespace {
@@ -149,6 +161,16 @@ struct Event {
   std::uint64_t ref;  // what it is (recomputable exactly)
 };
 
+/// |u - v| for doubles u, v as the pair (s, e) with s = fl(|u - v|) and e = |u - v| - s exactly
+/// (TwoSum, error-free under round-to-nearest). s is the rounding of the exact value, so equal
+/// exact values give equal pairs, and lexicographic order on (s, e) is the exact order of
+/// |u - v| (rounding is monotone; e breaks ties of s).
+inline std::pair<double, double> abs_diff_exact(double u, double v) {
+  if (u < v) std::swap(u, v);
+  const double s = u - v, bb = s - u;
+  return {s, (u - (s - bb)) + (-v - bb)};
+}
+
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -160,6 +182,8 @@ struct CagingQuery::Impl {
   BoundingBox box;
   VerticalDecomposition vd;
   bool fast_path = false;
+  bool sq_skip = false, st_skip = false;  // sweeps proven empty by the chapter 4 scan
+  bool filtered_ties = true;
   BuildStats stats;
   double err = 0;  // absolute error bound of every double squared distance below (see docs)
 
@@ -200,21 +224,13 @@ struct CagingQuery::Impl {
     if (a == b || t < -dot_err) branch = 0;
     else if (t > len2 + dot_err) branch = 1;
     else if (t > dot_err && t < len2 - dot_err) branch = 2;
-    else {
-      const P2<Exact>& Pe = X[p];
-      const P2<Exact>& Ae = X[a];
-      const P2<Exact>& Be = X[b];
-      const Exact ex = Be.x - Ae.x, ey = Be.y - Ae.y;
-      const Exact te = ex * (Pe.x - Ae.x) + ey * (Pe.y - Ae.y);
-      const Exact le = ex * ex + ey * ey;
-      branch = sgn(te) <= 0 ? 0 : te >= le ? 1 : 2;
-    }
+    else branch = exact_branch(p, a, b);
     Witness w;
     double d;
     if (branch <= 1) {
       const int q = branch == 0 ? a : b;
       const P2<double>& Q = D[q];
-      if (P.y == Q.y && X[p].y == X[q].y) {
+      if (yrank[p] == yrank[q]) {
         // Same ordinate: the horizontal gap (the same value also arises from walls).
         w = {-2, std::min(xrep[p], xrep[q]), std::max(xrep[p], xrep[q])};
         d = (P.x - Q.x) * (P.x - Q.x);
@@ -244,6 +260,130 @@ struct CagingQuery::Impl {
   }
   void finish(WDist& m) const { m.sure = m.second - m.w > 2 * err; }
   std::vector<int> xrep;  // per vertex: the smallest vertex id with the same abscissa
+  std::vector<int> yrank;  // per vertex: rank of its exact ordinate (equal ordinates, equal rank)
+
+  // Exact nearest feature of segment [a, b] (a != b) to p: 0 endpoint a, 1 endpoint b,
+  // 2 interior; with te = (b-a).(p-a), le = |b-a|^2: te <= 0 -> 0, te >= le -> 1, else 2.
+  // Abscissae are doubles (exact) and ordinates are ranked exactly once, so vertical and
+  // horizontal segments -- walls, box sides, and nearly all near-degenerate cases -- need no
+  // rational arithmetic: there te = (yb-ya)(yp-ya) and te >= le iff (yb-ya)(yp-yb) >= 0
+  // (resp. with abscissae).
+  int exact_branch(int p, int a, int b) const {
+    auto sg = [](auto u, auto v) { return (u > v) - (u < v); };
+    int s_ab, s_ap, s_bp;
+    if (filtered_ties && D[a].x == D[b].x) {
+      s_ab = sg(yrank[b], yrank[a]), s_ap = sg(yrank[p], yrank[a]), s_bp = sg(yrank[p], yrank[b]);
+    } else if (filtered_ties && yrank[a] == yrank[b]) {
+      s_ab = sg(D[b].x, D[a].x), s_ap = sg(D[p].x, D[a].x), s_bp = sg(D[p].x, D[b].x);
+    } else {
+      const P2<Exact>& Pe = X[p];
+      const P2<Exact>& Ae = X[a];
+      const P2<Exact>& Be = X[b];
+      const Exact ex = Be.x - Ae.x, ey = Be.y - Ae.y;
+      const Exact te = ex * (Pe.x - Ae.x) + ey * (Pe.y - Ae.y);
+      const Exact le = ex * ex + ey * ey;
+      return sgn(te) <= 0 ? 0 : te >= le ? 1 : 2;
+    }
+    if (s_ab * s_ap <= 0) return 0;
+    return s_ab * s_bp >= 0 ? 1 : 2;
+  }
+  std::vector<std::uint8_t> y_is_double;  // per vertex: the exact ordinate is its double
+  /// When the exact value of w is (u - v)^2 for two doubles u, v -- a horizontal gap between
+  /// two abscissae, or two vertices on one vertical line with double ordinates -- its exact
+  /// sort key |u - v| as an error-free pair (no rational arithmetic needed).
+  bool diff_key(const Witness& w, std::pair<double, double>& key) const {
+    if (w.p == -2) {
+      key = abs_diff_exact(D[w.a].x, D[w.b].x);
+      return true;
+    }
+    if (w.a == w.b && D[w.p].x == D[w.a].x && y_is_double[w.p] && y_is_double[w.a]) {
+      key = abs_diff_exact(D[w.p].y, D[w.a].y);
+      return true;
+    }
+    return false;
+  }
+  // Scaled integer coordinates: every double coordinate is an integer multiple of 2^emin
+  // (frexp mantissa times a power of two), XI = x / 2^emin exactly; YI likewise for vertices
+  // whose ordinate is a double. Squared distances then scale by 2^(-2 emin).
+  int emin = 0;
+  std::vector<mpz_class> XI, YI;
+  void init_scaled() {
+    auto low_exp = [](double v, int& out) {
+      if (v == 0) return;
+      int ex = 0;
+      const double m = std::frexp(v, &ex);
+      const long long M = static_cast<long long>(std::ldexp(m, 53));
+      out = std::min(out, ex - 53 + __builtin_ctzll(static_cast<unsigned long long>(M < 0 ? -M : M)));
+    };
+    int e = std::numeric_limits<int>::max();
+    for (std::size_t v = 0; v < D.size(); ++v) {
+      low_exp(D[v].x, e);
+      if (y_is_double[v]) low_exp(D[v].y, e);
+    }
+    emin = e == std::numeric_limits<int>::max() ? 0 : e;
+    auto scaled = [&](double v) {
+      if (v == 0) return mpz_class(0);
+      int ex = 0;
+      const double m = std::frexp(v, &ex);
+      long long M = static_cast<long long>(std::ldexp(m, 53));
+      const int tz = __builtin_ctzll(static_cast<unsigned long long>(M < 0 ? -M : M));
+      M /= (1LL << tz);  // exact: M is an odd multiple of 2^tz
+      mpz_class z(static_cast<long>(M));
+      mpz_mul_2exp(z.get_mpz_t(), z.get_mpz_t(), static_cast<mp_bitcnt_t>(ex - 53 + tz - emin));  // >= 0 by emin
+      return z;
+    };
+    XI.resize(D.size());
+    YI.resize(D.size());
+    for (std::size_t v = 0; v < D.size(); ++v) {
+      XI[v] = scaled(D[v].x);
+      if (y_is_double[v]) YI[v] = scaled(D[v].y);
+    }
+  }
+  mutable mpz_class t_ax, t_ay, t_px, t_py, t_cr, t_m1, t_m2;  // scratch (the build is single-threaded)
+  /// The exact value of w times 2^(-2 emin) as num/den (den > 0), when all coordinates
+  /// involved are doubles; false otherwise.
+  bool int_value(const Witness& w, mpz_class& num, mpz_class& den) const {
+    if (w.p == -2) {
+      mpz_sub(t_ax.get_mpz_t(), XI[w.a].get_mpz_t(), XI[w.b].get_mpz_t());
+      mpz_mul(num.get_mpz_t(), t_ax.get_mpz_t(), t_ax.get_mpz_t());
+      den = 1;
+      return true;
+    }
+    if (!y_is_double[w.p] || !y_is_double[w.a] || !y_is_double[w.b]) return false;
+    if (w.a == w.b) {
+      mpz_sub(t_ax.get_mpz_t(), XI[w.p].get_mpz_t(), XI[w.a].get_mpz_t());
+      mpz_sub(t_ay.get_mpz_t(), YI[w.p].get_mpz_t(), YI[w.a].get_mpz_t());
+      mpz_mul(num.get_mpz_t(), t_ax.get_mpz_t(), t_ax.get_mpz_t());
+      mpz_addmul(num.get_mpz_t(), t_ay.get_mpz_t(), t_ay.get_mpz_t());
+      den = 1;
+      return true;
+    }
+    // Interior witness: cross(b - a, p - a)^2 / |b - a|^2.
+    mpz_sub(t_ax.get_mpz_t(), XI[w.b].get_mpz_t(), XI[w.a].get_mpz_t());
+    mpz_sub(t_ay.get_mpz_t(), YI[w.b].get_mpz_t(), YI[w.a].get_mpz_t());
+    mpz_sub(t_px.get_mpz_t(), XI[w.p].get_mpz_t(), XI[w.a].get_mpz_t());
+    mpz_sub(t_py.get_mpz_t(), YI[w.p].get_mpz_t(), YI[w.a].get_mpz_t());
+    mpz_mul(t_cr.get_mpz_t(), t_ax.get_mpz_t(), t_py.get_mpz_t());
+    mpz_submul(t_cr.get_mpz_t(), t_ay.get_mpz_t(), t_px.get_mpz_t());
+    mpz_mul(num.get_mpz_t(), t_cr.get_mpz_t(), t_cr.get_mpz_t());
+    mpz_mul(den.get_mpz_t(), t_ax.get_mpz_t(), t_ax.get_mpz_t());
+    mpz_addmul(den.get_mpz_t(), t_ay.get_mpz_t(), t_ay.get_mpz_t());
+    return true;
+  }
+  /// x * 2^(-2 emin) as num/den.
+  void scale_rational(const Exact& x, mpz_class& num, mpz_class& den) const {
+    num = x.get_num();
+    den = x.get_den();
+    if (emin <= 0) mpz_mul_2exp(num.get_mpz_t(), num.get_mpz_t(), static_cast<mp_bitcnt_t>(-2 * emin));
+    else mpz_mul_2exp(den.get_mpz_t(), den.get_mpz_t(), static_cast<mp_bitcnt_t>(2 * emin));
+  }
+  int frac_cmp(const mpz_class& n1, const mpz_class& d1, const mpz_class& n2, const mpz_class& d2) const {
+    if (d1 == 1 && d2 == 1) return mpz_cmp(n1.get_mpz_t(), n2.get_mpz_t());
+    mpz_mul(t_m1.get_mpz_t(), n1.get_mpz_t(), d2.get_mpz_t());
+    mpz_mul(t_m2.get_mpz_t(), n2.get_mpz_t(), d1.get_mpz_t());
+    return mpz_cmp(t_m1.get_mpz_t(), t_m2.get_mpz_t());
+  }
+  std::vector<mpz_class> fnum, fden;  // per-run buffers of sort_events
   Exact exact_ps(const Witness& w) const {
     if (w.p == -2) {
       const Exact g = X[w.a].x - X[w.b].x;
@@ -356,6 +496,8 @@ void CagingQuery::Impl::sort_events(std::vector<Event>& ev, bool decreasing, boo
     Exact x;
   };
   std::vector<Item> buf;
+  std::vector<std::pair<double, double>> key_buf;
+  std::vector<std::size_t> idx_buf;
   while (i < ev.size()) {
     std::size_t j = i + 1;
     while (j < ev.size() && std::fabs(ev[j].w - ev[j - 1].w) <= 2 * err) ++j;
@@ -366,7 +508,48 @@ void CagingQuery::Impl::sort_events(std::vector<Event>& ev, bool decreasing, boo
         buf.push_back({squeezing ? sq_wdist(ev[k].ref) : st_wdist(ev[k].ref), ev[k], Exact()});
         if (!buf.back().wd.sure || !(buf.back().wd.wit == buf.front().wd.wit)) uniform = false;
       }
-      if (!uniform) {
+      bool keyed = !uniform && filtered_ties;
+      std::vector<std::pair<double, double>>& keys = key_buf;
+      keys.resize(buf.size());
+      for (std::size_t k = 0; k < buf.size() && keyed; ++k) keyed = buf[k].wd.sure && diff_key(buf[k].wd.wit, keys[k]);
+      if (keyed) {
+        // Every value is the square of a difference of two doubles: exact order without GMP.
+        std::vector<std::size_t>& idx = idx_buf;
+        idx.resize(buf.size());
+        std::iota(idx.begin(), idx.end(), std::size_t{0});
+        std::sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) {
+          return decreasing ? keys[b] < keys[a] : keys[a] < keys[b];
+        });
+        for (std::size_t k = i; k < j; ++k) ev[k] = buf[idx[k - i]].e;
+        stats.keyed_resolutions += buf.size();
+      } else if (!uniform && filtered_ties) {
+        // Exact values as fractions num/den of scaled integers (all doubles are integer
+        // multiples of 2^emin, so witnesses on double coordinates need only integer products
+        // and no gcd); witnesses on rational ordinates (wall endpoints on sloped edges) are
+        // computed in rationals and scaled. Sorted by exact cross-multiplication.
+        std::sort(buf.begin(), buf.end(), [](const Item& a, const Item& b) { return a.wd.wit < b.wd.wit; });
+        if (fnum.size() < buf.size()) fnum.resize(buf.size()), fden.resize(buf.size());
+        for (std::size_t k = 0; k < buf.size(); ++k) {
+          if (k > 0 && buf[k].wd.sure && buf[k - 1].wd.sure && buf[k].wd.wit == buf[k - 1].wd.wit) {
+            fnum[k] = fnum[k - 1];
+            fden[k] = fden[k - 1];
+            continue;
+          }
+          if (!buf[k].wd.sure || !int_value(buf[k].wd.wit, fnum[k], fden[k])) {
+            const Exact x = squeezing ? sq_exact_ref(buf[k].e.ref) : st_exact_ref(buf[k].e.ref);
+            scale_rational(x, fnum[k], fden[k]);
+          }
+          ++stats.exact_resolutions;
+        }
+        std::vector<std::size_t>& idx = idx_buf;
+        idx.resize(buf.size());
+        std::iota(idx.begin(), idx.end(), std::size_t{0});
+        std::sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) {
+          const int c = frac_cmp(fnum[a], fden[a], fnum[b], fden[b]);
+          return decreasing ? c > 0 : c < 0;
+        });
+        for (std::size_t k = i; k < j; ++k) ev[k] = buf[idx[k - i]].e;
+      } else if (!uniform) {
         std::sort(buf.begin(), buf.end(), [](const Item& a, const Item& b) { return a.wd.wit < b.wd.wit; });
         for (std::size_t k = 0; k < buf.size(); ++k) {
           if (k > 0 && buf[k].wd.sure && buf[k - 1].wd.sure && buf[k].wd.wit == buf[k - 1].wd.wit) {
@@ -458,15 +641,13 @@ void CagingQuery::Impl::build_stretching() {
     const double d2 = (Q.x - W.x) * (U.x - W.x) + (Q.y - W.y) * (U.y - W.y);
     if (d1 < -dot_err || d2 < -dot_err) return false;
     if (d1 > dot_err && d2 > dot_err) return true;
-    const P2<Exact> Qe = xv(static_cast<int>(q)), Ue = xv(u), We = xv(w);
-    const Exact e1 = (Qe.x - Ue.x) * (We.x - Ue.x) + (Qe.y - Ue.y) * (We.y - Ue.y);
-    const Exact e2 = (Qe.x - We.x) * (Ue.x - We.x) + (Qe.y - We.y) * (Ue.y - We.y);
-    return sgn(e1) > 0 && sgn(e2) > 0;
+    // Exact: the projection is strictly inside iff the nearest feature is the interior.
+    return exact_branch(static_cast<int>(q), u, w) == 2;
   };
   std::vector<Event> ev;
   ev.reserve(N + N / 2);
   for (std::size_t j = 0; j < nv; ++j)
-    for (std::size_t i = 0; i <= j; ++i) ev.push_back({st_wdist(pair_index(i, j)).w, pair_index(i, j)});
+    for (std::size_t i = 0; i <= j; ++i) ev.push_back({dist2_pp(D[i], D[j]), pair_index(i, j)});
   for (std::size_t e = 0; e < edges.size(); ++e)
     for (std::size_t q = 0; q < nv; ++q)
       if (dip(q, e)) {
@@ -672,7 +853,27 @@ CagingQuery CagingQuery::build(const Polygon& polygon, const TwoFingerOptions& o
     // chapter 4): every arrangement is answered "not caging" without the O(n^2) structure.
     m.fast_path = true;
     m.stats.fast_path = true;
+    m.stats.path = BuildPath::convex;
     return CagingQuery(std::move(impl));
+  }
+  m.filtered_ties = options.filtered_ties;
+  if (options.extremal_fast_path) {
+    // Chapter 4: a squeezing (stretching) cage needs a minimum (maximum) grasp; without a
+    // candidate the corresponding sweep would report nothing (proof: extremal_grasps.hpp).
+    const auto ts = std::chrono::steady_clock::now();
+    const ExtremalGraspScan scan = scan_extremal_grasps(polygon);
+    m.stats.seconds_extremal_scan = seconds_since(ts);
+    m.stats.minimum_witness = scan.minimum_witness;
+    m.stats.maximum_witness = scan.maximum_witness;
+    m.sq_skip = !scan.minimum_candidate;
+    m.st_skip = !scan.maximum_candidate;
+    if (m.sq_skip && m.st_skip) {
+      m.fast_path = true;
+      m.stats.fast_path = true;
+      m.stats.path = BuildPath::no_extremal_grasp;
+      return CagingQuery(std::move(impl));
+    }
+    m.stats.path = m.sq_skip ? BuildPath::stretching_only : m.st_skip ? BuildPath::squeezing_only : BuildPath::full;
   }
   auto t0 = std::chrono::steady_clock::now();
   m.vd = VerticalDecomposition::build(polygon, m.box);
@@ -695,6 +896,20 @@ CagingQuery CagingQuery::build(const Polygon& polygon, const TwoFingerOptions& o
     m.D.push_back({v.approx.x, v.approx.y});
     m.X.push_back({to_exact(v.x), v.y});
   }
+  for (const auto& v : m.vd.vertices()) m.y_is_double.push_back(v.y == Exact(v.approx.y) ? 1 : 0);
+  m.init_scaled();
+  {
+    // Exact ranks of the ordinates: sorted by the nearest doubles (rounding is monotone, so
+    // different doubles order the exact values the same way), exact comparison on equal ones.
+    std::vector<int> order(m.X.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [&](int u, int w) {
+      return m.D[u].y != m.D[w].y ? m.D[u].y < m.D[w].y : m.X[u].y < m.X[w].y;
+    });
+    m.yrank.assign(m.X.size(), 0);
+    for (std::size_t k = 1; k < order.size(); ++k)
+      m.yrank[order[k]] = m.yrank[order[k - 1]] + (m.X[order[k]].y == m.X[order[k - 1]].y ? 0 : 1);
+  }
   m.stats.seconds_decomposition = seconds_since(t0);
   // Node indices of the sweeps are 32-bit (4 bytes per node keeps n = 1000 at ~40 MB).
   const std::size_t nv = m.vd.vertices().size();
@@ -706,10 +921,10 @@ CagingQuery CagingQuery::build(const Polygon& polygon, const TwoFingerOptions& o
   m.stats.cells = m.vd.cells().size();
   m.stats.edges = m.vd.edges().size();
   t0 = std::chrono::steady_clock::now();
-  m.build_squeezing();
+  if (!m.sq_skip) m.build_squeezing();
   m.stats.seconds_squeezing = seconds_since(t0);
   t0 = std::chrono::steady_clock::now();
-  m.build_stretching();
+  if (!m.st_skip) m.build_stretching();
   m.stats.seconds_stretching = seconds_since(t0);
   m.stats.bytes = (m.sq_level.size() + m.st_level.size()) * sizeof(std::uint32_t) +
                   (m.sq_levels.size() + m.st_levels.size()) * sizeof(Event);
@@ -758,7 +973,7 @@ QueryResult CagingQuery::query(const Point2& a, const Point2& b, const QueryOpti
   const int ta = m.vd.locate(pa), tb = m.vd.locate(pb);
   if (ta < 0 || tb < 0) throw std::logic_error("two-finger query: point location failed");
   bool squeezing = false, stretching = false;
-  {
+  if (!m.sq_skip) {
     const std::uint32_t lev = m.sq_level[pair_index(ta, tb)];
     const double w = m.sq_levels[lev].w;
     const int c = m.compare_level(w, [&] { return m.sq_exact(lev); }, d2, d2a, d2e);
@@ -772,7 +987,7 @@ QueryResult CagingQuery::query(const Point2& a, const Point2& b, const QueryOpti
   auto inside_box = [&](const Point2& p) {
     return p.x > m.box.xmin && p.x < m.box.xmax && p.y > m.box.ymin && p.y < m.box.ymax;
   };
-  if (inside_box(a) && inside_box(b) && !(a == b)) {
+  if (!m.st_skip && inside_box(a) && inside_box(b) && !(a == b)) {
     int p = qo.exact_only ? -1 : m.ascend_fast({a.x, a.y}, {b.x, b.y}, ta);
     int q = p >= 0 ? m.ascend_fast({b.x, b.y}, m.D[p], tb) : -1;
     if (p < 0 || q < 0) std::tie(p, q) = m.ascend(a, b, ta, tb);
@@ -796,7 +1011,7 @@ QueryResult CagingQuery::query(const Point2& a, const Point2& b, const QueryOpti
 std::vector<ReportedNode> CagingQuery::squeezing_report() const {
   const Impl& m = *impl_;
   std::vector<ReportedNode> out;
-  if (m.fast_path) return out;
+  if (m.fast_path || m.sq_skip) return out;
   const std::size_t C = m.vd.cells().size();
   for (std::size_t j = 0; j < C; ++j)
     for (std::size_t i = 0; i <= j; ++i) {
@@ -822,7 +1037,7 @@ std::vector<ReportedNode> CagingQuery::squeezing_report() const {
 std::vector<ReportedNode> CagingQuery::stretching_report() const {
   const Impl& m = *impl_;
   std::vector<ReportedNode> out;
-  if (m.fast_path) return out;
+  if (m.fast_path || m.st_skip) return out;
   const std::size_t nv = m.vd.vertices().size();
   for (std::size_t j = 0; j < nv; ++j)
     for (std::size_t i = 0; i <= j; ++i) {
@@ -843,7 +1058,10 @@ std::vector<ReportedNode> CagingQuery::stretching_report() const {
 }
 
 CagingSetSummary caging_set(const Polygon& polygon, const TwoFingerOptions& options) {
-  const CagingQuery q = CagingQuery::build(polygon, options);
+  return caging_set(CagingQuery::build(polygon, options));
+}
+
+CagingSetSummary caging_set(const CagingQuery& q) {
   CagingSetSummary s;
   s.squeezing = q.squeezing_report();
   s.stretching = q.stretching_report();

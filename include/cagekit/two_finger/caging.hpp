@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // All two-finger caging arrangements of a simple polygon and O(log n) caging queries
-// (thesis chapter 3: Theorems 3.2.2, 3.3.1-3.3.4; the "no cage" fast path of chapter 4 only
-// where the thesis proves it). Method and correctness argument: docs/two-finger.md.
+// (thesis chapter 3: Theorems 3.2.2, 3.3.1-3.3.4; from chapter 4 the minimum/maximum grasp
+// scan of extremal_grasps.hpp, which skips a sweep only where a lemma proves it would report
+// nothing). Method and correctness argument: docs/two-finger.md.
 //
 // Point fingers (radius 0) are supported exactly. Disk fingers (r > 0 or s > 0) are not yet:
 // the builders throw InputError(unsupported, ...).
@@ -23,7 +24,24 @@ struct TwoFingerOptions {
   double box_margin_rel = 0.1;  // box Q = bbox(P) grown by margin_rel * diagonal + margin_abs
   double box_margin_abs = 1.0;
   bool convex_fast_path = true; // convex P: no two-finger cage (thesis ch. 1/4), skip the O(n^2) build
+  /// Chapter 4: skip the squeezing (stretching) sweep when P has no minimum (maximum) grasp
+  /// candidate, which proves that no arrangement is squeezing (stretching) caging
+  /// (extremal_grasps.hpp); both absent: no structure at all.
+  bool extremal_fast_path = true;
+  /// Near ties of sort keys ordered by exact ordinate ranks and error-free double keys where
+  /// they apply (false: rational arithmetic for every near tie; for testing the shortcut).
+  bool filtered_ties = true;
 };
+
+/// Which structure CagingQuery::build made (BuildStats::path).
+enum class BuildPath {
+  full,              // both sweeps (thesis chapter 3)
+  squeezing_only,    // no maximum-grasp candidate: no stretching cage exists (chapter 4)
+  stretching_only,   // no minimum-grasp candidate: no squeezing cage exists (chapter 4)
+  no_extremal_grasp, // neither: P cannot be caged by two point fingers (chapter 4)
+  convex             // P convex: no two-finger cage (chapters 1, 4)
+};
+const char* to_string(BuildPath p);
 
 enum class CageKind { none, squeezing, stretching, both };
 const char* to_string(CageKind k);
@@ -65,10 +83,14 @@ struct BuildStats {
   std::size_t vertices = 0, cells = 0, edges = 0;      // of the decomposition complex
   std::size_t squeezing_nodes = 0, squeezing_events = 0;
   std::size_t stretching_nodes = 0, stretching_events = 0;
-  std::size_t exact_resolutions = 0;   // sort keys decided exactly (near ties)
+  std::size_t exact_resolutions = 0;   // sort keys decided exactly in rationals (near ties)
+  std::size_t keyed_resolutions = 0;   // near ties ordered exactly by error-free double keys
   double seconds_decomposition = 0, seconds_squeezing = 0, seconds_stretching = 0;
   std::size_t bytes = 0;               // approximate size of the query structure
-  bool fast_path = false;              // answered by the convex fast path
+  bool fast_path = false;              // no structure built (convex, or no extremal grasp)
+  BuildPath path = BuildPath::full;
+  double seconds_extremal_scan = 0;    // the chapter 4 minimum/maximum grasp scan
+  std::string minimum_witness, maximum_witness;  // first candidates found by the scan
 };
 
 /// The preprocessed query structure (Theorem 3.3.4): O(n^2) space, O(log n) query.
@@ -76,7 +98,8 @@ class CagingQuery {
  public:
   /// Preconditions: P valid. Throws InputError(unsupported) for disk fingers.
   /// Complexity: O(N log N) with N = O(n^2) nodes and events (expected; exact tie breaking
-  /// only for near-equal keys).
+  /// only for near-equal keys); O(n^2) exact signs at most, usually far less, when the
+  /// chapter 4 scan proves that no cage exists (stats().path says what was built).
   static CagingQuery build(const Polygon& polygon, const TwoFingerOptions& options = {});
 
   /// Query an arrangement of two point fingers; both must lie in F_0 (not in int P), else
@@ -120,5 +143,7 @@ struct CagingSetSummary {
 /// One-shot: all squeezing and stretching caging cells with their critical distances
 /// (Theorem 3.3.3). Same preconditions and complexity as CagingQuery::build.
 CagingSetSummary caging_set(const Polygon& polygon, const TwoFingerOptions& options = {});
+/// The same summary from an already built structure (no second build).
+CagingSetSummary caging_set(const CagingQuery& query);
 
 }  // namespace cagekit::two_finger
