@@ -1,0 +1,249 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Review tests for the exact connectivity graph G_δ (thesis section 5.2.2, Lemma 5.2.4;
+// docs/three-finger.md, "Deciding one placement"): the adjacency it glues along (Lemma 4, the fan
+// argument needs every decomposition edge with two incident cells), degenerate starts (fingers on
+// walls, on ∂P, at vertices: several closed cells contain the finger), and exact scaling by large
+// powers of two (the double-precision pruning and the interval filter at the ends of the exponent
+// range).
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <iostream>
+#include <random>
+#include <vector>
+
+#include "cagekit/geometry/vertical_decomposition.hpp"
+#include "cagekit/three_finger/connectivity_graph.hpp"
+#include "cagekit/two_finger/caging.hpp"
+#include "support/test_support.hpp"
+
+using namespace cagekit;
+using three_finger::ConnectivityGraph;
+
+namespace {
+
+Polygon poly(std::vector<Point2> v) { return Polygon::from_vertices(std::move(v)); }
+
+// Axis-parallel and other degenerate shapes: vertical edges, several vertices on one vertical
+// line, collinear vertices, parallel edges, a two-finger cage (hourglass waist).
+std::vector<Polygon> degenerate_polygons() {
+  return {
+      poly({{0, 0}, {6, 0}, {6, 3}, {4, 4.5}, {6, 6}, {6, 9}, {0, 9}, {0, 6}, {2, 4.5}, {0, 3}}),  // hourglass
+      poly({{0, 0}, {1, 0}, {1, 1}, {2, 1}, {2, 0}, {3, 0}, {3, 3}, {2, 3}, {2, 2}, {1, 2}, {1, 3}, {0, 3}}),  // H
+      poly({{0, 0}, {3, 0}, {3, 3}, {2, 3}, {2, 1}, {1, 1}, {1, 3}, {0, 3}}),  // U
+      poly({{0, 0}, {4, 0}, {4, 1}, {3, 1}, {3, 2}, {2, 2}, {2, 1}, {1, 1}, {1, 2}, {0, 2}}),  // comb
+      poly({{0, 0}, {1, 0}, {2, 0}, {2, 1}, {2, 2}, {1, 1}, {0, 2}}),  // collinear vertices, V notch
+      poly({{0, 0}, {2, 0}, {1, 2}}),
+  };
+}
+
+}  // namespace
+
+// Lemma 4 of docs/three-finger.md walks a finger through the fan of cells around its position;
+// consecutive cells of a fan share a decomposition edge. The graph's adjacency is built from
+// VdEdge with two incident cells, so every pair of cells whose closed intersection has positive
+// length must have such an edge (and every such edge must be vertical and lie in both cells).
+TEST(ConnectivityReview, EveryCellPairSharingASegmentHasAWallEdge) {
+  std::vector<Polygon> polys = degenerate_polygons();
+  std::mt19937_64 rng(test::test_seed(5));
+  for (int k = 0; k < 3; ++k) polys.push_back(test::random_star_polygon(rng, 9 + 4 * k));
+  for (const Polygon& P : polys) {
+    const BoundingBox& pb = P.bbox();
+    const BoundingBox box{std::floor(pb.xmin) - 3, std::floor(pb.ymin) - 3, std::ceil(pb.xmax) + 3,
+                          std::ceil(pb.ymax) + 3};
+    const VerticalDecomposition vd = VerticalDecomposition::build(P, box);
+    const auto& C = vd.cells();
+    const auto& V = vd.vertices();
+    std::vector<std::vector<char>> has_edge(C.size(), std::vector<char>(C.size(), 0));
+    for (const VdEdge& e : vd.edges()) {
+      if (e.cell_b < 0) continue;
+      EXPECT_EQ(V[e.u].x, V[e.v].x) << "interior edge not vertical";
+      has_edge[e.cell_a][e.cell_b] = has_edge[e.cell_b][e.cell_a] = 1;
+    }
+    int shared = 0;
+    for (std::size_t i = 0; i < C.size(); ++i)
+      for (std::size_t j = 0; j < C.size(); ++j) {
+        if (i == j || C[i].x_right != C[j].x_left) continue;
+        const Exact x0(C[i].x_right);
+        const Exact lo = std::max(vd.segment_y(C[i].lower, x0), vd.segment_y(C[j].lower, x0));
+        const Exact hi = std::min(vd.segment_y(C[i].upper, x0), vd.segment_y(C[j].upper, x0));
+        if (hi > lo) {
+          ++shared;
+          EXPECT_TRUE(has_edge[i][j]) << "cells " << i << " and " << j << " share the wall x = " << C[i].x_right
+                                      << " from " << lo.get_d() << " to " << hi.get_d() << " but no edge joins them";
+        }
+      }
+    // Cells with overlapping open x ranges never share a non-vertical boundary piece: a lower or
+    // upper segment of a cell is a polygon or box edge, with int P (or the outside of Q) beyond.
+    for (std::size_t i = 0; i < C.size(); ++i)
+      for (std::size_t j = 0; j < C.size(); ++j) {
+        if (i == j) continue;
+        if (!(C[i].x_left < C[j].x_right && C[j].x_left < C[i].x_right)) continue;
+        EXPECT_NE(C[i].upper, C[j].lower) << "cells " << i << ", " << j << " on both sides of segment " << C[i].upper;
+      }
+    EXPECT_GT(shared, 0);
+  }
+}
+
+namespace {
+
+// c = a: the three-finger hand is the two-finger hand (a, b). Compare with the exact chapter-3
+// structure on degenerate scenes with fingers on a quarter-integer grid: many fingers lie exactly
+// on walls (vertex abscissae), on ∂P, at vertices, so the start cell is one of several.
+struct GridTally {
+  int compared = 0, caging = 0, on_boundary = 0, disagree = 0;
+};
+
+void grid_against_two_finger(const Polygon& P, std::mt19937_64& rng, int placements, GridTally& t) {
+  const auto q = two_finger::CagingQuery::build(P);
+  ConnectivityGraph g(P);
+  three_finger::ConnectivityOptions bfs;
+  bfs.best_first = false;
+  ConnectivityGraph gb(P, bfs);
+  const BoundingBox& bb = P.bbox();
+  std::uniform_int_distribution<int> gx(static_cast<int>(4 * bb.xmin) - 4, static_cast<int>(4 * bb.xmax) + 4);
+  std::uniform_int_distribution<int> gy(static_cast<int>(4 * bb.ymin) - 4, static_cast<int>(4 * bb.ymax) + 4);
+  for (int k = 0; k < placements; ++k) {
+    const Point2 a{gx(rng) / 4.0, gy(rng) / 4.0}, b{gx(rng) / 4.0, gy(rng) / 4.0};
+    if (P.locate(a) < 0 || P.locate(b) < 0 || a == b) continue;
+    const bool two = q.query(a, b).caging;
+    t.on_boundary += (P.locate(a) == 0) + (P.locate(b) == 0);
+    for (const auto& f : std::vector<std::array<Point2, 3>>{{a, b, a}, {a, a, b}, {b, a, b}}) {
+      const auto d = g.decide(f[0], f[1], f[2]);
+      const auto e = gb.decide(f[0], f[1], f[2]);
+      EXPECT_EQ(d.caging, e.caging) << "best-first vs breadth-first";
+      if (d.caging != two) {
+        ++t.disagree;
+        ADD_FAILURE() << "G_δ " << d.caging << " (" << d.reason << ") vs two-finger " << two << ": a " << a.x << " "
+                      << a.y << " b " << b.x << " " << b.y << " (locate " << P.locate(a) << ", " << P.locate(b) << ")";
+      }
+    }
+    ++t.compared;
+    t.caging += two;
+  }
+}
+
+}  // namespace
+
+TEST(ConnectivityReview, CoincidentFingersOnDegenerateGridMatchTwoFinger) {
+  std::mt19937_64 rng(test::test_seed(41));
+  GridTally t;
+  for (const Polygon& P : degenerate_polygons()) grid_against_two_finger(P, rng, 60, t);
+  // Squeezing hands across the hourglass waist (two-finger cages and their flips), fingers on a
+  // half-integer grid in the two notches: on the notch edges, at the waist vertices, on walls.
+  const Polygon P = degenerate_polygons()[0];
+  const auto q = two_finger::CagingQuery::build(P);
+  ConnectivityGraph g(P);
+  for (int ax = 0; ax <= 4; ++ax)
+    for (int ay = 6; ay <= 12; ++ay)
+      for (int bx = 8; bx <= 12; ++bx)
+        for (int by = 6; by <= 12; ++by) {
+          const Point2 a{ax / 2.0, ay / 2.0}, b{bx / 2.0, by / 2.0};
+          if (P.locate(a) < 0 || P.locate(b) < 0) continue;
+          const bool two = q.query(a, b).caging;
+          for (const auto& f : std::vector<std::array<Point2, 3>>{{a, b, a}, {b, b, a}}) {
+            const auto d = g.decide(f[0], f[1], f[2]);
+            if (d.caging != two) {
+              ++t.disagree;
+              ADD_FAILURE() << "G_δ " << d.caging << " (" << d.reason << ") vs two-finger " << two << ": a " << a.x
+                            << " " << a.y << " b " << b.x << " " << b.y;
+            }
+          }
+          ++t.compared;
+          t.caging += two;
+          t.on_boundary += (P.locate(a) == 0) + (P.locate(b) == 0);
+        }
+  std::cerr << t.compared << " hands (" << t.caging << " two-finger caging), " << t.on_boundary
+            << " fingers on ∂P, disagreements " << t.disagree << "\n";
+  EXPECT_GT(t.compared, 150);
+  EXPECT_GT(t.caging, 0);
+  EXPECT_GT(t.on_boundary, 0);
+}
+
+namespace {
+
+Point2 scaled(Point2 p, int e) { return {std::ldexp(p.x, e), std::ldexp(p.y, e)}; }
+
+// The boundary point of a polygon star-shaped around the origin in direction phi, pushed out
+// along the ray by `out` (same construction as test_connectivity_graph.cpp), snapped to 2^-20.
+Point2 ray_point(const Polygon& P, double phi, double out) {
+  const double ux = std::cos(phi), uy = std::sin(phi);
+  double best = 0;
+  for (std::size_t e = 0; e < P.size(); ++e) {
+    const Point2 a = P.vertex(e), b = P.vertex(e + 1);
+    const double ex = b.x - a.x, ey = b.y - a.y, det = ux * (-ey) - uy * (-ex);
+    if (det == 0) continue;
+    const double s = (a.x * (-ey) - a.y * (-ex)) / det, r = (ux * a.y - uy * a.x) / det;
+    if (r >= 0 && r <= 1 && s > best) best = s;
+  }
+  const double k = 1 << 20;
+  return {std::round((best + out) * ux * k) / k, std::round((best + out) * uy * k) / k};
+}
+
+// Verdicts of a scene and of the scene scaled exactly by 2^e.
+void scaling_check(int e, int& compared, int& caging, int& mismatches) {
+  std::mt19937_64 rng(test::test_seed(77));
+  std::uniform_real_distribution<double> ang(0, 2 * M_PI), jit(-0.4, 0.4), out(0.0, 0.03);
+  for (int k = 0; k < 3; ++k) {
+    std::vector<Point2> v;
+    {
+      const Polygon R = test::random_star_polygon(rng, 7 + 2 * k, 0.3, 1.0);
+      for (std::size_t i = 0; i < R.size(); ++i) {
+        const double s = 1 << 16;
+        v.push_back({std::round(R.vertex(i).x * s) / s, std::round(R.vertex(i).y * s) / s});
+      }
+    }
+    const Polygon P = poly(v);
+    std::vector<Point2> vs;
+    for (const Point2& p : v) vs.push_back(scaled(p, e));
+    const Polygon Ps = poly(vs);
+    ConnectivityGraph g(P), gs(Ps);
+    for (int j = 0; j < 8; ++j) {
+      const double phi = ang(rng);
+      std::array<Point2, 3> f;
+      for (int i = 0; i < 3; ++i) f[i] = ray_point(P, phi + 2 * M_PI * i / 3 + jit(rng), out(rng));
+      if (P.locate(f[0]) < 0 || P.locate(f[1]) < 0 || P.locate(f[2]) < 0) continue;
+      const auto d = g.decide(f[0], f[1], f[2]);
+      const auto ds = gs.decide(scaled(f[0], e), scaled(f[1], e), scaled(f[2], e));
+      ++compared;
+      caging += d.caging;
+      if (d.caging != ds.caging) {
+        ++mismatches;
+        ADD_FAILURE() << "scale 2^" << e << ": " << d.caging << " (" << d.reason << ") vs " << ds.caging << " ("
+                      << ds.reason << "), pruned " << d.stats.facets_pruned << " / " << ds.stats.facets_pruned;
+      }
+    }
+  }
+}
+
+}  // namespace
+
+// Moderate exponents: the interval filter overflows / underflows (C² ~ |x|⁸) and the exact path
+// decides; the verdict must not change.
+TEST(ConnectivityReview, ExactScalingByModeratePowersOfTwoKeepsVerdicts) {
+  for (int e : {100, -100}) {
+    int compared = 0, caging = 0, mismatches = 0;
+    scaling_check(e, compared, caging, mismatches);
+    std::cerr << "2^" << e << ": " << compared << " placements (" << caging << " caging), mismatches " << mismatches
+              << "\n";
+    EXPECT_GT(compared, 10);
+    EXPECT_GT(caging, 0);
+  }
+}
+
+// FAILS (real bug, see the review report): the conservative pruning in connectivity_graph.cpp
+// (box_min_dist / box_max_dist) squares double differences. Above about 1e154 the square overflows
+// to +inf (min distance "infinite": a feasible facet is pruned), below about 1e-162 it underflows
+// to 0 (max distance 0: every facet with d > 0 is pruned). Pruned feasible facets cut edges of
+// G_δ, so a non-caging placement is reported caging. Exact inputs of that magnitude are valid
+// doubles and the class documents every verdict as exact.
+TEST(ConnectivityReview, DISABLED_ExactScalingByExtremePowersOfTwoKeepsVerdicts) {
+  for (int e : {520, -545}) {
+    int compared = 0, caging = 0, mismatches = 0;
+    scaling_check(e, compared, caging, mismatches);
+    std::cerr << "2^" << e << ": " << compared << " placements (" << caging << " caging), mismatches " << mismatches
+              << "\n";
+    EXPECT_EQ(mismatches, 0);
+  }
+}
