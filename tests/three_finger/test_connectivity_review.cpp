@@ -233,11 +233,14 @@ TEST(ConnectivityReview, ExactScalingByModeratePowersOfTwoKeepsVerdicts) {
 }
 
 // FAILS (real bug, see the review report): the conservative pruning in connectivity_graph.cpp
-// (box_min_dist / box_max_dist) squares double differences. Above about 1e154 the square overflows
-// to +inf (min distance "infinite": a feasible facet is pruned), below about 1e-162 it underflows
-// to 0 (max distance 0: every facet with d > 0 is pruned). Pruned feasible facets cut edges of
-// G_δ, so a non-caging placement is reported caging. Exact inputs of that magnitude are valid
-// doubles and the class documents every verdict as exact.
+// (box_min_dist / box_max_dist) squares double differences. From coordinates of about 2^512
+// (1.3e154) on the square overflows to +inf, box_min_dist becomes +inf > |f_i f_j| and feasible
+// facets are pruned; the cut edges of G_δ make non-caging placements "caging" (measured: no
+// mismatch up to 2^511, 11 of 24 at 2^513, 13 of 24 at 2^520). The tiny end (2^-545) agrees:
+// the box margin is at least 2, so the cells reaching the box are large and no square underflows
+// to a wrong prune there. `cagekit query` is not affected: PlacementDecider first builds the
+// two-finger structure, which rejects coordinates above 1e60; ConnectivityGraph used on its own
+// (the public class) is.
 TEST(ConnectivityReview, DISABLED_ExactScalingByExtremePowersOfTwoKeepsVerdicts) {
   for (int e : {520, -545}) {
     int compared = 0, caging = 0, mismatches = 0;
