@@ -7,6 +7,7 @@
 // range).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <iostream>
@@ -249,4 +250,72 @@ TEST(ConnectivityReview, DISABLED_ExactScalingByExtremePowersOfTwoKeepsVerdicts)
               << "\n";
     EXPECT_EQ(mismatches, 0);
   }
+}
+
+namespace {
+using Map = Point2 (*)(Point2);
+Point2 quarter(Point2 p) { return {-p.y, p.x}; }
+Point2 half(Point2 p) { return {-p.x, -p.y}; }
+Point2 mirror(Point2 p) { return {-p.x, p.y}; }
+Point2 quarter_mirror(Point2 p) { return {p.y, p.x}; }
+}  // namespace
+
+// A quarter turn makes every vertical wall horizontal: the decomposition, its walls, the cells a
+// finger on a wall is located in and the facets glued are all different, the verdict must not be.
+// Degenerate scenes (axis-parallel parts, fingers on a quarter-integer grid: on walls, on ∂P, at
+// vertices, hands exactly as wide as a slot), three distinct fingers, all six orders.
+TEST(ConnectivityReview, DegenerateScenesInvariantUnderQuarterTurnsMirrorsAndPermutations) {
+  std::mt19937_64 rng(test::test_seed(53));
+  const std::vector<Map> maps = {quarter, half, mirror, quarter_mirror};
+  int total = 0, caging = 0;
+  for (const Polygon& P : degenerate_polygons()) {
+    ConnectivityGraph g(P);
+    std::vector<Polygon> mp;
+    for (Map m : maps) {
+      std::vector<Point2> v;
+      for (std::size_t i = 0; i < P.size(); ++i) v.push_back(m(P.vertex(i)));
+      if (m == mirror || m == quarter_mirror) std::reverse(v.begin(), v.end());
+      mp.push_back(poly(v));
+    }
+    std::vector<ConnectivityGraph> gm;
+    for (const Polygon& Q : mp) gm.emplace_back(Q);
+    const BoundingBox& bb = P.bbox();
+    std::uniform_int_distribution<int> gx(static_cast<int>(4 * bb.xmin) - 2, static_cast<int>(4 * bb.xmax) + 2);
+    std::uniform_int_distribution<int> gy(static_cast<int>(4 * bb.ymin) - 2, static_cast<int>(4 * bb.ymax) + 2);
+    // Random grid hands, plus the hands of fingers at three distinct vertices of P.
+    std::vector<std::array<Point2, 3>> hands;
+    for (int k = 0; k < 40; ++k) {
+      std::array<Point2, 3> f;
+      for (auto& p : f) p = {gx(rng) / 4.0, gy(rng) / 4.0};
+      hands.push_back(f);
+    }
+    // Hands of three grid points on ∂P (touching hands cage much more often).
+    std::vector<Point2> on_boundary;
+    for (int x = gx.min(); x <= gx.max(); ++x)
+      for (int y = gy.min(); y <= gy.max(); ++y)
+        if (P.locate({x / 4.0, y / 4.0}) == 0) on_boundary.push_back({x / 4.0, y / 4.0});
+    std::uniform_int_distribution<std::size_t> bi(0, on_boundary.size() - 1);
+    for (int k = 0; k < 60; ++k) hands.push_back({on_boundary[bi(rng)], on_boundary[bi(rng)], on_boundary[bi(rng)]});
+    std::uniform_int_distribution<std::size_t> vi(0, P.size() - 1);
+    for (int k = 0; k < 10; ++k) hands.push_back({P.vertex(vi(rng)), P.vertex(vi(rng)), P.vertex(vi(rng))});
+    for (const auto& f : hands) {
+      if (P.locate(f[0]) < 0 || P.locate(f[1]) < 0 || P.locate(f[2]) < 0) continue;
+      if (f[0] == f[1] || f[1] == f[2] || f[0] == f[2]) continue;
+      const bool v0 = g.decide(f[0], f[1], f[2]).caging;
+      ++total;
+      caging += v0;
+      const int perm[5][3] = {{0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+      for (const auto& q : perm)
+        EXPECT_EQ(g.decide(f[q[0]], f[q[1]], f[q[2]]).caging, v0)
+            << "permutation; fingers " << f[0].x << " " << f[0].y << " " << f[1].x << " " << f[1].y << " " << f[2].x
+            << " " << f[2].y;
+      for (std::size_t m = 0; m < maps.size(); ++m)
+        EXPECT_EQ(gm[m].decide(maps[m](f[0]), maps[m](f[1]), maps[m](f[2])).caging, v0)
+            << "map " << m << "; fingers " << f[0].x << " " << f[0].y << " " << f[1].x << " " << f[1].y << " "
+            << f[2].x << " " << f[2].y;
+    }
+  }
+  std::cerr << total << " hands (" << caging << " caging)\n";
+  EXPECT_GT(total, 150);
+  EXPECT_GT(caging, 5);
 }
