@@ -319,3 +319,37 @@ TEST(ConnectivityReview, DegenerateScenesInvariantUnderQuarterTurnsMirrorsAndPer
   EXPECT_GT(total, 150);
   EXPECT_GT(caging, 5);
 }
+
+// Lemma 1 (the box): the margin exceeds the hand size D, so a finger on ∂Q puts the whole hand
+// beyond bbox(P). A two-finger cage plus a third finger far away stays caging whatever the
+// distance, right below and above powers of two (the box is sized by D rounded up to 2^k), in
+// every direction, with one graph reused (box rebuilt for larger hands, kept for smaller ones)
+// and with fresh graphs; the same hands made wider than the part never cage.
+TEST(ConnectivityReview, FarThirdFingerAroundPowerOfTwoHandSizes) {
+  const Polygon P = degenerate_polygons()[0];  // hourglass, waist at y = 4.5 between x = 2 and 4
+  ConnectivityGraph shared(P);
+  three_finger::ConnectivityOptions preset;
+  preset.hand_size_bound = 4;
+  ConnectivityGraph small_box(P, preset);
+  const Point2 a{1, 4.5}, b{5, 4.5};
+  int checked = 0;
+  for (int k : {3, 4, 6, 10, 5, 20}) {
+    const double p2 = std::ldexp(1.0, k);
+    for (double dist : {p2 * (1 - 1e-12), p2, p2 * (1 + 1e-12), p2 - 1, p2 + 1}) {
+      for (int dir = 0; dir < 8; ++dir) {
+        const double ang = dir * M_PI / 4;
+        const Point2 c{a.x + dist * std::cos(ang), a.y + dist * std::sin(ang)};
+        if (P.locate(c) < 0) continue;
+        ConnectivityGraph fresh(P);
+        for (const ConnectivityGraph* g : {&shared, &small_box, &fresh}) {
+          const auto d = g->decide(a, b, c);
+          EXPECT_TRUE(d.caging) << "k " << k << " dist " << dist << " dir " << dir << ": " << d.reason;
+          const auto w = g->decide({-1, 4.5}, {7, 4.5}, c);
+          EXPECT_FALSE(w.caging) << "wide hand, k " << k << " dist " << dist << " dir " << dir << ": " << w.reason;
+        }
+        ++checked;
+      }
+    }
+  }
+  EXPECT_GT(checked, 150);
+}
