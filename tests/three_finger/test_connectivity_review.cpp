@@ -353,3 +353,39 @@ TEST(ConnectivityReview, FarThirdFingerAroundPowerOfTwoHandSizes) {
   }
   EXPECT_GT(checked, 150);
 }
+
+// Fingers exactly on walls of generic polygons: on the vertical line through a vertex, just above
+// or below it (the wall x = v.x), or at the vertex itself. Several closed cells contain such a
+// finger and the start cell is any one of them. With c = a the exact two-finger structure decides.
+TEST(ConnectivityReview, FingersOnWallsOfRandomPolygonsMatchTwoFinger) {
+  std::mt19937_64 rng(test::test_seed(61));
+  int compared = 0, caging = 0;
+  for (int k = 0; k < 5; ++k) {
+    const Polygon P = k == 0 ? degenerate_polygons()[0] : test::random_star_polygon(rng, 8 + 3 * k, 0.3, 1.0);
+    const auto q = two_finger::CagingQuery::build(P);
+    ConnectivityGraph g(P);
+    const double scale = P.bbox().diagonal();
+    std::uniform_int_distribution<std::size_t> vi(0, P.size() - 1);
+    std::uniform_real_distribution<double> gap(0.0, 0.3);
+    std::uniform_int_distribution<int> mode(0, 2);
+    auto wall_point = [&] {
+      const Point2 v = P.vertex(vi(rng));
+      const int m = mode(rng);
+      if (m == 0) return v;
+      return Point2{v.x, v.y + (m == 1 ? 1 : -1) * gap(rng) * scale};
+    };
+    for (int j = 0; j < 40; ++j) {
+      const Point2 a = wall_point(), b = wall_point();
+      if (P.locate(a) < 0 || P.locate(b) < 0 || a == b) continue;
+      const bool two = q.query(a, b).caging;
+      for (const auto& f : std::vector<std::array<Point2, 3>>{{a, b, a}, {b, a, b}, {a, a, b}}) {
+        const auto d = g.decide(f[0], f[1], f[2]);
+        EXPECT_EQ(d.caging, two) << "a " << a.x << " " << a.y << " b " << b.x << " " << b.y << ": " << d.reason;
+      }
+      ++compared;
+      caging += two;
+    }
+  }
+  std::cerr << compared << " hands on walls (" << caging << " two-finger caging)\n";
+  EXPECT_GT(compared, 60);
+}
