@@ -20,6 +20,7 @@
 #include "support/test_support.hpp"
 
 using namespace cagekit;
+using three_finger::ConnectivityDecision;
 using three_finger::ConnectivityGraph;
 
 namespace {
@@ -388,4 +389,20 @@ TEST(ConnectivityReview, FingersOnWallsOfRandomPolygonsMatchTwoFinger) {
   }
   std::cerr << compared << " hands on walls (" << caging << " two-finger caging)\n";
   EXPECT_GT(compared, 60);
+}
+
+// FAILS (robustness bug, see the review report): the box sides are fl(pb.xmax + margin) rounded
+// to nearest (then ceil), not upwards. At |x| >= 2^53 the sum can round back onto bbox(P) when
+// the margin is below half an ulp: the box touches P and VerticalDecomposition::build throws
+// "the box must contain the polygon in its interior" (the CLI prints "invalid: vertical
+// decomposition: ..." and exits 2 on a valid query line). A wrong verdict does not follow: where
+// the sum does not collapse, it rounds to at least pb.xmax + b > D (see the report).
+TEST(ConnectivityReview, DISABLED_BoxMarginSurvivesCoordinatesBeyondTwoToThe53) {
+  const double X = std::ldexp(1.0, 60);  // ulp 256
+  const Polygon P = poly({{X, 0}, {X + 256, 0}, {X + 256, 10}, {X, 10}});
+  ConnectivityGraph g(P);
+  // Three fingers on the right edge: P slides away to the left, not caging.
+  ConnectivityDecision d;
+  EXPECT_NO_THROW(d = g.decide({X + 256, 5}, {X + 256, 6}, {X + 256, 7}));
+  EXPECT_FALSE(d.caging);
 }
