@@ -269,8 +269,11 @@ TEST(ConnectivityReview, DegenerateScenesInvariantUnderQuarterTurnsMirrorsAndPer
   std::mt19937_64 rng(test::test_seed(53));
   const std::vector<Map> maps = {quarter, half, mirror, quarter_mirror};
   int total = 0, caging = 0;
+  three_finger::ConnectivityOptions exact_only;
+  exact_only.interval_filter = false;
+  std::size_t fallbacks = 0;
   for (const Polygon& P : degenerate_polygons()) {
-    ConnectivityGraph g(P);
+    ConnectivityGraph g(P), ge(P, exact_only);
     std::vector<Polygon> mp;
     for (Map m : maps) {
       std::vector<Point2> v;
@@ -302,7 +305,13 @@ TEST(ConnectivityReview, DegenerateScenesInvariantUnderQuarterTurnsMirrorsAndPer
     for (const auto& f : hands) {
       if (P.locate(f[0]) < 0 || P.locate(f[1]) < 0 || P.locate(f[2]) < 0) continue;
       if (f[0] == f[1] || f[1] == f[2] || f[0] == f[2]) continue;
-      const bool v0 = g.decide(f[0], f[1], f[2]).caging;
+      const auto d0 = g.decide(f[0], f[1], f[2]);
+      const bool v0 = d0.caging;
+      // The all-exact search takes the same decisions, so it visits the same nodes.
+      const auto de = ge.decide(f[0], f[1], f[2]);
+      EXPECT_EQ(de.caging, v0) << "exact-only search";
+      EXPECT_EQ(de.stats.nodes_visited, d0.stats.nodes_visited) << "exact-only search";
+      fallbacks += d0.stats.exact_fallbacks;
       ++total;
       caging += v0;
       const int perm[5][3] = {{0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
@@ -316,7 +325,7 @@ TEST(ConnectivityReview, DegenerateScenesInvariantUnderQuarterTurnsMirrorsAndPer
             << f[2].x << " " << f[2].y;
     }
   }
-  std::cerr << total << " hands (" << caging << " caging)\n";
+  std::cerr << total << " hands (" << caging << " caging), filtered search exact fallbacks " << fallbacks << "\n";
   EXPECT_GT(total, 150);
   EXPECT_GT(caging, 5);
 }
