@@ -62,6 +62,14 @@ TEST(ConnectivityReview, EveryCellPairSharingASegmentHasAWallEdge) {
       if (e.cell_b < 0) continue;
       EXPECT_EQ(V[e.u].x, V[e.v].x) << "interior edge not vertical";
       has_edge[e.cell_a][e.cell_b] = has_edge[e.cell_b][e.cell_a] = 1;
+      // The graph prunes wall facets with the box of this edge but evaluates the facet as the
+      // whole intersection of the two cells: the edge must be that whole intersection.
+      const Exact x0(V[e.u].x);
+      const VdCell &ca = C[e.cell_a], &cb = C[e.cell_b];
+      const Exact lo = std::max(vd.segment_y(ca.lower, x0), vd.segment_y(cb.lower, x0));
+      const Exact hi = std::min(vd.segment_y(ca.upper, x0), vd.segment_y(cb.upper, x0));
+      EXPECT_EQ(std::min(V[e.u].y, V[e.v].y), lo) << "edge shorter than the cells' intersection";
+      EXPECT_EQ(std::max(V[e.u].y, V[e.v].y), hi) << "edge shorter than the cells' intersection";
     }
     int shared = 0;
     for (std::size_t i = 0; i < C.size(); ++i)
