@@ -14,6 +14,7 @@
 #include <random>
 #include <vector>
 
+#include "cagekit/certify/escape_search.hpp"
 #include "cagekit/geometry/vertical_decomposition.hpp"
 #include "cagekit/three_finger/connectivity_graph.hpp"
 #include "cagekit/two_finger/caging.hpp"
@@ -422,4 +423,53 @@ TEST(ConnectivityReview, DISABLED_BoxMarginSurvivesCoordinatesBeyondTwoToThe53) 
   ConnectivityDecision d;
   EXPECT_NO_THROW(d = g.decide({X + 256, 5}, {X + 256, 6}, {X + 256, 7}));
   EXPECT_FALSE(d.caging);
+}
+
+// Three distinct fingers on walls (the vertical line through a vertex, just outside P) of random
+// star polygons, about 120 degrees apart so that some cage: the certifier (sound, three-valued)
+// must not contradict G_δ where it is decisive.
+TEST(ConnectivityReview, FingersOnWallsAgreeWithCertifier) {
+  std::mt19937_64 rng(test::test_seed(67));
+  certify::SearchOptions so;
+  so.time_limit_seconds = 0.3;
+  so.max_levels = 8;
+  int decisive = 0, caging = 0, unknown = 0;
+  for (int k = 0; k < 4; ++k) {
+    const Polygon P = test::random_star_polygon(rng, 7 + 3 * k, 0.5, 1.0);
+    ConnectivityGraph g(P);
+    std::uniform_real_distribution<double> gap(0.0, 0.04), ang(0, 2 * M_PI);
+    // The vertex nearest to direction phi, and a wall point just above or below it outside P.
+    auto wall_point = [&](double phi) {
+      std::size_t best = 0;
+      double bd = -2;
+      for (std::size_t i = 0; i < P.size(); ++i) {
+        const Point2 v = P.vertex(i);
+        const double c = (v.x * std::cos(phi) + v.y * std::sin(phi)) / std::hypot(v.x, v.y);
+        if (c > bd) bd = c, best = i;
+      }
+      const Point2 v = P.vertex(best);
+      const double gp = gap(rng);
+      for (double s : {1.0, -1.0})
+        if (P.locate({v.x, v.y + s * gp}) >= 0) return Point2{v.x, v.y + s * gp};
+      return v;
+    };
+    for (int j = 0; j < 8; ++j) {
+      const double phi = ang(rng);
+      const std::array<Point2, 3> f{wall_point(phi), wall_point(phi + 2.1), wall_point(phi + 4.2)};
+      if (f[0] == f[1] || f[1] == f[2] || f[0] == f[2]) continue;
+      const auto d = g.decide(f[0], f[1], f[2]);
+      const auto r = certify::certify_cage(P, {f[0], f[1], f[2]}, 0.0, so);
+      if (r.verdict == certify::CageVerdict::unknown) {
+        ++unknown;
+        continue;
+      }
+      ++decisive;
+      const bool c = r.verdict == certify::CageVerdict::caging;
+      caging += c;
+      EXPECT_EQ(d.caging, c) << "graph: " << d.reason << "; certifier: " << r.reason << "; fingers " << f[0].x << " "
+                             << f[0].y << " " << f[1].x << " " << f[1].y << " " << f[2].x << " " << f[2].y;
+    }
+  }
+  std::cerr << decisive << " decisive (" << caging << " caging), " << unknown << " unknown\n";
+  EXPECT_GT(decisive, 5);
 }
