@@ -141,7 +141,7 @@ void Polygon::require_magnitudes(double max_abs, double min_diagonal, const char
   const double m = max_abs_coordinate(), d = bbox_.diagonal();
   if (!(m <= max_abs) || !(d >= min_diagonal)) {
     char buf[200];
-    std::snprintf(buf, sizeof buf, "%s supports coordinates up to %.0e in magnitude and polygons at least %.0e across; this one has %.3g and %.3g",
+    std::snprintf(buf, sizeof buf, "%s supports coordinates up to %g in magnitude and polygons at least %g across; this one has %.3g and %.3g",
                   what, max_abs, min_diagonal, m, d);
     throw InputError(InputErrorCode::unsupported, buf);
   }

@@ -697,6 +697,9 @@ class ThetaComputer {
   }
 };
 
+constexpr double kMaxMagnitude = 1e60;
+constexpr double kMinDiagonal = 1e-30;
+
 struct Box2 {
   double xl, xh, yl, yh;
 };
@@ -704,12 +707,15 @@ struct Box2 {
 inline double box_min_dist(const Box2& a, const Box2& b) {
   const double dx = std::max({0.0, a.xl - b.xh, b.xl - a.xh});
   const double dy = std::max({0.0, a.yl - b.yh, b.yl - a.yh});
-  return std::sqrt(dx * dx + dy * dy);
+  // hypot, not sqrt(dx² + dy²): the square overflows beyond ~1e154 and +inf would prune a
+  // feasible facet (found by the review tests at coordinates 2^513). An overflow of hypot itself
+  // means a true distance > DBL_MAX, which does exceed every finite finger distance.
+  return std::hypot(dx, dy);
 }
 inline double box_max_dist(const Box2& a, const Box2& b) {
   const double dx = std::max(a.xh - b.xl, b.xh - a.xl);
   const double dy = std::max(a.yh - b.yl, b.yh - a.yl);
-  return std::sqrt(dx * dx + dy * dy);
+  return std::hypot(dx, dy);  // +inf on overflow: no pruning (conservative)
 }
 inline Box2 widen(Box2 b) {
   const double s = 1e-9 * (std::fabs(b.xl) + std::fabs(b.xh) + std::fabs(b.yl) + std::fabs(b.yh)) + 1e-300;
@@ -745,6 +751,11 @@ struct ConnectivityGraph::Impl {
   std::size_t builds = 0;
 
   Impl(const Polygon& p, const ConnectivityOptions& o) : polygon(p), options(o) {
+    // The conservative double pruning and the interval filter are validated up to this scale
+    // (the same limit as the two-finger structure; docs/numeric-model.md, "Magnitude ranges").
+    // Beyond them the review tests found failures (wrong prunes at 2^513, an internal
+    // inconsistencies at 2^-150 and 2^-545, with underflowing intermediate values): refuse clearly.
+    polygon.require_magnitudes(kMaxMagnitude, kMinDiagonal, "the connectivity graph G_δ");
     if (o.hand_size_bound > 0) build(o.hand_size_bound);
   }
 
@@ -757,8 +768,19 @@ struct ConnectivityGraph::Impl {
     const double margin = std::ceil(b + 0.1 * pb.diagonal() + 1);
     if (!std::isfinite(margin) || !std::isfinite(pb.xmax + margin) || !std::isfinite(pb.xmin - margin))
       throw InputError(InputErrorCode::unsupported, "connectivity graph: the hand is too large for the box construction");
-    Q = {std::floor(pb.xmin - margin), std::floor(pb.ymin - margin), std::ceil(pb.xmax + margin),
-         std::ceil(pb.ymax + margin)};
+    // Each side at least `margin` from bbox(P), checked exactly: beyond 2^53 the rounded sum
+    // pb.xmax + margin can collapse onto P (review tests), so step outwards until it holds.
+    const Exact m(margin);
+    auto outward = [&](double edge, double dir) {
+      double side = dir > 0 ? std::ceil(edge + margin) : std::floor(edge - margin);
+      // Steps of at least 1 keep the sides integers (as the rest of the module assumes).
+      while (dir * (Exact(side) - Exact(edge)) < m)
+        side += dir * std::max(1.0, std::nextafter(std::fabs(side), HUGE_VAL) - std::fabs(side));
+      if (!std::isfinite(side))
+        throw InputError(InputErrorCode::unsupported, "connectivity graph: the hand is too large for the box construction");
+      return side;
+    };
+    Q = {outward(pb.xmin, -1), outward(pb.ymin, -1), outward(pb.xmax, +1), outward(pb.ymax, +1)};
     vd = std::make_unique<VerticalDecomposition>(VerticalDecomposition::build(polygon, Q));
     ++builds;
     const int n = static_cast<int>(polygon.size());
@@ -1036,6 +1058,10 @@ ConnectivityGraph::ConnectivityGraph(ConnectivityGraph&&) noexcept = default;
 ConnectivityGraph& ConnectivityGraph::operator=(ConnectivityGraph&&) noexcept = default;
 
 ConnectivityDecision ConnectivityGraph::decide(const Point2& a, const Point2& b, const Point2& c) const {
+  for (const Point2* f : {&a, &b, &c})
+    if (std::fabs(f->x) > kMaxMagnitude || std::fabs(f->y) > kMaxMagnitude)
+      throw InputError(InputErrorCode::unsupported,
+                       "the connectivity graph G_δ supports finger coordinates up to 1e60 in magnitude");
   return impl_->decide(a, b, c);
 }
 

@@ -2,6 +2,8 @@
 #include "cagekit/three_finger/placement.hpp"
 
 #include <chrono>
+#include <optional>
+#include <string>
 
 #include "cagekit/certify/escape_search.hpp"
 #include "cagekit/geometry/errors.hpp"
@@ -14,9 +16,19 @@ struct PlacementDecider::Impl {
   const Polygon& polygon;
   PlacementOptions options;
   two_finger::CagingQuery pairs;
-  ConnectivityGraph graph;
+  // Empty when the polygon is outside the graph's validated magnitude range (it says why in
+  // `graph_unsupported`); decisions then go to the sound certifier.
+  std::optional<ConnectivityGraph> graph;
+  std::string graph_unsupported;
   Impl(const Polygon& p, const PlacementOptions& o)
-      : polygon(p), options(o), pairs(two_finger::CagingQuery::build(p)), graph(p) {}
+      : polygon(p), options(o), pairs(two_finger::CagingQuery::build(p)) {
+    try {
+      graph.emplace(p);
+    } catch (const InputError& e) {
+      if (e.code() != InputErrorCode::unsupported) throw;
+      graph_unsupported = e.what();
+    }
+  }
 };
 
 PlacementDecider::PlacementDecider(const Polygon& polygon, const PlacementOptions& options)
@@ -45,8 +57,11 @@ PlacementDecision PlacementDecider::decide(const Point2& a, const Point2& b, con
     }
   }
   // 2. The connectivity graph G_δ (exact), or on request the certifying search.
-  if (impl_->options.method == PlacementMethod::connectivity_graph) {
-    const ConnectivityDecision g = impl_->graph.decide(a, b, c);
+  std::string fallback;
+  if (impl_->options.method == PlacementMethod::connectivity_graph && !impl_->graph)
+    fallback = " (connectivity graph not applicable: " + impl_->graph_unsupported + ")";
+  if (impl_->options.method == PlacementMethod::connectivity_graph && impl_->graph) {
+    const ConnectivityDecision g = impl_->graph->decide(a, b, c);
     d.verdict = g.caging ? PlacementVerdict::caging : PlacementVerdict::non_caging;
     d.method = "connectivity graph G_δ (exact): " + g.reason;
     d.graph_nodes = g.stats.nodes_visited;
@@ -61,7 +76,7 @@ PlacementDecision PlacementDecider::decide(const Point2& a, const Point2& b, con
   d.verdict = r.verdict == certify::CageVerdict::caging       ? PlacementVerdict::caging
               : r.verdict == certify::CageVerdict::not_caging ? PlacementVerdict::non_caging
                                                               : PlacementVerdict::undecided;
-  d.method = "certifying search: " + r.reason;
+  d.method = "certifying search: " + r.reason + fallback;
   d.seconds = elapsed();
   return d;
 }

@@ -14,6 +14,7 @@
 #include <random>
 #include <vector>
 
+#include "cagekit/geometry/errors.hpp"
 #include "cagekit/certify/escape_search.hpp"
 #include "cagekit/geometry/vertical_decomposition.hpp"
 #include "cagekit/three_finger/connectivity_graph.hpp"
@@ -243,7 +244,7 @@ TEST(ConnectivityReview, ExactScalingByModeratePowersOfTwoKeepsVerdicts) {
   }
 }
 
-// FAILS (real bug, see the review report): the conservative pruning in connectivity_graph.cpp
+// Was a real bug (fixed: hypot, and a 1e60 magnitude limit): the conservative pruning in connectivity_graph.cpp
 // (box_min_dist / box_max_dist) squares double differences. From coordinates of about 2^512
 // (1.3e154) on the square overflows to +inf, box_min_dist becomes +inf > |f_i f_j| and feasible
 // facets are pruned; the cut edges of G_δ make non-caging placements "caging" (measured: no
@@ -252,8 +253,15 @@ TEST(ConnectivityReview, ExactScalingByModeratePowersOfTwoKeepsVerdicts) {
 // to a wrong prune there. `cagekit query` is not affected: PlacementDecider first builds the
 // two-finger structure, which rejects coordinates above 1e60; ConnectivityGraph used on its own
 // (the public class) is.
-TEST(ConnectivityReview, DISABLED_ExactScalingByExtremePowersOfTwoKeepsVerdicts) {
-  for (int e : {520, -545}) {
+TEST(ConnectivityReview, ExactScalingByExtremePowersOfTwoKeepsVerdicts) {
+  // Beyond 1e60 (and below a diagonal of 1e-30: at 2^-150 the start arc was lost) the graph refuses with a clear error (the fix for the overflow found here).
+  {
+    int compared = 0, caging = 0, mismatches = 0;
+    EXPECT_THROW(scaling_check(520, compared, caging, mismatches), cagekit::InputError);
+    EXPECT_THROW(scaling_check(-545, compared, caging, mismatches), cagekit::InputError);
+    EXPECT_THROW(scaling_check(-150, compared, caging, mismatches), cagekit::InputError);
+  }
+  for (int e : {150}) {
     int compared = 0, caging = 0, mismatches = 0;
     scaling_check(e, compared, caging, mismatches);
     std::cerr << "2^" << e << ": " << compared << " placements (" << caging << " caging), mismatches " << mismatches
@@ -409,13 +417,13 @@ TEST(ConnectivityReview, FingersOnWallsOfRandomPolygonsMatchTwoFinger) {
   EXPECT_GT(compared, 60);
 }
 
-// FAILS (robustness bug, see the review report): the box sides are fl(pb.xmax + margin) rounded
+// Was a robustness bug (fixed: exact outward box sides): the box sides are fl(pb.xmax + margin) rounded
 // to nearest (then ceil), not upwards. At |x| >= 2^53 the sum can round back onto bbox(P) when
 // the margin is below half an ulp: the box touches P and VerticalDecomposition::build throws
 // "the box must contain the polygon in its interior" (the CLI prints "invalid: vertical
 // decomposition: ..." and exits 2 on a valid query line). A wrong verdict does not follow: where
 // the sum does not collapse, it rounds to at least pb.xmax + b > D (see the report).
-TEST(ConnectivityReview, DISABLED_BoxMarginSurvivesCoordinatesBeyondTwoToThe53) {
+TEST(ConnectivityReview, BoxMarginSurvivesCoordinatesBeyondTwoToThe53) {
   const double X = std::ldexp(1.0, 60);  // ulp 256
   const Polygon P = poly({{X, 0}, {X + 256, 0}, {X + 256, 10}, {X, 10}});
   ConnectivityGraph g(P);
