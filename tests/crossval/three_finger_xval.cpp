@@ -609,6 +609,12 @@ Report run_scene(const Scene& s, const Options& o, std::ostream& log) {
       const auto mv = run_batch(o.cli, "query", f2, qargs, ml, nullptr, &rep.seconds_query);
       for (std::size_t t = 0; t < sample.size(); ++t) {
         if (!exact && !decided(mv[t])) continue;  // rounding may push a touching finger inside
+        if (mv[t].rfind("error", 0) == 0) {  // no verdict at all: counted as a query error
+          ++rep.query_errors;
+          rep.problems.push_back("QUERY-NO-VERDICT " + what + " " + s.name + " got '" + mv[t] + "' | " +
+                                 repro("query", f2, moved[t]));
+          continue;
+        }
         (exact ? rep.invariance_compared : rep.inexact_compared)++;
         if (mv[t] == sample[t].second) continue;
         (exact ? rep.invariance_mismatches : rep.inexact_mismatches)++;
