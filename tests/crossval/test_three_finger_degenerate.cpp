@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <sstream>
 
 #include "support/test_support.hpp"
@@ -18,6 +19,12 @@ using namespace cagekit;
 using namespace cagekit::crossval::xval3;
 
 namespace {
+
+// The binary under test: CAGEKIT_XVAL3_CLI (another tree's build) or this tree's.
+std::string cli() {
+  const char* e = std::getenv("CAGEKIT_XVAL3_CLI");
+  return e && *e ? e : CAGEKIT_CLI;
+}
 
 struct Case {
   std::string what;
@@ -45,10 +52,10 @@ void run_cases(const std::string& file, const std::vector<Case>& cases, const st
   // Builds whose query certifies three-finger lines by search (--budget, default 60 s) stop on
   // a placement they cannot certify; 5 s keeps such a failure quick (it is still a failure:
   // the contract wants a verdict on every line).
-  static const bool budget = query_has_budget(CAGEKIT_CLI);
+  static const bool budget = query_has_budget(cli());
   const std::vector<std::string> qargs = budget ? std::vector<std::string>{"--budget", "5"} : std::vector<std::string>{};
-  const auto q = run_batch(CAGEKIT_CLI, "query", file, qargs, lines, &codes);
-  const auto k = run_batch(CAGEKIT_CLI, "check", file, {"--budget", "3"}, lines);
+  const auto q = run_batch(cli(), "query", file, qargs, lines, &codes);
+  const auto k = run_batch(cli(), "check", file, {"--budget", "3"}, lines);
   ASSERT_EQ(q.size(), cases.size());
   EXPECT_EQ(codes.size(), 1u) << poly << ": query stopped early (exit " << codes.front() << ")";
   EXPECT_EQ(codes.front(), 0) << poly;
@@ -143,7 +150,7 @@ TEST(ThreeFingerDegenerate, HugeAndTinyScalesGiveTheSameVerdicts) {
   const std::vector<std::string> lines = {"2 -0.03125 -0.03125 1.5 2.03125 1.53125", "2 -1 -1 1.5 3 3", "0 0 4 0 0 3",
                                           "2 0 0 1.5 2 1.5"};
   const std::string f0 = poly_file(kTriangle, "tri-scale0");
-  const auto v0 = run_batch(CAGEKIT_CLI, "query", f0, {}, lines);
+  const auto v0 = run_batch(cli(), "query", f0, {}, lines);
   for (int e : {-60, -30, 30, 60}) {
     std::vector<Point2> v;
     for (const auto& p : kTriangle) v.push_back({std::ldexp(p.x, e), std::ldexp(p.y, e)});
@@ -156,7 +163,7 @@ TEST(ThreeFingerDegenerate, HugeAndTinyScalesGiveTheSameVerdicts) {
     }
     const std::string f = poly_file(v, "tri-scale" + std::to_string(e));
     std::vector<int> codes;
-    const auto r = run_batch(CAGEKIT_CLI, "query", f, {}, ls, &codes);
+    const auto r = run_batch(cli(), "query", f, {}, ls, &codes);
     ASSERT_EQ(r.size(), lines.size());
     for (std::size_t i = 0; i < lines.size(); ++i) {
       // An explicit magnitude limit (error:, exit 2) is allowed; a different verdict is not.
@@ -187,7 +194,7 @@ TEST(ThreeFingerDegenerate, InvalidLinesAreReportedAndTheOthersAnswered) {
       "inf 0 5 5 6 6\n"
       "5 5 6 6 1e400 0\n"
       "2 -1 -1 1.5 3 3\n";
-  const auto r = test::run_cli({"query", f}, in);
+  const auto r = run_cli(cli(), {"query", f}, in);
   const auto out = lines_of(r.out);
   EXPECT_EQ(r.exit_code, 2) << r.err;
   ASSERT_EQ(out.size(), 12u) << r.out << r.err;
@@ -195,7 +202,7 @@ TEST(ThreeFingerDegenerate, InvalidLinesAreReportedAndTheOthersAnswered) {
   for (std::size_t i = 1; i < 11; ++i) EXPECT_EQ(out[i].rfind("invalid: ", 0), 0u) << "line " << i << ": " << out[i];
   EXPECT_EQ(out[11], "not-caging");
   // --json: one object per line with "verdict".
-  const auto j = test::run_cli({"query", f, "--json"}, "1 1 5 5 6 6\n2 -1 -1 1.5 3 3\n");
+  const auto j = run_cli(cli(), {"query", f, "--json"}, "1 1 5 5 6 6\n2 -1 -1 1.5 3 3\n");
   EXPECT_EQ(j.exit_code, 2);
   const auto jo = lines_of(j.out);
   ASSERT_EQ(jo.size(), 2u) << j.out;

@@ -33,7 +33,8 @@ void print(const Report& r) {
 
 TEST(ThreeFingerXval, FastSubset) {
   Options o;
-  o.cli = CAGEKIT_CLI;
+  const char* other = std::getenv("CAGEKIT_XVAL3_CLI");  // another tree's binary
+  o.cli = other && *other ? other : CAGEKIT_CLI;
   o.out_dir = (std::filesystem::temp_directory_path() / "cagekit-xval3-fast").string();
   o.grid = 16;
   o.invariance_samples = 24;

@@ -189,6 +189,22 @@ bool query_has_budget(const std::string& cli) {
   return has;
 }
 
+CliRun run_cli(const std::string& cli, const std::vector<std::string>& args, const std::string& stdin_text) {
+  const std::string in = test::temp_file(stdin_text, ".in"), o = test::temp_file("", ".out"), e = test::temp_file("", ".err");
+  std::string cmd = shell_quote(cli);
+  for (const auto& a : args) cmd += " " + shell_quote(a);
+  cmd += " <" + shell_quote(in) + " >" + shell_quote(o) + " 2>" + shell_quote(e);
+  const int status = std::system(cmd.c_str());
+  CliRun r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+  r.out = slurp(o);
+  r.err = slurp(e);
+  std::filesystem::remove(in);
+  std::filesystem::remove(o);
+  std::filesystem::remove(e);
+  return r;
+}
+
 std::vector<std::string> run_batch(const std::string& cli, const std::string& cmd, const std::string& polygon_file,
                                    const std::vector<std::string>& args, const std::vector<std::string>& lines,
                                    std::vector<int>* exit_codes, double* seconds) {
@@ -234,7 +250,7 @@ std::string Report::summary() const {
      << ": query decided " << query_decided << " (caging " << query_caging << "), query errors " << query_errors
      << "; check decided " << check_decided << ", unknown " << check_unknown << "; compared " << compared
      << ", disagreements " << disagreements << "\n"
-     << "[xval3] row changes " << bisections_started << ", bisected to the tolerance " << bisections << ": sides compared " << bisection_sides_compared << ", disagreements "
+     << "[xval3] row changes " << bisections_started << ", bisected to the tolerance " << bisections << ": sides (at the tolerance and at 1e-2) compared " << bisection_sides_compared << ", disagreements "
      << bisection_disagreements << "; invariance (exact transforms + permutations) compared " << invariance_compared
      << ", mismatches " << invariance_mismatches << "; inexact rotation compared " << inexact_compared
      << ", mismatches " << inexact_mismatches << "; exit-code anomalies " << exit_code_anomalies << "\n"
@@ -508,6 +524,8 @@ Report run_scene(const Scene& s, const Options& o, std::ostream& log) {
     Point2 lo, hi;
     std::string vlo, vhi;
     bool alive = true;
+    bool coarse = false;   // lo, hi were also recorded below 1e-2 x diagonal (check decides there more often)
+    Point2 lo2, hi2;
   };
   std::vector<Interval> iv;
   for (int j = 0; j < o.grid; ++j)
@@ -546,6 +564,7 @@ Report run_scene(const Scene& s, const Options& o, std::ostream& log) {
       } else {
         x.hi = mids[t];
       }
+      if (!x.coarse && std::abs(x.hi.x - x.lo.x) <= 1e-2 * diag) x.coarse = true, x.lo2 = x.lo, x.hi2 = x.hi;
     }
   }
   std::vector<std::string> bl;
@@ -553,21 +572,24 @@ Report run_scene(const Scene& s, const Options& o, std::ostream& log) {
   for (std::size_t k = 0; k < iv.size(); ++k)
     if (iv[k].alive) {
       ++rep.bisections;
+      if (!iv[k].coarse) iv[k].lo2 = iv[k].lo, iv[k].hi2 = iv[k].hi;  // the grid step was already below 1e-2
       bl.push_back(coords(with_c(iv[k].lo)));
       bl.push_back(coords(with_c(iv[k].hi)));
+      bl.push_back(coords(with_c(iv[k].lo2)));
+      bl.push_back(coords(with_c(iv[k].hi2)));
     }
   const auto bc = run_batch(o.cli, "check", file, cbis, bl, nullptr, &rep.seconds_check);
   {
     std::size_t t = 0;
     for (auto& x : iv) {
       if (!x.alive) continue;
-      for (int side = 0; side < 2; ++side, ++t) {
-        const std::string& qsv = side ? x.vhi : x.vlo;
+      for (int side = 0; side < 4; ++side, ++t) {
+        const std::string& qsv = side % 2 ? x.vhi : x.vlo;
         if (!decided(bc[t])) continue;
         ++rep.bisection_sides_compared;
         if (bc[t] != qsv) {
           ++rep.bisection_disagreements;
-          const Point2 c = side ? x.hi : x.lo;
+          const Point2 c = side == 0 ? x.lo : side == 1 ? x.hi : side == 2 ? x.lo2 : x.hi2;
           rep.problems.push_back("DISAGREE bisection " + s.name + " query=" + qsv + " check=" + bc[t] + " | " +
                                  repro("query", file, with_c(c)) + " ; " + repro("check", file, with_c(c)));
         }

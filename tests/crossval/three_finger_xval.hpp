@@ -86,6 +86,13 @@ std::vector<std::string> run_batch(const std::string& cli, const std::string& cm
                                    const std::vector<std::string>& args, const std::vector<std::string>& lines,
                                    std::vector<int>* exit_codes = nullptr, double* seconds = nullptr);
 
+/// Run `cli args...` with stdin_text (like test::run_cli, for any binary).
+struct CliRun {
+  int exit_code = 0;
+  std::string out, err;
+};
+CliRun run_cli(const std::string& cli, const std::vector<std::string>& args, const std::string& stdin_text);
+
 /// Polygon as a JSON file (coordinates with 17 significant digits), path returned.
 std::string write_polygon(const std::vector<Point2>& v, const std::string& path);
 
