@@ -34,7 +34,7 @@ export CAGEKIT_XVAL3_OUT=${CAGEKIT_XVAL3_OUT:-/tmp/cagekit-xval3-$seed}
 echo "[xval3] binary $binary ($(stat -c %y "$binary" | cut -d. -f1)), seed $seed, scale $scale"
 set +e
 nice -n 10 "$test_bin" --gtest_filter='ThreeFingerXval.Sweep' --gtest_color=no |
-  grep -E '^\[xval3|Failure|FAILED|PASSED|SKIPPED'
+  grep --line-buffered -E '^\[xval3|Failure|FAILED|PASSED|SKIPPED'
 rc=${PIPESTATUS[0]}
 set -e
 exit $(( rc == 0 ? 0 : 1 ))

@@ -68,6 +68,7 @@ TEST(ThreeFingerXval, Sweep) {
                                                 : (std::filesystem::temp_directory_path() / "cagekit-xval3").string();
   o.grid = static_cast<int>(env_or("CAGEKIT_XVAL3_GRID", 50));
   o.check_budget = env_or("CAGEKIT_XVAL3_CHECK_BUDGET", 0.5);
+  o.check_stride = static_cast<int>(env_or("CAGEKIT_XVAL3_CHECK_STRIDE", 1));
   o.check_bisect_budget = env_or("CAGEKIT_XVAL3_CHECK_BISECT_BUDGET", 2.0);
   o.query_budget = env_or("CAGEKIT_XVAL3_QUERY_BUDGET", 5.0);
   o.invariance_samples = static_cast<int>(env_or("CAGEKIT_XVAL3_INVARIANCE", 120));
@@ -76,11 +77,15 @@ TEST(ThreeFingerXval, Sweep) {
   const int disk = static_cast<int>(env_or("CAGEKIT_XVAL3_DISK", 6));
   const auto scenes = make_scenes(seed, scale, disk);
   const int only = static_cast<int>(env_or("CAGEKIT_XVAL3_ONLY", -1));  // rerun one scene by index
+  const bool half = env_or("CAGEKIT_XVAL3_HALF", 0) != 0;
   std::cout << "[xval3] " << scenes.size() << " scenes, grid " << o.grid << ", seed " << seed << ", scale " << scale
             << ", binary " << o.cli << ", polygon files in " << o.out_dir << std::endl;
   Report total;
   for (std::size_t i = 0; i < scenes.size(); ++i) {
     if (only >= 0 && static_cast<int>(i) != only) continue;
+    // CAGEKIT_XVAL3_HALF=1: every other scene, alternating the two base kinds of a polygon
+    // (polygon 0 kind 0, polygon 1 kind 1, ...; the disk scenes alternate too).
+    if (half && (i + i / 2) % 2 != 0) continue;
     std::cout << "[xval3] scene " << i << ": ";
     const auto r = run_scene(scenes[i], o, std::cout);
     for (const auto& p : r.problems) std::cout << "[xval3-problem] " << p << "\n";

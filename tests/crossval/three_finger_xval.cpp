@@ -493,7 +493,23 @@ Report run_scene(const Scene& s, const Options& o, std::ostream& log) {
   }
   for (int c : codes)
     if (c != 0 && c != 1) ++rep.exit_code_anomalies;
-  const auto cv = run_batch(o.cli, "check", file, cgrid, lines, nullptr, &rep.seconds_check);
+  // check on: every boundary placement, every caging one, every grid placement with a
+  // 4-neighbour of another query verdict, and the grid points with i, j multiples of
+  // check_stride (the certifier is ~50x slower than query: docs/testing.md).
+  std::vector<std::size_t> to_check;
+  std::vector<std::string> clines;
+  for (std::size_t k = 0; k < pl.size(); ++k) {
+    bool want = pl[k].i < 0 || qv[k] == "caging" || (pl[k].i % o.check_stride == 0 && pl[k].j % o.check_stride == 0);
+    for (auto [di, dj] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}}) {
+      const int i2 = pl[k].i + di, j2 = pl[k].j + dj;
+      if (pl[k].i < 0 || i2 < 0 || j2 < 0 || i2 >= o.grid || j2 >= o.grid || at[i2][j2] < 0) continue;
+      want = want || qv[at[i2][j2]] != qv[k];
+    }
+    if (want) to_check.push_back(k), clines.push_back(lines[k]);
+  }
+  const auto cv_some = run_batch(o.cli, "check", file, cgrid, clines, nullptr, &rep.seconds_check);
+  std::vector<std::string> cv(pl.size(), "not-run");
+  for (std::size_t t = 0; t < to_check.size(); ++t) cv[to_check[t]] = cv_some[t];
   for (std::size_t k = 0; k < pl.size(); ++k) {
     const auto& q = qv[k];
     const auto& c = cv[k];
@@ -506,7 +522,7 @@ Report run_scene(const Scene& s, const Options& o, std::ostream& log) {
     }
     if (decided(c))
       ++rep.check_decided;
-    else
+    else if (c != "not-run")
       ++rep.check_unknown;
     if (decided(q) && decided(c)) {
       ++rep.compared;
@@ -684,7 +700,8 @@ Report run_scene(const Scene& s, const Options& o, std::ostream& log) {
         << " placements, query caging " << rep.query_caging << ", errors " << rep.query_errors << "; check decided "
         << rep.check_decided << "; disagreements " << rep.disagreements << "; row changes " << rep.bisections_started << ", bisected " << rep.bisections
         << " (disagreements " << rep.bisection_disagreements << "); invariance mismatches "
-        << rep.invariance_mismatches << " (inexact " << rep.inexact_mismatches << ")" << std::endl;
+        << rep.invariance_mismatches << " (inexact " << rep.inexact_mismatches << "); query " << std::lround(rep.seconds_query) << " s, check "
+        << std::lround(rep.seconds_check) << " s" << std::endl;
   return rep;
 }
 

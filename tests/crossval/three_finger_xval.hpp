@@ -38,6 +38,7 @@ struct Options {
   int grid = 50;                    // grid x grid third-finger placements (inside P skipped)
   double margin = 0.3;              // grid: bounding box grown by margin x max(width, height)
   double bisect_rel = 1e-3;         // bisection stops below bisect_rel x diagonal
+  int check_stride = 1;             // check every grid point with i, j multiples of it (plus the interesting ones)
   double check_budget = 0.5;        // check --budget for grid placements, seconds
   double check_bisect_budget = 2;   // check --budget at the bisection end points
   double query_budget = 5;          // query --budget, when the binary has that option
