@@ -209,3 +209,66 @@ TEST(ThreeFingerDegenerate, InvalidLinesAreReportedAndTheOthersAnswered) {
   EXPECT_NE(jo[0].find("\"verdict\":\"invalid\""), std::string::npos) << jo[0];
   EXPECT_NE(jo[1].find("\"verdict\":\"not-caging\""), std::string::npos) << jo[1];
 }
+
+TEST(ThreeFingerDegenerate, DiskFingersTouchingOverlappingHugeAndCoincident) {
+  // Disk fingers through `query --radius R` (builds without disk support refuse the run with
+  // error: and exit 2, then this test only reports that). r = 5/8 makes the offsets along the
+  // hypotenuse's normal (3, 4)/5 dyadic, so "touching" is exact.
+  const std::string f = poly_file(kTriangle, "triangle-disks");
+  const auto probe = run_cli(cli(), {"query", f, "--radius", "0.625"}, "2 -0.625 -0.625 1.5 2.375 2\n");
+  if (probe.exit_code == 2 && probe.out.empty()) {
+    std::printf("[degenerate] query refuses disk fingers: %s", probe.err.c_str());
+    return;
+  }
+  const std::vector<Case> cases = {
+      {"three disks touching the edge midpoints", "2 -0.625 -0.625 1.5 2.375 2", ""},
+      {"pulled back a little", "2 -0.7 -0.7 1.5 2.42 2.06", ""},
+      {"pulled back far", "2 -3 -3 1.5 5 5", "not-caging"},
+      {"all three at one point", "10 10 10 10 10 10", "not-caging"},
+      {"two coincident, touching", "2 -0.625 2 -0.625 2.375 2", ""},
+      {"collinear below", "-5 -0.625 2 -0.625 9 -0.625", "not-caging"},
+      {"touching at vertices (on the bisector of the right angle)", "-0.4419417382415922 -0.4419417382415922 4.625 0 0 3.625", ""},
+      {"far away", "1e6 0 -1e6 0 0 1e6", "not-caging"},
+  };
+  std::vector<std::string> lines;
+  for (const auto& c : cases) lines.push_back(c.line);
+  std::vector<int> codes;
+  const auto q = run_batch(cli(), "query", f, {"--radius", "0.625"}, lines, &codes);
+  const auto k = run_batch(cli(), "check", f, {"--radius", "0.625", "--budget", "3"}, lines);
+  // Disk fingers are decided by the certifier (docs/three-finger.md), which cannot decide
+  // critical placements (disks touching P at vertices): query stops there with exit 1. That is
+  // a missing verdict, printed here; a failure only with CAGEKIT_XVAL3_STRICT=1.
+  const bool strict = std::getenv("CAGEKIT_XVAL3_STRICT") != nullptr;
+  std::size_t missing = 0;
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const std::string repro = "echo '" + cases[i].line + "' | cagekit query " + f + " --radius 0.625";
+    if (!(q[i] == "caging" || q[i] == "not-caging")) {
+      ++missing;
+      std::printf("[degenerate] disks: NO VERDICT for %s: %s | %s\n", cases[i].what.c_str(), q[i].c_str(), repro.c_str());
+      EXPECT_FALSE(strict) << cases[i].what << ": '" << q[i] << "' | " << repro;
+      EXPECT_EQ(q[i].rfind("error: exit 1", 0), 0u) << "only exit 1 (undecided) is tolerated: " << q[i];
+      continue;
+    }
+    if (!cases[i].expect.empty()) EXPECT_EQ(q[i], cases[i].expect) << cases[i].what << " | " << repro;
+    if (k[i] == "caging" || k[i] == "not-caging") EXPECT_EQ(q[i], k[i]) << cases[i].what << " (check) | " << repro;
+  }
+  EXPECT_EQ(codes.size(), 1u + missing);
+  // Overlap is invalid; radius 10 disks touching the edge midpoints; tiny radius; bad radii.
+  const auto o = run_cli(cli(), {"query", f, "--radius", "0.625"}, "2 -0.5 -0.625 1.5 2.375 2\n");
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_EQ(o.out.rfind("invalid: ", 0), 0u) << o.out << o.err;
+  const auto big = run_batch(cli(), "query", f, {"--radius", "10"}, {"2 -10 -10 1.5 8 9.5", "2 -10 -10 1.5"});
+  const auto bigc = run_batch(cli(), "check", f, {"--radius", "10", "--budget", "3"}, {"2 -10 -10 1.5 8 9.5", "2 -10 -10 1.5"});
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_TRUE(big[i] == "caging" || big[i] == "not-caging") << "radius 10 line " << i << ": " << big[i];
+    if (bigc[i] == "caging" || bigc[i] == "not-caging") EXPECT_EQ(big[i], bigc[i]) << "radius 10 line " << i;
+  }
+  const auto tiny = run_batch(cli(), "query", f, {"--radius", "1e-300"}, {"2 -0.03125 -0.03125 1.5 2.03125 1.53125"});
+  EXPECT_EQ(tiny[0], "caging") << "radius 1e-300 behaves like point fingers";
+  for (const char* r : {"-1", "nan", "inf"}) {
+    const auto b = run_cli(cli(), {"query", f, "--radius", r}, "2 -1 -1 1.5 3 3\n");
+    EXPECT_EQ(b.exit_code, 2) << "radius " << r << ": " << b.out << b.err;
+    EXPECT_NE(b.err.find("error"), std::string::npos) << "radius " << r;
+  }
+  std::printf("[degenerate] disks: query %s / check %s ...\n", q[0].c_str(), k[0].c_str());
+}
