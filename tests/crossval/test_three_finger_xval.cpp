@@ -78,6 +78,7 @@ TEST(ThreeFingerXval, Sweep) {
   const auto scenes = make_scenes(seed, scale, disk);
   const int only = static_cast<int>(env_or("CAGEKIT_XVAL3_ONLY", -1));  // rerun one scene by index
   const bool half = env_or("CAGEKIT_XVAL3_HALF", 0) != 0;
+  const bool disk_only = env_or("CAGEKIT_XVAL3_DISK_ONLY", 0) != 0;
   const char* kinds = std::getenv("CAGEKIT_XVAL3_KINDS");
   if (kinds && !*kinds) kinds = nullptr;
   std::cout << "[xval3] " << scenes.size() << " scenes, grid " << o.grid << ", seed " << seed << ", scale " << scale
@@ -88,6 +89,7 @@ TEST(ThreeFingerXval, Sweep) {
     // CAGEKIT_XVAL3_HALF=1: every other scene, alternating the two base kinds of a polygon
     // (polygon 0 kind 0, polygon 1 kind 1, ...; the disk scenes alternate too).
     if (half && (i + i / 2) % 2 != 0) continue;
+    if (disk_only && scenes[i].radius == 0) continue;  // CAGEKIT_XVAL3_DISK_ONLY=1
     // CAGEKIT_XVAL3_KINDS=vertices,touching,...: only scenes whose base pair is of those kinds.
     if (kinds &&
         (std::string(",") + kinds + ",").find("," + scenes[i].base_kind + ",") == std::string::npos)
