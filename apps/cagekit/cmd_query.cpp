@@ -86,9 +86,10 @@ void add_query_command(CLI::App& app) {
       const auto r = certify::certify_cage(p, f, *radius, so);
       if (r.verdict == certify::CageVerdict::unknown)
         throw UndecidedLine{"disk-finger arrangement #" + std::to_string(line) +
-                            " could not be certified within --budget " + std::to_string(*budget) +
-                            " s (it lies on or extremely near a critical placement); nothing was guessed (" +
-                            r.reason + ")"};
+                            " could not be decided by the certifying search (" + r.reason +
+                            "; --budget " + std::to_string(*budget) +
+                            " s): it lies on or extremely near a critical placement, or a finger touches the part "
+                            "where the escape must start with a rotation; nothing was guessed"};
       v.verdict = r.verdict == certify::CageVerdict::caging ? "caging" : "not-caging";
       if (want_json) {
         v.detail["method"] = "certifying search (sound; exact disk-finger structure not implemented): " + r.reason;
