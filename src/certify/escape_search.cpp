@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "cagekit/geometry/errors.hpp"
+#include "adaptive_search.hpp"
 #include "pose_classifier.hpp"
 
 namespace cagekit::certify {
@@ -360,6 +361,19 @@ SearchResult certify_cage(const Polygon& polygon, const std::vector<Point2>& fin
   // at most about R_c + r; farther cells get a looser (still valid) bound.
   const double lever = scene.polygon_radius() + radius;
   const double h0 = 0.5 * power_of_two_at_most(0.25 * (scene.polygon_radius() + scene.finger_radius_sum()));
+  if (options.adaptive && options.max_levels >= 1) {
+    // The same root cells and per-depth angle counts as the uniform levels below.
+    std::vector<std::int64_t> n_theta;
+    for (int lv = 0; lv < options.max_levels; ++lv) {
+      const double want = M_PI * lever / std::ldexp(h0, -lv);
+      std::int64_t nt = 16;
+      while (static_cast<double>(nt) < want && nt < (std::int64_t{1} << kMaxThetaBits)) nt *= 2;
+      n_theta.push_back(std::max(nt, n_theta.empty() ? nt : n_theta.back()));
+    }
+    res = detail::adaptive_search(polygon, fingers, radius, scene, h0, n_theta, options, t0);
+    res.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    return res;
+  }
   std::string last_reason = "budget exhausted";
   bool verify_failed = false;
   for (int lv = 0; lv < options.max_levels; ++lv) {

@@ -51,7 +51,8 @@ struct SearchProgress {
 /// (fingers a fraction of a percent of the diameter from critical) in well under a second; a
 /// placement closer to critical runs until the budget is spent and returns unknown.
 struct SearchOptions {
-  /// Resolution levels tried, coarse to fine; each halves the cell size in x, y and theta.
+  /// Resolution levels, coarse to fine; each halves the cell size in x, y and theta. Uniform
+  /// search: the levels tried; adaptive search: cells are split down to depth max_levels - 1.
   int max_levels = 9;
   /// Total number of cell classifications over all levels (each costs one distance query per
   /// finger, about a microsecond for n = 100). Also bounds the memory (at most ~50 bytes a
@@ -66,6 +67,11 @@ struct SearchOptions {
   /// exactly by geometry/free_space.hpp (sound: that finger can never leave its pocket). Off:
   /// the search alone decides (useful to cross-check the two).
   bool use_free_space_pockets = true;
+  /// Adaptive refinement (docs/certifier.md, "Adaptive refinement"): cells form a hierarchy in
+  /// (x, y, theta) and only the mixed cells on the cheapest leak paths of the flood and on the
+  /// cheapest escape candidates are split, down to depth max_levels - 1. Off: every level
+  /// refines the whole grid uniformly (the original search, kept to cross-check the two).
+  bool adaptive = true;
 };
 
 struct SearchResult {
