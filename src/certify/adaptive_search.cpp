@@ -29,6 +29,9 @@ constexpr double kTwoPi = 6.283185307179586;
 // Cell indices in x and y stay below 2^30 in magnitude (they are packed in 32 bits).
 constexpr std::int64_t kIndexLimit = std::int64_t{1} << 30;
 constexpr std::int32_t kInf = std::numeric_limits<std::int32_t>::max();
+// Leaf visits of the sweeps allowed per cell of SearchOptions::max_cells (so that the cell
+// budget also bounds the time of the rounds, whose sweeps revisit the flooded leaves).
+constexpr std::uint64_t kWorkPerCell = 4;
 
 struct Key {
   std::uint64_t a = ~std::uint64_t{0}, b = ~std::uint64_t{0};
@@ -165,6 +168,11 @@ class Adaptive {
   }
   bool tick() {
     if (stop_ != Stop::none) return false;
+    // The rounds' sweeps are work too: bounded by kWorkPerCell leaf visits per cell allowed.
+    if (ticks_ >= kWorkPerCell * opt_.max_cells) {
+      stop_ = Stop::budget;
+      return false;
+    }
     if ((++ticks_ & 0xffff) == 0) return poll();
     return true;
   }
@@ -260,6 +268,82 @@ class Adaptive {
         }
     return true;
   }
+  // The leaves touching leaf `idx` (corner adjacency, no duplicates), or with face = true only
+  // those sharing a 2-dimensional face piece, copied to `out`. Lists are cached (with a face
+  // bit per entry) and dropped when a member is split: splitting a leaf that does not touch
+  // `idx` cannot create children touching it, and root cells touching `idx` were created when
+  // the list was computed, so a list is exact until one of its members is split.
+  static constexpr std::uint32_t kFaceBit = 0x80000000u;
+  bool adjacent(std::int32_t idx, bool face, std::vector<std::int32_t>& out) {
+    if (adj_.size() < nodes_.size()) adj_.resize(nodes_.size());
+    if (!adj_[static_cast<std::size_t>(idx)].computed) {
+      if (!neighbours(idx, false, out)) return false;
+      std::sort(out.begin(), out.end());
+      out.erase(std::unique(out.begin(), out.end()), out.end());
+      if (arena_.size() > 4 * live_ + (std::size_t{1} << 20)) compact();
+      if (adj_.size() < nodes_.size()) adj_.resize(nodes_.size());  // roots made on the way
+      AdjRef& r = adj_[static_cast<std::size_t>(idx)];
+      r.off = arena_.size();
+      r.cnt = static_cast<std::uint32_t>(out.size());
+      r.computed = true;
+      live_ += r.cnt;
+      const Node a = nodes_[static_cast<std::size_t>(idx)];
+      for (std::int32_t v : out)
+        arena_.push_back(static_cast<std::uint32_t>(v) |
+                         (shares_face(a, nodes_[static_cast<std::size_t>(v)]) ? kFaceBit : 0u));
+    }
+    const AdjRef& ref = adj_[static_cast<std::size_t>(idx)];
+    out.clear();
+    for (std::uint32_t q = 0; q < ref.cnt; ++q) {
+      const std::uint32_t e = arena_[ref.off + q];
+      if (!face || (e & kFaceBit)) out.push_back(static_cast<std::int32_t>(e & ~kFaceBit));
+    }
+    return true;
+  }
+  // Drop the cached lists that contain leaf `idx` (its own list names exactly them).
+  void invalidate_around(std::int32_t idx) {
+    AdjRef& r = adj_[static_cast<std::size_t>(idx)];
+    for (std::uint32_t q = 0; q < r.cnt; ++q) {
+      AdjRef& o = adj_[arena_[r.off + q] & ~kFaceBit];
+      if (o.computed) live_ -= o.cnt;
+      o.computed = false;
+    }
+    if (r.computed) live_ -= r.cnt;
+    r.computed = false;
+  }
+  void compact() {
+    std::vector<std::uint32_t> fresh;
+    fresh.reserve(2 * live_);
+    for (AdjRef& r : adj_) {
+      if (!r.computed) continue;
+      const std::size_t off = fresh.size();
+      fresh.insert(fresh.end(), arena_.begin() + static_cast<std::ptrdiff_t>(r.off),
+                   arena_.begin() + static_cast<std::ptrdiff_t>(r.off + r.cnt));
+      r.off = off;
+    }
+    arena_ = std::move(fresh);
+  }
+  // Two touching leaves share a face piece of positive area iff in exactly one axis their
+  // closed intervals only touch (in the other two they overlap with positive length). Compared
+  // exactly in integer units of the deeper cell (theta on the circle of n_theta cells).
+  bool shares_face(const Node& a, const Node& b) const {
+    const int d = std::max(a.depth, b.depth);
+    const std::int64_t sa = std::int64_t{1} << (d - a.depth), sb = std::int64_t{1} << (d - b.depth);
+    const std::int64_t nd = n_theta_[static_cast<std::size_t>(d)];
+    const std::int64_t ta = nd / n_theta_[static_cast<std::size_t>(a.depth)], tb = nd / n_theta_[static_cast<std::size_t>(b.depth)];
+    auto overlaps = [](std::int64_t a0, std::int64_t a1, std::int64_t b0, std::int64_t b1) {
+      return std::max(a0, b0) < std::min(a1, b1);
+    };
+    int touching = 0;
+    if (!overlaps(a.i * sa, (a.i + 1) * sa, b.i * sb, (b.i + 1) * sb)) ++touching;
+    if (!overlaps(a.j * sa, (a.j + 1) * sa, b.j * sb, (b.j + 1) * sb)) ++touching;
+    bool t_overlap = false;
+    for (std::int64_t s : {-nd, std::int64_t{0}, nd})
+      t_overlap = t_overlap || overlaps(a.k * ta, (a.k + 1) * ta, b.k * tb + s, (b.k + 1) * tb + s);
+    if (!t_overlap) ++touching;
+    return touching == 1;
+  }
+
   // Split leaf `idx` into its 4 or 8 children (all classified before any is inserted, so the
   // hierarchy stays complete when the budget runs out).
   bool refine(std::int32_t idx) {
@@ -284,6 +368,9 @@ class Adaptive {
           c.cls = classify(c);
           kids[nk++] = c;
         }
+    // The lists naming this leaf become wrong once it is split.
+    if (!adjacent(idx, false, scratch2_)) return false;
+    invalidate_around(idx);
     for (int q = 0; q < nk; ++q) add(kids[q]);
     nodes_[static_cast<std::size_t>(idx)].refined = true;
     deepest_ = std::max(deepest_, p.depth + 1);
@@ -375,7 +462,15 @@ class Adaptive {
   };
   std::vector<Start> translated_starts_;
   int start_depth_tried_ = -1;
-  std::vector<std::int32_t> scratch_;
+  std::vector<std::int32_t> scratch_, scratch2_;
+  struct AdjRef {
+    std::size_t off = 0;
+    std::uint32_t cnt = 0;
+    bool computed = false;
+  };
+  std::vector<AdjRef> adj_;
+  std::vector<std::uint32_t> arena_;
+  std::size_t live_ = 0;
 };
 
 // When no leaf containing the identity is surely free (a finger touches P, or the clearance is
@@ -456,7 +551,7 @@ bool Adaptive::escape(std::vector<Pose>& path) {
       reconstruct(chain, prefixes[static_cast<std::size_t>(recs[static_cast<std::size_t>(q)].start)], path);
       return true;
     }
-    if (!tick() || !neighbours(rec.node, true, nb)) return false;
+    if (!tick() || !adjacent(rec.node, true, nb)) return false;
     for (std::int32_t v : nb) {
       Node& m = nodes_[static_cast<std::size_t>(v)];
       if (m.cls != BoxClass::free || m.seen == stamp_) continue;
@@ -537,7 +632,7 @@ bool Adaptive::sweep(const std::vector<std::int32_t>& sources, bool face, const 
       if (targets) targets->push_back(u);
       if (!allowed) continue;  // forward sweeps stop at the shell
     }
-    if (!tick() || !neighbours(u, face, nb)) return false;
+    if (!tick() || !adjacent(u, face, nb)) return false;
     if (dist.size() < nodes_.size()) dist.resize(nodes_.size(), kInf);  // roots made on the way
     for (std::int32_t v : nb) {
       const Node& m = nodes_[static_cast<std::size_t>(v)];
@@ -613,6 +708,8 @@ SearchResult Adaptive::run() {
       best_c = std::min(best_c, path_cost(din, dout, v));
       if (have_face) best_f = std::min(best_f, path_cost(fin, fout, v));
     }
+    // Only the cells on a cheapest path: a wider band (cost + 1) picks most of the flood's
+    // mixed cells, since path costs are small integers (measured: 10-100 times more cells).
     pick.clear();
     for (std::size_t v = 0; v < n; ++v) {
       if (!splittable(v)) continue;

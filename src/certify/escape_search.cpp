@@ -361,33 +361,32 @@ SearchResult certify_cage(const Polygon& polygon, const std::vector<Point2>& fin
   // at most about R_c + r; farther cells get a looser (still valid) bound.
   const double lever = scene.polygon_radius() + radius;
   const double h0 = 0.5 * power_of_two_at_most(0.25 * (scene.polygon_radius() + scene.finger_radius_sum()));
-  if (options.adaptive && options.max_levels >= 1) {
-    // The same root cells and per-depth angle counts as the uniform levels below.
-    std::vector<std::int64_t> n_theta;
-    for (int lv = 0; lv < options.max_levels; ++lv) {
-      const double want = M_PI * lever / std::ldexp(h0, -lv);
-      std::int64_t nt = 16;
-      while (static_cast<double>(nt) < want && nt < (std::int64_t{1} << kMaxThetaBits)) nt *= 2;
-      n_theta.push_back(std::max(nt, n_theta.empty() ? nt : n_theta.back()));
-    }
-    res = detail::adaptive_search(polygon, fingers, radius, scene, h0, n_theta, options, t0);
-    res.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-    return res;
+  // Adaptive mode (docs/certifier.md, "Adaptive refinement"): the coarse uniform levels 0-4 are
+  // cheap and decide most placements, so they run first, on a quarter of the cell budget; what
+  // they leave undecided goes to the hierarchical search with the rest of the budget.
+  const bool adaptive = options.adaptive;
+  SearchOptions uniform_options = options;
+  int uniform_levels = options.max_levels;
+  if (adaptive) {
+    uniform_options.max_cells = std::max<std::size_t>(1, options.max_cells / 4);
+    uniform_levels = std::min(options.max_levels, 5);
   }
   std::string last_reason = "budget exhausted";
   bool verify_failed = false;
-  for (int lv = 0; lv < options.max_levels; ++lv) {
+  bool interrupted = false;  // time limit or cancelled: no adaptive phase
+  for (int lv = 0; lv < uniform_levels; ++lv) {
     const double h = std::ldexp(h0, -lv);
     const double want = M_PI * lever / h;
     std::int64_t n_theta = 16;
     while (static_cast<double>(n_theta) < want && n_theta < (std::int64_t{1} << kMaxThetaBits)) n_theta *= 2;
-    Level level(scene, lv, h, n_theta, cells, options, t0);
+    Level level(scene, lv, h, n_theta, cells, uniform_options, t0);
     res.level = lv;
     res.cell_size_xy = level.cell_width();
     res.cell_size_theta = level.theta_width();
     if (options.progress &&
         !options.progress(SearchProgress{lv, cells, std::chrono::duration<double>(Clock::now() - t0).count()})) {
       last_reason = "cancelled";
+      interrupted = true;
       break;
     }
 
@@ -461,6 +460,31 @@ SearchResult certify_cage(const Polygon& polygon, const std::vector<Point2>& fin
       break;
     }
     last_reason = "undecided at the finest level tried (max_levels)";
+  }
+  if (last_reason == "time limit" || last_reason == "cancelled") interrupted = true;
+  if (adaptive && res.verdict == CageVerdict::unknown && !interrupted && options.max_levels >= 1 &&
+      cells < options.max_cells) {
+    // The same root cells and per-depth angle counts as the uniform levels.
+    std::vector<std::int64_t> n_theta;
+    for (int lv = 0; lv < options.max_levels; ++lv) {
+      const double want = M_PI * lever / std::ldexp(h0, -lv);
+      std::int64_t nt = 16;
+      while (static_cast<double>(nt) < want && nt < (std::int64_t{1} << kMaxThetaBits)) nt *= 2;
+      n_theta.push_back(std::max(nt, n_theta.empty() ? nt : n_theta.back()));
+    }
+    SearchOptions rest = options;
+    rest.max_cells = options.max_cells - cells;
+    const std::size_t before = cells;
+    if (options.progress) {
+      rest.progress = [&options, before](const SearchProgress& p) {
+        return options.progress(SearchProgress{p.level, before + p.cells_explored, p.seconds});
+      };
+    }
+    res = detail::adaptive_search(polygon, fingers, radius, scene, h0, n_theta, rest, t0);
+    if (verify_failed && res.verdict == CageVerdict::unknown) res.reason += " (an escape path failed re-verification)";
+    res.cells_explored += cells;
+    res.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    return res;
   }
   if (res.verdict == CageVerdict::unknown)
     res.reason = last_reason + (verify_failed ? " (an escape path failed re-verification)" : "");
