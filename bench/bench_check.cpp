@@ -126,6 +126,56 @@ void BM_check_random_near_boundary(benchmark::State& state) {
 }
 BENCHMARK(BM_check_random_near_boundary)->DenseRange(2, 3)->Iterations(1)->Unit(benchmark::kMillisecond);
 
+// Adaptive (default) against uniform refinement on the same placements in one run: state.range(0)
+// = 0 generic placements (the glyph U set above, n = 30, default options), 1 near-critical
+// placements (docs/certifier.md: hourglass, point fingers at 1 % and 0.5 % below the critical
+// distance 6, disks r = 0.2 at 1 % and 0.5 % below 6.4; four fingers 1 % inside sqrt(2) on a
+// square), with max_levels 12, max_cells 4e7 and a 20 s limit per placement.
+void BM_check_adaptive_vs_uniform(benchmark::State& state) {
+  struct Case {
+    Polygon p;
+    std::vector<Point2> f;
+    double r;
+  };
+  std::vector<Case> cases;
+  const bool near = state.range(0) == 1;
+  certify::SearchOptions o;
+  if (near) {
+    const Polygon hg = Polygon::from_vertices(
+        {{0, 0}, {6, 0}, {6, 3}, {4, 4.5}, {6, 6}, {6, 9}, {0, 9}, {0, 6}, {2, 4.5}, {0, 3}});
+    for (double d : {5.94, 5.97}) cases.push_back({hg, {{3 - d / 2, 4.5}, {3 + d / 2, 4.5}}, 0.0});
+    for (double d : {6.336, 6.368}) cases.push_back({hg, {{3 - d / 2, 4.5}, {3 + d / 2, 4.5}}, 0.2});
+    const double c = std::sqrt(2.0) * 0.99;
+    cases.push_back({Polygon::from_vertices({{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}), {{c, 0}, {-c, 0}, {0, c}, {0, -c}}, 0.0});
+    o.max_levels = 12;
+    o.max_cells = 40'000'000;
+    o.time_limit_seconds = 20;
+  } else {
+    const Polygon u = test::load_shape("glyphs", "dejavusans_u0055_U_n30.json");
+    for (const Placement& pl : placements()) cases.push_back({u, pl.fingers, pl.radius});
+  }
+  for (auto _ : state) {
+    for (int mode = 0; mode < 2; ++mode) {
+      o.adaptive = mode == 0;
+      std::vector<double> ms;
+      int decided = 0;
+      for (const Case& c : cases) {
+        const double t0 = thread_cpu_ms();
+        const auto res = certify::certify_cage(c.p, c.f, c.r, o);
+        ms.push_back(thread_cpu_ms() - t0);
+        decided += res.verdict != certify::CageVerdict::unknown;
+      }
+      std::sort(ms.begin(), ms.end());
+      const std::string tag = mode == 0 ? "adaptive_" : "uniform_";
+      state.counters[tag + "median_ms"] = ms[ms.size() / 2];
+      state.counters[tag + "max_ms"] = ms.back();
+      state.counters[tag + "decided"] = decided;
+    }
+  }
+  state.counters["placements"] = static_cast<double>(cases.size());
+}
+BENCHMARK(BM_check_adaptive_vs_uniform)->DenseRange(0, 1)->Iterations(1)->Unit(benchmark::kMillisecond);
+
 }  // namespace
 
 BENCHMARK_MAIN();
