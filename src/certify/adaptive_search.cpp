@@ -679,6 +679,11 @@ SearchResult Adaptive::run() {
     // the identity's leaves.
     leaves_at(0, 0, true, id);
     if (stop_ != Stop::none) break;
+    // The identity is free, so no leaf holding it is surely blocked; without a flooded start
+    // leaf there would be no proof, so never conclude anything then.
+    if (std::none_of(id.begin(), id.end(),
+                     [&](std::int32_t x) { return nodes_[static_cast<std::size_t>(x)].cls != BoxClass::blocked; }))
+      break;
     targets.clear();
     if (!sweep(id, false, nullptr, din, &targets)) break;
     if (targets.empty()) {

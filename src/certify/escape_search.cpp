@@ -473,7 +473,9 @@ SearchResult certify_cage(const Polygon& polygon, const std::vector<Point2>& fin
       n_theta.push_back(std::max(nt, n_theta.empty() ? nt : n_theta.back()));
     }
     SearchOptions rest = options;
-    rest.max_cells = options.max_cells - cells;
+    // The hierarchy keeps every cell it classified (about 250 bytes each with the cached
+    // adjacency lists), unlike a uniform level: capped at 4e6 cells (~1 GB).
+    rest.max_cells = std::min<std::size_t>(options.max_cells - cells, 4'000'000);
     const std::size_t before = cells;
     if (options.progress) {
       rest.progress = [&options, before](const SearchProgress& p) {

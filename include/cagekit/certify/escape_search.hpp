@@ -56,7 +56,9 @@ struct SearchOptions {
   int max_levels = 9;
   /// Total number of cell classifications over all levels (each costs one distance query per
   /// finger, about a microsecond for n = 100). Also bounds the memory (at most ~50 bytes a
-  /// cell of the current level: hash map slots and the search queue).
+  /// cell of the current level: hash map slots and the search queue). The adaptive search
+  /// also charges its rounds' sweeps (at most 4 * max_cells leaf visits) and keeps all its
+  /// cells (~250 bytes each), so its phase is capped at 4e6 cells.
   std::size_t max_cells = 6'000'000;
   /// Wall-clock limit in seconds for one placement (<= 0: none).
   double time_limit_seconds = 10.0;
