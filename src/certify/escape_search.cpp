@@ -361,16 +361,14 @@ SearchResult certify_cage(const Polygon& polygon, const std::vector<Point2>& fin
   // at most about R_c + r; farther cells get a looser (still valid) bound.
   const double lever = scene.polygon_radius() + radius;
   const double h0 = 0.5 * power_of_two_at_most(0.25 * (scene.polygon_radius() + scene.finger_radius_sum()));
-  // Adaptive mode (docs/certifier.md, "Adaptive refinement"): the coarse uniform levels 0-4 are
-  // cheap and decide most placements, so they run first, on a quarter of the cell budget; what
-  // they leave undecided goes to the hierarchical search with the rest of the budget.
+  // Adaptive mode (docs/certifier.md, "Adaptive refinement"): the uniform levels are cheap
+  // while the cells are few and decide most placements, so they run first, on at most 5e5
+  // cells (a quarter of the budget if less); what they leave undecided goes to the
+  // hierarchical search with the rest of the budget.
   const bool adaptive = options.adaptive;
   SearchOptions uniform_options = options;
-  int uniform_levels = options.max_levels;
-  if (adaptive) {
-    uniform_options.max_cells = std::max<std::size_t>(1, options.max_cells / 4);
-    uniform_levels = std::min(options.max_levels, 5);
-  }
+  if (adaptive) uniform_options.max_cells = std::max<std::size_t>(1, std::min<std::size_t>(options.max_cells / 4, 500'000));
+  const int uniform_levels = options.max_levels;
   std::string last_reason = "budget exhausted";
   bool verify_failed = false;
   bool interrupted = false;  // time limit or cancelled: no adaptive phase
