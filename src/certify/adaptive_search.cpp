@@ -388,8 +388,8 @@ class Adaptive {
     const double n0 = static_cast<double>(n_theta_[0]), nd = static_cast<double>(n_theta_[static_cast<std::size_t>(d)]);
     return static_cast<double>(k) * 2 * n0 <= nd && nd <= static_cast<double>(k + 1) * 2 * n0;
   }
-  // Leaves containing the pose with reference point c + (ux, uy) - (h0, h0)... expressed as
-  // offsets (ox, oy) from c at theta = 0 (exact for the identity: both 0).
+  // Leaves containing the pose at theta = 0 whose reference point is c + (ox, oy) (the identity:
+  // ox = oy = 0); all of them, or only the first found when `all` is false.
   void leaves_at(double ox, double oy, bool all, std::vector<std::int32_t>& out) {
     out.clear();
     const double ux = ox + h0_, uy = oy + h0_;
