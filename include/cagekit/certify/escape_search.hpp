@@ -51,11 +51,14 @@ struct SearchProgress {
 /// (fingers a fraction of a percent of the diameter from critical) in well under a second; a
 /// placement closer to critical runs until the budget is spent and returns unknown.
 struct SearchOptions {
-  /// Resolution levels tried, coarse to fine; each halves the cell size in x, y and theta.
+  /// Resolution levels, coarse to fine; each halves the cell size in x, y and theta. Uniform
+  /// search: the levels tried; adaptive search: cells are split down to depth max_levels - 1.
   int max_levels = 9;
   /// Total number of cell classifications over all levels (each costs one distance query per
   /// finger, about a microsecond for n = 100). Also bounds the memory (at most ~50 bytes a
-  /// cell of the current level: hash map slots and the search queue).
+  /// cell of the current level: hash map slots and the search queue). The adaptive search
+  /// also charges its rounds' sweeps (at most 4 * max_cells leaf visits) and keeps all its
+  /// cells (~250 bytes each), so its phase is capped at 4e6 cells.
   std::size_t max_cells = 6'000'000;
   /// Wall-clock limit in seconds for one placement (<= 0: none).
   double time_limit_seconds = 10.0;
@@ -66,6 +69,11 @@ struct SearchOptions {
   /// exactly by geometry/free_space.hpp (sound: that finger can never leave its pocket). Off:
   /// the search alone decides (useful to cross-check the two).
   bool use_free_space_pockets = true;
+  /// Adaptive refinement (docs/certifier.md, "Adaptive refinement"): cells form a hierarchy in
+  /// (x, y, theta) and only the mixed cells on the cheapest leak paths of the flood and on the
+  /// cheapest escape candidates are split, down to depth max_levels - 1. Off: every level
+  /// refines the whole grid uniformly (the original search, kept to cross-check the two).
+  bool adaptive = true;
 };
 
 struct SearchResult {
