@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // `cagekit caging-set POLYGON --base ax ay bx by`: the three-finger caging set C(a, b) of
-// thesis chapter 5. This version computes the equilibrium curves E_P(a, b) exactly (section
-// 5.2.1); the face structure with caging labels is not implemented yet and is reported as
-// unsupported (docs/three-finger.md).
+// thesis chapter 5: the exact arrangement of the equilibrium curves E_P(a, b) and ∂P, its faces
+// labelled by the placement oracle (three_finger::PlacementDecider), K(a, b), the caging area
+// (docs/three-finger.md). `--curves-only` prints the equilibrium curves alone.
 #include <chrono>
 #include <fstream>
 #include <iostream>
@@ -13,6 +13,7 @@
 #include "cagekit/render/scene.hpp"
 #include "cagekit/three_finger/caging_set.hpp"
 #include "cagekit/three_finger/equilibrium_curves.hpp"
+#include "cagekit/three_finger/placement.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
 
@@ -83,6 +84,152 @@ nlohmann::json curve_json(const EquilibriumCurve& c, double tol, bool with_polyl
   return j;
 }
 
+const char* verdict_name(PlacementVerdict v) {
+  switch (v) {
+    case PlacementVerdict::caging: return "caging";
+    case PlacementVerdict::non_caging: return "not-caging";
+    case PlacementVerdict::undecided: return "undecided";
+  }
+  return "undecided";
+}
+
+nlohmann::json polyline_json(const std::vector<Point2>& pl) {
+  nlohmann::json j = nlohmann::json::array();
+  for (const Point2& q : pl) j.push_back({q.x, q.y});
+  return j;
+}
+
+// The full caging set: regions, faces, pieces, K(a, b), counts, timings.
+void run_caging_set(const Polygon& P, const Point2& a, const Point2& b, bool json,
+                    bool with_polyline, double tolerance, const std::string& svg,
+                    double budget) {
+  PlacementOptions popt;
+  popt.time_limit_seconds = budget;
+  PlacementDecider decider(P, popt);
+  PlacementOracle oracle = [&decider](const Point2& x, const Point2& y, const Point2& z) {
+    return decider.decide(x, y, z).verdict;
+  };
+  const CagingSet cs = caging_set(P, a, b, oracle);
+  if (!svg.empty()) {
+    render::Scene scene;
+    scene.polygon = P.vertices();
+    scene.fingers = {a, b};
+    scene.title = "caging set C(a,b): " + std::to_string(cs.counts.caging_faces) +
+                  " caging faces, K(a,b) " + std::to_string(cs.caging_curve.size()) + " pieces";
+    render::CurveLayer shade, undecided, thin, bold;
+    shade.name = "caging set C(a,b)";
+    shade.closed = true;
+    shade.swatch = render::SwatchKind::area;
+    shade.style.fill = "#9b5de5";
+    shade.style.fill_opacity = 0.35;
+    shade.style.stroke = "none";
+    undecided = shade;
+    undecided.name = "undecided faces";
+    undecided.style.fill = "#f4a261";
+    for (const CagingFace& f : cs.faces) {
+      if (f.inside_polygon || !f.bounded) continue;
+      if (f.label != PlacementVerdict::caging && f.label != PlacementVerdict::undecided) continue;
+      // Outer boundary of the face (holes are other faces, drawn on top in their colour).
+      auto& layer = f.label == PlacementVerdict::caging ? shade : undecided;
+      layer.curves.push_back(f.outline);
+    }
+    thin.name = "other arrangement edges";
+    thin.style.stroke = "#888888";
+    thin.style.stroke_px = 0.6;
+    bold.name = "caging curve K(a,b)";
+    bold.style.stroke = "#d62728";
+    bold.style.stroke_px = 2.5;
+    for (const ArrangementPiece& pc : cs.pieces) {
+      if (pc.polygon_edge >= 0) continue;
+      (pc.on_caging_curve ? bold : thin).curves.push_back(pc.polyline);
+    }
+    for (auto* l : {&shade, &undecided, &thin, &bold})
+      if (!l->curves.empty()) scene.curves.push_back(*l);
+    write_text_file(svg, render::render_scene_svg(scene));
+  }
+  const auto& c = cs.counts;
+  if (json) {
+    nlohmann::json j;
+    j["polygon"] = {{"vertices", P.size()}, {"convex", P.is_convex()}};
+    j["base"] = {{a.x, a.y}, {b.x, b.y}};
+    j["base_pair_cages"] = cs.base_pair_cages;
+    j["caging_area"] = cs.caging_area;
+    j["model"] = "exact arrangement (CGAL algebraic curves) of E_P(a,b) and the polygon; one "
+                 "exact interior point per region labelled by the placement oracle";
+    j["curves"] = nlohmann::json::array();
+    for (const auto& cv : cs.curves) j["curves"].push_back(curve_json(cv, tolerance, with_polyline));
+    j["supports"] = nlohmann::json::array();
+    for (const auto& s : cs.supports)
+      j["supports"].push_back({{"type", to_string(s.type)}, {"whole_curve", s.whole_curve},
+                               {"equation", s.equation}, {"curves", s.curves}});
+    j["pieces"] = nlohmann::json::array();
+    for (const auto& pc : cs.pieces) {
+      nlohmann::json q = {{"support", pc.support}, {"polygon_edge", pc.polygon_edge},
+                          {"curves", pc.curves}, {"source", pc.source}, {"target", pc.target},
+                          {"faces", {pc.face_left, pc.face_right}},
+                          {"caging_curve", pc.on_caging_curve},
+                          {"equilibrium_certain", pc.equilibrium_certain}};
+      if (!pc.curves.empty()) {
+        const auto& cv = cs.curves[pc.curves.front()];
+        q["curve_type"] = to_string(cv.type);
+        q["features"] = {{"a", feature_json(cv.feature_a)}, {"b", feature_json(cv.feature_b)},
+                         {"c", feature_json(cv.feature_c)}};
+      }
+      if (with_polyline) q["polyline"] = polyline_json(pc.polyline);
+      j["pieces"].push_back(q);
+    }
+    j["faces"] = nlohmann::json::array();
+    for (std::size_t i = 0; i < cs.faces.size(); ++i) {
+      const auto& f = cs.faces[i];
+      nlohmann::json q = {{"bounded", f.bounded}, {"inside_polygon", f.inside_polygon},
+                          {"area", f.area}, {"pieces", f.boundary_pieces},
+                          {"curves", f.boundary_curves}};
+      if (!f.inside_polygon) q["label"] = verdict_name(f.label), q["region"] = f.region;
+      if (f.has_interior_point) q["interior_point"] = {f.interior_point.x, f.interior_point.y};
+      j["faces"].push_back(q);
+    }
+    j["regions"] = nlohmann::json::array();
+    for (const auto& r : cs.regions) {
+      nlohmann::json q = {{"label", verdict_name(r.label)}, {"bounded", r.bounded},
+                          {"faces", r.faces}, {"area", r.area}, {"method", r.method}};
+      if (r.bounded) q["interior_point"] = {r.interior_point.x, r.interior_point.y};
+      j["regions"].push_back(q);
+    }
+    j["caging_curve"] = cs.caging_curve;
+    j["counts"] = {{"curves", cs.curves.size()}, {"supports", c.supports},
+                   {"arrangement_vertices", c.arrangement_vertices},
+                   {"arrangement_edges", c.arrangement_edges}, {"faces", c.faces},
+                   {"faces_outside", c.faces_outside}, {"regions", c.regions},
+                   {"oracle_calls", c.oracle_calls}, {"caging_faces", c.caging_faces},
+                   {"undecided_faces", c.undecided_faces},
+                   {"caging_curve_pieces", c.caging_curve_pieces}};
+    const auto& t = cs.timings;
+    j["timings_ms"] = {{"curves", 1e3 * t.curves}, {"arrangement", 1e3 * t.arrangement},
+                       {"samples", 1e3 * t.samples}, {"polylines", 1e3 * t.polylines},
+                       {"labels", 1e3 * t.labels}, {"total", 1e3 * t.total}};
+    std::cout << j.dump() << "\n";
+  } else {
+    std::cout << "curves: " << cs.curves.size() << " (supports: " << c.supports << ")\n"
+              << "arrangement: " << c.arrangement_vertices << " vertices, " << c.arrangement_edges
+              << " edges, " << c.faces << " faces (" << c.faces_outside << " outside P)\n"
+              << "regions: " << c.regions << ", oracle calls: " << c.oracle_calls << "\n";
+    if (cs.base_pair_cages) std::cout << "the base fingers alone cage P: C(a,b) = F\n";
+    std::cout << "caging faces: " << c.caging_faces << ", undecided faces: " << c.undecided_faces
+              << ", K(a,b) pieces: " << c.caging_curve_pieces << "\n"
+              << "caging area: " << cs.caging_area << "\n";
+    for (std::size_t i = 0; i < cs.regions.size(); ++i) {
+      const auto& r = cs.regions[i];
+      if (!r.bounded || r.label == PlacementVerdict::non_caging) continue;
+      std::cout << "  region " << i << ": " << verdict_name(r.label) << ", area " << r.area
+                << ", " << r.faces.size() << " faces, sample (" << r.interior_point.x << ", "
+                << r.interior_point.y << ")\n";
+    }
+    std::cout << "time: " << 1e3 * cs.timings.total << " ms (arrangement "
+              << 1e3 * cs.timings.arrangement << " ms, labels " << 1e3 * cs.timings.labels
+              << " ms)\n";
+  }
+}
+
 }  // namespace
 
 void add_caging_set_command(CLI::App& app) {
@@ -99,18 +246,22 @@ void add_caging_set_command(CLI::App& app) {
   sub->add_option("--base", *base, "base fingers: ax ay bx by")->expected(4)->required();
   sub->add_flag("--json", *json, "print the result as one JSON object");
   sub->add_flag("--curves-only", *curves_only,
-                "report the equilibrium curves E_P(a,b) only (the faces of C(a,b) are not "
-                "implemented yet; without this flag the command reports that as unsupported)");
+                "report the equilibrium curves E_P(a,b) only (no arrangement, no labels)");
+  auto budget = std::make_shared<double>(60.0);
+  sub->add_option("--budget", *budget,
+                  "seconds of certifying search per region label (default 60; undecided after)");
   sub->add_flag("--no-polyline", *no_polyline, "omit the drawing polylines from the JSON");
   sub->add_option("--tolerance", *tol, "polyline chordal tolerance (default: diagonal/2000)");
   sub->add_option("--svg", *svg, "write a drawing of P, the base fingers and the curves (SVG)");
-  set_example(sub, "cagekit caging-set examples/cup.json --base 3 3 7 3.5 --curves-only --svg cup.svg");
+  set_example(sub, "cagekit caging-set examples/cup.json --base 3 3 7 3.5 --json --svg cup.svg");
   sub->callback([=] {
     const Polygon P = read_polygon(*path);
     const Point2 a{(*base)[0], (*base)[1]}, b{(*base)[2], (*base)[3]};
     if (!*curves_only) {
-      // Validates the fingers first, then reports what is missing.
-      caging_set(P, a, b);
+      const double tolerance = *tol > 0 ? *tol : P.bbox().diagonal() / 2000;
+      run_caging_set(P, a, b, *json, !*no_polyline, tolerance, *svg, *budget);
+      exit_code_slot() = kExitOk;
+      return;
     }
     const auto t0 = std::chrono::steady_clock::now();
     EquilibriumCurveStats stats;
@@ -151,9 +302,7 @@ void add_caging_set_command(CLI::App& app) {
                      {"families_examined", stats.families_examined},
                      {"isolated_point_families_skipped", stats.isolated_point_families_skipped},
                      {"base_pair_equilibrium", stats.base_pair_equilibrium}};
-      j["faces"] = {{"status", "not computed"},
-                    {"reason", "the arrangement of E_P(a,b) and the face labels are not implemented "
-                               "in this version"}};
+      j["faces"] = {{"status", "not computed"}, {"reason", "--curves-only"}};
       const auto t2 = std::chrono::steady_clock::now();
       j["timings_ms"] = {{"curves", ms_curves},
                          {"output", std::chrono::duration<double, std::milli>(t2 - t1).count()}};
@@ -166,7 +315,7 @@ void add_caging_set_command(CLI::App& app) {
       if (stats.base_pair_equilibrium)
         std::cout << "note: the base fingers alone form an equilibrium grasp at distance d "
                      "(critical two-finger distance)\n";
-      std::cout << "faces: not computed (not implemented in this version)\n";
+      std::cout << "faces: not computed (--curves-only)\n";
       std::cout << "time: " << ms_curves << " ms\n";
     }
     exit_code_slot() = kExitOk;

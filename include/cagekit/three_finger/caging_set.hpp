@@ -10,9 +10,14 @@
 // fixed hand shape δ answers in O(log n) (Lemma 5.2.4), so the labelling can switch to it
 // without changing callers.
 //
-// Status of this version: the equilibrium curves are computed exactly
-// (equilibrium_curves.hpp); the arrangement (faces) is not implemented, and caging_set()
-// throws InputError(unsupported) after validating its input. docs/three-finger.md.
+// Method (docs/three-finger.md, "Faces and labels"): the arrangement is computed EXACTLY with
+// CGAL's algebraic-curve traits (one translation unit, src/three_finger/arrangement_cgal.cpp):
+// the whole supporting circles and limaçons (bounded algebraic curves with integer
+// coefficients), the segment pieces of E_P(a, b) (supporting lines in Q(sqrt D) given as the
+// product with their conjugate), and ∂P. Every bounded face outside int P gets a rational
+// sample point verified exactly to be strictly inside it, which the oracle labels. Faces
+// separated only by support arcs that carry no equilibrium piece are merged into regions first,
+// so the oracle is asked once per region.
 #pragma once
 
 #include <functional>
@@ -33,29 +38,103 @@ enum class PlacementVerdict { caging, non_caging, undecided };
 using PlacementOracle =
     std::function<PlacementVerdict(const Point2& a, const Point2& b, const Point2& c)>;
 
-/// One face of the arrangement of E_P(a, b) ∪ ∂P outside int P.
+/// One edge of the arrangement of E_P(a, b) ∪ ∂P (its vertices are algebraic points).
+struct ArrangementPiece {
+  long support = -1;       // index into CagingSet::supports; -1 for a piece of ∂P
+  long polygon_edge = -1;  // the edge of P it lies on (-1: none)
+  /// The curves (indices into CagingSet::curves) whose equilibrium piece contains this edge,
+  /// decided at the edge's midpoint against the curves' polylines (reports and merging only,
+  /// see `equilibrium_certain`).
+  std::vector<std::size_t> curves;
+  /// false: no curve on this support passes within the merge margin of the midpoint, so the
+  /// edge is (certainly) not covered by an equilibrium piece and its two faces were merged.
+  bool equilibrium_certain = true;
+  std::string source, target;  // exact end points (algebraic numbers, CGAL notation)
+  std::vector<Point2> polyline;  // drawing
+  std::size_t face_left = 0, face_right = 0;  // indices into CagingSet::faces
+  bool on_caging_curve = false;  // part of K(a, b): between a caging and a non-caging face
+};
+
+/// The distinct supporting curves of E_P(a, b) given to the arrangement.
+struct CurveSupport {
+  CurveType type = CurveType::circular_arc;
+  bool whole_curve = true;       // circles, limaçons: the whole curve; segments: the pieces
+  std::string equation;          // integer polynomial, "sum c x^i y^j = 0"
+  std::vector<std::size_t> curves;  // the equilibrium curves on it
+};
+
+/// One face of the arrangement of E_P(a, b) ∪ ∂P.
 struct CagingFace {
   std::vector<std::size_t> boundary_curves;  // indices into CagingSet::curves
+  std::vector<std::size_t> boundary_pieces;  // indices into CagingSet::pieces
   Point2 interior_point;                     // the generic placement that was decided
+  bool has_interior_point = false;
+  Point2 second_point;  // another exact interior point (tests: the label must agree there)
+  bool has_second_point = false;
   PlacementVerdict label = PlacementVerdict::undecided;
   bool bounded = true;
+  bool inside_polygon = false;  // faces of int P carry no label
+  std::size_t region = 0;       // index into CagingSet::regions (outside faces)
   double area = 0;  // for reports only
+  std::vector<Point2> outline;  // outer boundary polyline of a bounded face (drawing)
+};
+
+/// Faces merged across edges that carry no equilibrium piece; one oracle call each.
+struct CagingRegion {
+  std::vector<std::size_t> faces;
+  PlacementVerdict label = PlacementVerdict::undecided;
+  bool bounded = true;
+  Point2 interior_point;  // where the oracle was asked (bounded regions)
+  std::string method;     // "oracle", "unbounded: non-caging", "base pair cages: all of F", ...
+  double area = 0;
+};
+
+struct CagingSetCounts {
+  std::size_t supports = 0, arrangement_vertices = 0, arrangement_edges = 0, faces = 0,
+              faces_outside = 0, regions = 0, oracle_calls = 0, caging_faces = 0,
+              undecided_faces = 0, caging_curve_pieces = 0;
+};
+
+struct CagingSetTimings {
+  double curves = 0, arrangement = 0, samples = 0, polylines = 0, labels = 0, total = 0;  // s
 };
 
 struct CagingSet {
   std::vector<EquilibriumCurve> curves;
+  std::vector<CurveSupport> supports;
+  std::vector<ArrangementPiece> pieces;
   std::vector<CagingFace> faces;
-  double caging_area = 0;  // sum over caging faces (reports only)
+  std::vector<CagingRegion> regions;
+  std::vector<std::size_t> caging_curve;  // K(a, b): indices into pieces
+  bool base_pair_cages = false;           // (a, b) alone cage P: C(a, b) = F (thesis 5.3)
+  double caging_area = 0;  // sum over caging bounded faces (reports only)
+  CagingSetCounts counts;
+  CagingSetTimings timings;
 };
 
 struct CagingSetOptions {
   EquilibriumCurveOptions curves;
+  /// Merge faces across support arcs carrying no equilibrium piece (one oracle call per
+  /// region). false: every face outside int P is asked (slower, no use of polylines at all).
+  bool merge_faces = true;
+  /// An edge is "off every piece" when its midpoint is farther than this from the polylines of
+  /// all curves on its support, relative to the scene diagonal (the polylines' chordal error is
+  /// polyline_tolerance, 100 times smaller).
+  double merge_margin = 1e-3;
+  double polyline_tolerance = 1e-5;  // relative to the scene diagonal (drawing, merging)
+  int arrangement_polyline_points = 12;  // samples per arrangement edge (drawing, areas)
 };
 
 /// C(a, b) for base fingers a, b in F (thesis Theorem 5.3.1), labelled by `oracle`.
-/// Currently throws InputError(unsupported): the arrangement of the equilibrium curves (whose
-/// vertices are algebraic of degree up to 8, limaçons being quartics) is not implemented.
-/// Throws InputError(bad_finger) for base fingers in int P or coinciding.
+/// `oracle` defaults to a three_finger::PlacementDecider (placement.hpp) built for P.
+/// Faces whose oracle answer is `undecided` stay undecided (never guessed). Unbounded faces are
+/// non-caging without asking unless (a, b) alone cage P, in which case every face is caging
+/// (one oracle call with the third finger far away decides that, thesis section 5.3).
+/// Throws InputError(bad_finger) for base fingers in int P or coinciding, and
+/// InputError(unsupported) where a sample point cannot be certified (a face thinner than
+/// double resolution) — such a face is reported undecided instead when possible.
+/// Complexity: dominated by the arrangement of the O(n^3) supports (docs/three-finger.md has
+/// measurements) and one oracle call per region.
 CagingSet caging_set(const Polygon& P, const Point2& a, const Point2& b,
                      const PlacementOracle& oracle = nullptr, const CagingSetOptions& options = {});
 

@@ -1,0 +1,367 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The exact arrangement behind caging_set.cpp: CGAL::Arr_algebraic_segment_traits_2 over GMP
+// integers (arrangement_cgal.hpp). This is the project's only translation unit with CGAL's
+// algebraic kernel (compile cost: about a minute, ~2 GB of compiler memory).
+#include "three_finger/arrangement_cgal.hpp"
+
+// CORE's number types: the algebraic kernel needs a big-float interval type, which the GMP
+// arithmetic kernel only has with MPFI (not installed); CORE (header-only in CGAL 5) has one.
+#ifndef CGAL_USE_CORE
+#define CGAL_USE_CORE 1
+#endif
+#include <CGAL/CORE_arithmetic_kernel.h>
+#include <CGAL/Arr_algebraic_segment_traits_2.h>
+#include <CGAL/Arrangement_2.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <sstream>
+#include <unordered_map>
+
+#include "cagekit/geometry/errors.hpp"
+
+namespace cagekit::three_finger::detail {
+namespace {
+
+using Integer = CGAL::CORE_arithmetic_kernel::Integer;
+using Traits = CGAL::Arr_algebraic_segment_traits_2<Integer>;
+using Arr = CGAL::Arrangement_2<Traits>;
+using Polynomial_2 = Traits::Polynomial_2;
+using Polynomial_1 = Traits::Algebraic_kernel_d_1::Polynomial_1;
+using Curve = Traits::Curve_2;
+using XCurve = Traits::X_monotone_curve_2;
+using Point = Traits::Point_2;
+using Alg = Traits::Algebraic_real_1;
+using Bound = Traits::Bound;
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+[[noreturn]] void unsupported(const std::string& what) {
+  throw InputError(InputErrorCode::unsupported, "caging-set arrangement: " + what);
+}
+
+Integer gz(const mpz_class& z) { return Integer(z.get_mpz_t()); }
+Bound gq(const mpq_class& q) { return Bound(q.get_mpq_t()); }
+Bound gq(double d) { return gq(mpq_class(d)); }
+
+// Integer coefficients of a rational polynomial c0 + c1 t + c2 t^2 (primitive not required).
+Polynomial_1 int_poly1(const std::vector<mpq_class>& c) {
+  mpz_class l = 1;
+  for (const auto& v : c) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), v.get_den_mpz_t());
+  std::vector<Integer> z;
+  for (const auto& v : c) {
+    mpq_class s = v * l;
+    z.push_back(gz(s.get_num()));
+  }
+  return Polynomial_1(z.begin(), z.end());
+}
+
+Polynomial_2 to_cgal(const IntPoly2& p) {
+  using PT = CGAL::Polynomial_traits_d<Polynomial_2>;
+  std::vector<std::pair<CGAL::Exponent_vector, Integer>> mon;
+  for (const auto& [i, j, c] : p.terms)
+    if (c != 0) mon.emplace_back(CGAL::Exponent_vector(i, j), gz(c));
+  return PT::Construct_polynomial()(mon.begin(), mon.end());
+}
+
+Alg to_alg(const QuadNum& v) {
+  if (v.is_rational()) return Alg(gq(v.alpha()));
+  // root of (t - alpha)^2 - beta^2 D: the larger one when beta > 0.
+  const mpq_class a = v.alpha(), b = v.beta(), D = v.radicand();
+  const Polynomial_1 p = int_poly1({a * a - b * b * D, -2 * a, mpq_class(1)});
+  return Traits::Algebraic_kernel_d_1().construct_algebraic_real_1_object()(p, b > 0 ? 1 : 0);
+}
+
+const Traits& traits() {
+  static const Traits t;
+  return t;
+}
+
+Curve curve_of(const Polynomial_2& f) { return traits().construct_curve_2_object()(f); }
+
+// The exact point (x, y) with coordinates in one field Q(sqrt D), as a point of an auxiliary
+// rational curve through it: the line through (alpha_x, alpha_y) with direction (beta_x,
+// beta_y) (conjugation moves the point along it), a pair of horizontal lines, or y = y0.
+Point to_point(const QPoint& P) {
+  const QuadNum &x = P.x, &y = P.y;
+  if (x.is_rational() && y.is_rational()) return Point(gq(x.alpha()), gq(y.alpha()));
+  if (!x.is_rational()) {
+    if (!y.is_rational() && x.radicand() != y.radicand())
+      unsupported("a point with coordinates in two different quadratic fields");
+    const mpq_class bx = x.beta(), by = y.is_rational() ? mpq_class(0) : mpq_class(y.beta());
+    const mpq_class ax = x.alpha(), ay = y.alpha();
+    // by (X - ax) - bx (Y - ay) = 0
+    mpq_class c0 = -by * ax + bx * ay, c1 = by, c2 = -bx;
+    mpz_class l = 1;
+    for (auto* v : {&c0, &c1, &c2}) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), v->get_den_mpz_t());
+    IntPoly2 line;
+    for (auto [i, j, v] : {std::tuple<int, int, mpq_class*>{0, 0, &c0}, {1, 0, &c1}, {0, 1, &c2}}) {
+      mpq_class s = *v * l;
+      line.terms.emplace_back(i, j, s.get_num());
+    }
+    return Point(to_alg(x), curve_of(to_cgal(line)), 0);
+  }
+  // x rational, y = a + b sqrt D: the curve (Y - a)^2 - b^2 D = 0, arc 1 is the upper line.
+  const mpq_class a = y.alpha(), b = y.beta(), D = y.radicand();
+  mpq_class c[3] = {a * a - b * b * D, -2 * a, mpq_class(1)};
+  mpz_class l = 1;
+  for (auto& v : c) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), v.get_den_mpz_t());
+  IntPoly2 hp;
+  for (int j = 0; j <= 2; ++j) {
+    mpq_class s = c[j] * l;
+    hp.terms.emplace_back(0, j, s.get_num());
+  }
+  return Point(Alg(gq(x.alpha())), curve_of(to_cgal(hp)), b > 0 ? 1 : 0);
+}
+
+std::string point_string(const Point& p) {
+  std::ostringstream os;
+  CGAL::IO::set_pretty_mode(os);
+  const Alg& x = p.x();
+  const auto xd = p.to_double();
+  os << "x = root of " << x.polynomial() << " in [" << x.low() << ", " << x.high() << "]"
+     << ", y on arc " << p.arcno() << " of " << p.curve().polynomial_2() << " = 0  (approx "
+     << xd.first << ", " << xd.second << ")";
+  return os.str();
+}
+
+Point2 dbl(const Point& p) {
+  const auto d = p.to_double();
+  return {d.first, d.second};
+}
+
+}  // namespace
+
+ArrResult build_arrangement(const std::vector<ArrInput>& inputs, const ArrOptions& options) {
+  ArrResult res;
+  const auto t0 = Clock::now();
+  std::vector<XCurve> xcurves;
+  std::unordered_map<std::size_t, std::vector<long>> tags_of_curve;  // Curve id -> tags
+  auto note = [&](const Curve& c, long tag) {
+    auto& v = tags_of_curve[c.id()];
+    if (std::find(v.begin(), v.end(), tag) == v.end()) v.push_back(tag);
+  };
+  for (const ArrInput& in : inputs) {
+    const Curve cv = curve_of(to_cgal(in.poly));
+    if (in.kind == ArrInput::Kind::whole_curve) {
+      std::vector<boost::variant<Point, XCurve>> parts;
+      traits().make_x_monotone_2_object()(cv, std::back_inserter(parts));
+      for (auto& part : parts)
+        if (const XCurve* xc = boost::get<XCurve>(&part)) {
+          xcurves.push_back(*xc);
+          note(xc->curve(), in.tag);
+        }
+      // Isolated points of the real curve (a limaçon's acnode) are not on the family's
+      // locus and are not inserted.
+      continue;
+    }
+    Point P = to_point(in.p), Q = to_point(in.q);
+    const int cx = compare(in.p.x, in.q.x);
+    std::vector<XCurve> parts;
+    if (cx == 0) {
+      if (compare(in.p.y, in.q.y) > 0) std::swap(P, Q);
+      if (compare(in.p.y, in.q.y) == 0) continue;
+      auto ctor = traits().construct_x_monotone_segment_2_object();
+      ctor(P, Q, std::back_inserter(parts));
+    } else {
+      if (cx > 0) std::swap(P, Q);
+      auto ctor = traits().construct_x_monotone_segment_2_object();
+      ctor(cv, P, Q, std::back_inserter(parts));
+    }
+    if (parts.empty()) unsupported("could not construct a line piece");
+    for (auto& xc : parts) {
+      xcurves.push_back(xc);
+      note(xc.curve(), in.tag);
+    }
+  }
+  Arr arr;
+  CGAL::insert(arr, xcurves.begin(), xcurves.end());
+  res.seconds_build = since(t0);
+  res.vertices = arr.number_of_vertices();
+
+  // Faces and edges, indexed.
+  std::unordered_map<const void*, std::size_t> face_index;
+  for (auto f = arr.faces_begin(); f != arr.faces_end(); ++f) {
+    face_index[&*f] = res.faces.size();
+    ArrFace F;
+    F.unbounded = f->is_unbounded();
+    res.faces.push_back(F);
+  }
+  std::unordered_map<const void*, std::pair<std::size_t, bool>> edge_of_halfedge;
+  std::vector<Arr::Halfedge_handle> edge_he;
+  for (auto e = arr.edges_begin(); e != arr.edges_end(); ++e) {
+    Arr::Halfedge_handle h = e;
+    ArrEdge E;
+    E.face_left = face_index.at(&*h->face());
+    E.face_right = face_index.at(&*h->twin()->face());
+    const Point& s = h->source()->point();
+    const Point& t = h->target()->point();
+    E.source = point_string(s);
+    E.target = point_string(t);
+    E.source_d = dbl(s);
+    E.target_d = dbl(t);
+    auto it = tags_of_curve.find(h->curve().curve().id());
+    if (it != tags_of_curve.end()) E.tags = it->second;
+    edge_of_halfedge[&*h] = {res.edges.size(), true};
+    edge_of_halfedge[&*h->twin()] = {res.edges.size(), false};
+    edge_he.push_back(h);
+    res.edges.push_back(std::move(E));
+  }
+
+  // Polylines (double; drawing and areas).
+  const auto tp = Clock::now();
+  for (std::size_t i = 0; i < res.edges.size(); ++i) {
+    ArrEdge& E = res.edges[i];
+    const XCurve& xc = edge_he[i]->curve();
+    E.polyline.push_back(E.source_d);
+    if (!xc.is_vertical()) {
+      const int k = std::max(1, options.polyline_points);
+      for (int j = 1; j <= k; ++j) {
+        const double x = E.source_d.x + (E.target_d.x - E.source_d.x) * j / (k + 1);
+        const Alg X(gq(x));
+        if (!xc.is_in_x_range_interior(X)) continue;
+        E.polyline.push_back(dbl(traits().construct_point_2_object()(X, xc)));
+      }
+    }
+    E.polyline.push_back(E.target_d);
+    E.midpoint = E.polyline.size() > 2 ? E.polyline[E.polyline.size() / 2]
+                                        : Point2{(E.source_d.x + E.target_d.x) / 2,
+                                                 (E.source_d.y + E.target_d.y) / 2};
+  }
+  res.seconds_polylines = since(tp);
+
+  // Face boundaries and areas.
+  auto cycle = [&](Arr::Ccb_halfedge_const_circulator c) {
+    std::vector<std::pair<std::size_t, bool>> out;
+    auto cur = c;
+    do {
+      out.push_back(edge_of_halfedge.at(&*cur));
+    } while (++cur != c);
+    return out;
+  };
+  auto cycle_area = [&](const std::vector<std::pair<std::size_t, bool>>& cyc) {
+    double a = 0;
+    for (auto [e, fwd] : cyc) {
+      const auto& pl = res.edges[e].polyline;
+      for (std::size_t j = 0; j + 1 < pl.size(); ++j) {
+        const Point2 &p = fwd ? pl[j] : pl[pl.size() - 1 - j],
+                     &q = fwd ? pl[j + 1] : pl[pl.size() - 2 - j];
+        a += p.x * q.y - p.y * q.x;
+      }
+    }
+    return a / 2;
+  };
+  for (auto f = arr.faces_begin(); f != arr.faces_end(); ++f) {
+    ArrFace& F = res.faces[face_index.at(&*f)];
+    if (f->has_outer_ccb()) {
+      F.boundary.push_back(cycle(f->outer_ccb()));
+      F.area = cycle_area(F.boundary.back());
+    }
+    for (auto h = f->inner_ccbs_begin(); h != f->inner_ccbs_end(); ++h) {
+      F.boundary.push_back(cycle(*h));
+      if (!F.unbounded) F.area += cycle_area(F.boundary.back());  // holes run clockwise
+    }
+    if (F.unbounded) F.area = 0;
+  }
+
+  // Exact interior samples. For a halfedge h on the outer boundary of f and a double x0
+  // strictly inside h's x-range (and different from every vertex's x), the face lies directly
+  // above h at x0 when h runs left to right (below otherwise); between h's point at x0 and the
+  // nearest edge point above (below) at x0 a double y* is proposed and then VERIFIED exactly to
+  // lie strictly between the two.
+  const auto ts = Clock::now();
+  struct Span {
+    double lo, hi;
+  };
+  std::vector<Span> span(res.edges.size());
+  for (std::size_t i = 0; i < res.edges.size(); ++i) {
+    const auto& E = res.edges[i];
+    double lo = std::min(E.source_d.x, E.target_d.x), hi = std::max(E.source_d.x, E.target_d.x);
+    const double pad = 1e-9 * (1 + std::abs(lo) + std::abs(hi));
+    span[i] = {lo - pad, hi + pad};
+  }
+  auto cmp_xy = traits().compare_xy_2_object();
+  auto sample_at = [&](std::size_t edge, bool face_above, double x0, Point2& out) -> bool {
+    const Alg X(gq(x0));
+    const XCurve& xh = edge_he[edge]->curve();
+    if (xh.is_vertical() || !xh.is_in_x_range_interior(X)) return false;
+    const Point ph = traits().construct_point_2_object()(X, xh);
+    std::optional<Point> best;
+    for (std::size_t i = 0; i < res.edges.size(); ++i) {
+      if (i == edge || x0 < span[i].lo || x0 > span[i].hi) continue;
+      const XCurve& xc = edge_he[i]->curve();
+      if (xc.is_vertical()) {
+        if (CGAL::compare(edge_he[i]->source()->point().x(), X) == CGAL::EQUAL) return false;
+        continue;
+      }
+      bool eq_min = false, eq_max = false;
+      if (!xc.is_in_x_range(X, &eq_min, &eq_max)) continue;
+      if (eq_min || eq_max) return false;  // x0 is a vertex's x: try another
+      const Point pc = traits().construct_point_2_object()(X, xc);
+      const CGAL::Comparison_result r = cmp_xy(pc, ph);
+      if (r == CGAL::EQUAL) return false;  // cannot happen off vertices
+      if ((r == CGAL::LARGER) != face_above) continue;
+      if (!best || (face_above ? cmp_xy(pc, *best) == CGAL::SMALLER
+                               : cmp_xy(pc, *best) == CGAL::LARGER))
+        best = pc;
+    }
+    const double yh = ph.to_double().second;
+    double ystar;
+    if (best) {
+      ystar = 0.5 * (yh + best->to_double().second);
+    } else {
+      const double off = 1 + std::abs(yh);
+      ystar = face_above ? yh + off : yh - off;
+    }
+    const Point R(gq(x0), gq(ystar));
+    if (cmp_xy(R, ph) != (face_above ? CGAL::LARGER : CGAL::SMALLER)) return false;
+    if (best && cmp_xy(R, *best) != (face_above ? CGAL::SMALLER : CGAL::LARGER)) return false;
+    out = {x0, ystar};
+    return true;
+  };
+  for (auto f = arr.faces_begin(); f != arr.faces_end(); ++f) {
+    ArrFace& F = res.faces[face_index.at(&*f)];
+    if (F.unbounded) continue;
+    // Candidate halfedges, widest x-range first.
+    std::vector<std::pair<double, Arr::Halfedge_const_handle>> cand;
+    auto c = f->outer_ccb(), cur = c;
+    do {
+      if (!cur->curve().is_vertical()) {
+        const auto& E = res.edges[edge_of_halfedge.at(&*cur).first];
+        cand.emplace_back(std::abs(E.target_d.x - E.source_d.x), Arr::Halfedge_const_handle(cur));
+      }
+    } while (++cur != c);
+    std::stable_sort(cand.begin(), cand.end(),
+                     [](const auto& x, const auto& y) { return x.first > y.first; });
+    int found = 0;
+    for (const auto& [w, h] : cand) {
+      if (found == 2) break;
+      const std::size_t e = edge_of_halfedge.at(&*h).first;
+      const bool above = h->direction() == CGAL::ARR_LEFT_TO_RIGHT;
+      const auto& E = res.edges[e];
+      const double xl = std::min(E.source_d.x, E.target_d.x), xr = std::max(E.source_d.x, E.target_d.x);
+      // first sample near the middle, second one elsewhere on another edge (or the same)
+      for (double frac : {0.5, 0.3, 0.7, 0.41, 0.59, 0.2, 0.8}) {
+        Point2 s;
+        if (!sample_at(e, above, xl + frac * (xr - xl), s)) continue;
+        if (found == 0) {
+          F.sample = s, F.has_sample = true, found = 1;
+          continue;  // look for the second sample on the next edge
+        }
+        if (s.x != F.sample.x || s.y != F.sample.y) {
+          F.second_sample = s, F.has_second_sample = true, found = 2;
+          break;
+        }
+      }
+    }
+  }
+  res.seconds_samples = since(ts);
+  return res;
+}
+
+}  // namespace cagekit::three_finger::detail

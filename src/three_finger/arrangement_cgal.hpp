@@ -1,0 +1,87 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Internal, CGAL-free interface to the exact arrangement of algebraic curves used by
+// caging_set.cpp (thesis section 5.3: the arrangement A(E_P(a, b) \ P) of the equilibrium
+// curves and ∂P). The only translation unit that includes CGAL's algebraic machinery is
+// arrangement_cgal.cpp (CGAL::Arr_algebraic_segment_traits_2 over GMP integers): it costs
+// about a minute and ~2 GB of compiler memory, so nothing else may include it.
+//
+// Exactness: every curve is given by a polynomial with integer coefficients, every point by
+// coordinates in one field Q(sqrt D); the arrangement, the face structure, the exact check that
+// a sample point is strictly inside its face, and the vertex/edge incidences are exact
+// (CGAL's algebraic kernel: isolating intervals refined on demand, exact root arithmetic).
+// Doubles appear only in polylines (drawing, areas) and in *proposing* sample coordinates,
+// which are then verified exactly.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include <gmpxx.h>
+
+#include "cagekit/geometry/kernel.hpp"
+#include "cagekit/three_finger/quadratic_number.hpp"
+
+namespace cagekit::three_finger::detail {
+
+/// sum of c x^i y^j over the terms (i, j, c), integer coefficients.
+struct IntPoly2 {
+  std::vector<std::tuple<int, int, mpz_class>> terms;
+};
+
+/// One input of the arrangement.
+struct ArrInput {
+  enum class Kind {
+    whole_curve,     // the whole (bounded) real curve of `poly` (circles, limaçons)
+    line_piece,      // the part of one line of `poly` between p and q (no singular point of
+                     // `poly` strictly inside: the caller splits at the conjugate crossing)
+    polygon_edge,    // a rational segment p q of ∂P (poly unused)
+  };
+  Kind kind = Kind::whole_curve;
+  IntPoly2 poly;
+  QPoint p, q;
+  long tag = -1;  // the caller's id, returned on every arrangement edge the input covers
+};
+
+struct ArrOptions {
+  /// Each arrangement edge is sampled at this many interior x values for its polyline
+  /// (drawing and areas only).
+  int polyline_points = 12;
+};
+
+/// One edge of the arrangement (both halfedges).
+struct ArrEdge {
+  std::vector<long> tags;        // inputs covering the edge (several when curves overlap)
+  std::size_t face_left = 0;     // face to the left of the edge directed source -> target
+  std::size_t face_right = 0;
+  std::string source, target;    // exact end points (CGAL algebraic notation)
+  Point2 source_d, target_d;     // their double approximations
+  std::vector<Point2> polyline;  // source ... target (drawing)
+  Point2 midpoint;               // a point of the edge's interior (double approximation)
+};
+
+/// One face. A bounded face's samples are rational points (exact doubles) verified exactly to
+/// lie strictly inside the face.
+struct ArrFace {
+  bool unbounded = false;
+  bool has_sample = false, has_second_sample = false;
+  Point2 sample, second_sample;
+  /// Outer boundary then holes: each a cycle of (edge, forward) with forward = the halfedge
+  /// runs source -> target. Unbounded face: only holes.
+  std::vector<std::vector<std::pair<std::size_t, bool>>> boundary;
+  double area = 0;  // from the polylines (reports only); unbounded face: 0
+};
+
+struct ArrResult {
+  std::vector<ArrEdge> edges;
+  std::vector<ArrFace> faces;
+  std::size_t vertices = 0;
+  double seconds_build = 0, seconds_samples = 0, seconds_polylines = 0;
+};
+
+/// Builds the arrangement of the inputs. Throws InputError(unsupported) when CGAL rejects an
+/// input (e.g. an end point not on its curve: a caller bug).
+ArrResult build_arrangement(const std::vector<ArrInput>& inputs, const ArrOptions& options = {});
+
+}  // namespace cagekit::three_finger::detail
