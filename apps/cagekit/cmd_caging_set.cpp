@@ -133,14 +133,15 @@ void run_caging_set(const Polygon& P, const Point2& a, const Point2& b, bool jso
       auto& layer = f.label == PlacementVerdict::caging ? shade : undecided;
       layer.curves.push_back(f.outline);
     }
-    thin.name = "other arrangement edges";
+    thin.name = "equilibrium curves E_P(a,b)";
     thin.style.stroke = "#888888";
     thin.style.stroke_px = 0.6;
     bold.name = "caging curve K(a,b)";
     bold.style.stroke = "#d62728";
     bold.style.stroke_px = 2.5;
     for (const ArrangementPiece& pc : cs.pieces) {
-      if (pc.polygon_edge >= 0) continue;
+      // Support arcs that carry no equilibrium piece are not drawn.
+      if (pc.polygon_edge >= 0 || (pc.curves.empty() && !pc.on_caging_curve)) continue;
       (pc.on_caging_curve ? bold : thin).curves.push_back(pc.polyline);
     }
     for (auto* l : {&shade, &undecided, &thin, &bold})

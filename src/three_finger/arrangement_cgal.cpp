@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <climits>
 #include <map>
 #include <sstream>
 #include <unordered_map>
@@ -130,6 +131,35 @@ std::string point_string(const Point& p) {
   return os.str();
 }
 
+// The polynomial in double, scaled by a power of two so that the largest coefficient is about
+// 1 (drawing only).
+struct DPoly {
+  std::vector<std::tuple<int, int, double>> t;
+  DPoly() = default;
+  explicit DPoly(const IntPoly2& p) {
+    long emax = LONG_MIN;
+    for (const auto& [i, j, c] : p.terms) {
+      long e = 0;
+      if (c != 0) mpz_get_d_2exp(&e, c.get_mpz_t()), emax = std::max(emax, e);
+    }
+    for (const auto& [i, j, c] : p.terms) {
+      long e = 0;
+      const double m = mpz_get_d_2exp(&e, c.get_mpz_t());
+      t.emplace_back(i, j, std::ldexp(m, static_cast<int>(e - emax)));
+    }
+  }
+  // g(y) = f(x, y) and g'(y).
+  std::pair<double, double> at(double x, double y) const {
+    double g = 0, dg = 0;
+    for (const auto& [i, j, c] : t) {
+      const double xi = std::pow(x, i);
+      g += c * xi * std::pow(y, j);
+      if (j > 0) dg += c * xi * j * std::pow(y, j - 1);
+    }
+    return {g, dg};
+  }
+};
+
 Point2 dbl(const Point& p) {
   const auto d = p.to_double();
   return {d.first, d.second};
@@ -142,7 +172,9 @@ ArrResult build_arrangement(const std::vector<ArrInput>& inputs, const ArrOption
   const auto t0 = Clock::now();
   std::vector<XCurve> xcurves;
   std::unordered_map<std::size_t, std::vector<long>> tags_of_curve;  // Curve id -> tags
-  auto note = [&](const Curve& c, long tag) {
+  std::unordered_map<std::size_t, DPoly> dpoly_of_curve;              // Curve id -> doubles
+  auto note = [&](const Curve& c, long tag, const IntPoly2& poly) {
+    if (!dpoly_of_curve.count(c.id())) dpoly_of_curve[c.id()] = DPoly(poly);
     auto& v = tags_of_curve[c.id()];
     if (std::find(v.begin(), v.end(), tag) == v.end()) v.push_back(tag);
   };
@@ -154,7 +186,7 @@ ArrResult build_arrangement(const std::vector<ArrInput>& inputs, const ArrOption
       for (auto& part : parts)
         if (const XCurve* xc = boost::get<XCurve>(&part)) {
           xcurves.push_back(*xc);
-          note(xc->curve(), in.tag);
+          note(xc->curve(), in.tag, in.poly);
         }
       // Isolated points of the real curve (a limaçon's acnode) are not on the family's
       // locus and are not inserted.
@@ -176,7 +208,7 @@ ArrResult build_arrangement(const std::vector<ArrInput>& inputs, const ArrOption
     if (parts.empty()) unsupported("could not construct a line piece");
     for (auto& xc : parts) {
       xcurves.push_back(xc);
-      note(xc.curve(), in.tag);
+      note(xc.curve(), in.tag, in.poly);
     }
   }
   Arr arr;
@@ -213,22 +245,51 @@ ArrResult build_arrangement(const std::vector<ArrInput>& inputs, const ArrOption
     res.edges.push_back(std::move(E));
   }
 
-  // Polylines (double; drawing and areas).
+  // Polylines (double; drawing and areas): one exact point in the middle of the edge, then
+  // Newton steps on f(x, .) = 0 in double, continuing from the previous point outwards (so the
+  // branch is followed), ending at the exact end points.
   const auto tp = Clock::now();
   for (std::size_t i = 0; i < res.edges.size(); ++i) {
     ArrEdge& E = res.edges[i];
     const XCurve& xc = edge_he[i]->curve();
-    E.polyline.push_back(E.source_d);
-    if (!xc.is_vertical()) {
-      const int k = std::max(1, options.polyline_points);
-      for (int j = 1; j <= k; ++j) {
-        const double x = E.source_d.x + (E.target_d.x - E.source_d.x) * j / (k + 1);
-        const Alg X(gq(x));
-        if (!xc.is_in_x_range_interior(X)) continue;
-        E.polyline.push_back(dbl(traits().construct_point_2_object()(X, xc)));
-      }
+    std::vector<Point2> pl{E.source_d};
+    auto dp = dpoly_of_curve.find(xc.curve().id());
+    const double xm = 0.5 * (E.source_d.x + E.target_d.x);
+    const Alg Xm(gq(xm));
+    if (!xc.is_vertical() && xc.is_in_x_range_interior(Xm)) {
+      const Point2 mid = dbl(traits().construct_point_2_object()(Xm, xc));
+      int k = std::max(1, options.polyline_points / 2);
+      if (options.polyline_step > 0)
+        k = std::max(k, std::min(200, static_cast<int>(std::abs(E.target_d.x - E.source_d.x) /
+                                                        (2 * options.polyline_step))));
+      auto track = [&](const Point2& from, const Point2& to) {  // from mid towards an end
+        std::vector<Point2> out;
+        double y = from.y;
+        for (int j = 1; j <= k; ++j) {
+          const double x = from.x + (to.x - from.x) * j / (k + 1);
+          bool ok = dp != dpoly_of_curve.end();
+          for (int it = 0; ok && it < 30; ++it) {
+            auto [g, dg] = dp->second.at(x, y);
+            if (!(std::abs(dg) > 0) || !std::isfinite(g)) { ok = false; break; }
+            const double step = g / dg;
+            y -= step;
+            if (std::abs(step) <= 1e-13 * (1 + std::abs(y))) break;
+          }
+          const double lo = std::min(from.y, to.y), hi = std::max(from.y, to.y);
+          const double span = hi - lo + std::abs(to.x - from.x);
+          if (!ok || !std::isfinite(y) || y < lo - 2 * span || y > hi + 2 * span) break;
+          out.push_back({x, y});
+        }
+        return out;
+      };
+      auto left = track(mid, E.source_d);
+      pl.insert(pl.end(), left.rbegin(), left.rend());
+      pl.push_back(mid);
+      auto right = track(mid, E.target_d);
+      pl.insert(pl.end(), right.begin(), right.end());
     }
-    E.polyline.push_back(E.target_d);
+    pl.push_back(E.target_d);
+    E.polyline = std::move(pl);
     E.midpoint = E.polyline.size() > 2 ? E.polyline[E.polyline.size() / 2]
                                         : Point2{(E.source_d.x + E.target_d.x) / 2,
                                                  (E.source_d.y + E.target_d.y) / 2};
@@ -258,7 +319,7 @@ ArrResult build_arrangement(const std::vector<ArrInput>& inputs, const ArrOption
   };
   for (auto f = arr.faces_begin(); f != arr.faces_end(); ++f) {
     ArrFace& F = res.faces[face_index.at(&*f)];
-    if (f->has_outer_ccb()) {
+    if (!F.unbounded && f->has_outer_ccb()) {  // the unbounded face's outer CCB is fictitious
       F.boundary.push_back(cycle(f->outer_ccb()));
       F.area = cycle_area(F.boundary.back());
     }

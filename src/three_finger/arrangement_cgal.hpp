@@ -48,6 +48,8 @@ struct ArrOptions {
   /// Each arrangement edge is sampled at this many interior x values for its polyline
   /// (drawing and areas only).
   int polyline_points = 12;
+  /// When > 0: at least one polyline point per this x-distance (up to 400 per edge).
+  double polyline_step = 0;
 };
 
 /// One edge of the arrangement (both halfedges).

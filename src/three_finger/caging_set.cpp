@@ -270,6 +270,7 @@ CagingSet caging_set(const Polygon& P, const Point2& a, const Point2& b,
   const auto t_arr = Clock::now();
   detail::ArrOptions aopt;
   aopt.polyline_points = options.arrangement_polyline_points;
+  aopt.polyline_step = diag / 400;
   detail::ArrResult arr = detail::build_arrangement(inputs, aopt);
   out.timings.arrangement = arr.seconds_build;
   out.timings.samples = arr.seconds_samples;

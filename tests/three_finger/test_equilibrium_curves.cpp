@@ -476,7 +476,7 @@ TEST(EquilibriumCurves, PolylineFollowsTheCurve) {
   }
 }
 
-TEST(CagingSetCli, CurvesOnlyJsonAndUnsupportedFaces) {
+TEST(CagingSetCli, CurvesOnlyJsonAndFaces) {
   const std::string f = test::temp_file(R"({"vertices": [[0,0],[4,0],[0,3]]})");
   auto r = test::run_cli({"caging-set", f, "--base", "10", "0", "11", "0", "--curves-only", "--json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -485,10 +485,10 @@ TEST(CagingSetCli, CurvesOnlyJsonAndUnsupportedFaces) {
   EXPECT_EQ(j["faces"]["status"], "not computed");
   EXPECT_TRUE(j["curves"][0].contains("polyline"));
   EXPECT_TRUE(j["curves"][0].contains("support"));
-  r = test::run_cli({"caging-set", f, "--base", "10", "0", "11", "0"});
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("error:"), std::string::npos);
-  EXPECT_NE(r.err.find("not implemented"), std::string::npos);
+  // Without --curves-only the faces are computed (test_caging_set.cpp).
+  r = test::run_cli({"caging-set", f, "--base", "10", "0", "11", "0", "--budget", "2"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("caging area"), std::string::npos);
   const std::string svg = test::temp_file("", ".svg");
   r = test::run_cli({"caging-set", f, "--base", "10", "0", "11", "0", "--curves-only", "--svg", svg});
   ASSERT_EQ(r.exit_code, 0) << r.err;
