@@ -100,12 +100,42 @@ TEST(CagingSet, AreaInvariantUnderSimilarity) {
     return dq.decide(x, y, z).verdict;
   });
   EXPECT_EQ(cs.counts.supports, ct.counts.supports);
+  // Faces are invariant; vertex and edge counts are not (x-monotone splitting depends on the
+  // direction of the x-axis).
   EXPECT_EQ(cs.counts.faces, ct.counts.faces);
-  EXPECT_EQ(cs.counts.arrangement_edges, ct.counts.arrangement_edges);
-  double undecided_area = 0;
-  for (const auto& f : cs.faces)
-    if (!f.inside_polygon && f.label == PlacementVerdict::undecided) undecided_area += f.area;
-  EXPECT_NEAR(ct.caging_area, 4 * cs.caging_area, 4 * undecided_area + 0.01 * cs.caging_area);
+  EXPECT_EQ(cs.counts.faces_outside, ct.counts.faces_outside);
+  // Areas scale by 4, up to the polylines' error and faces left undecided by the budgeted
+  // search in either run: [caging, caging + undecided] intervals must overlap.
+  auto undecided_area = [](const CagingSet& c) {
+    double u = 0;
+    for (const auto& f : c.faces)
+      if (!f.inside_polygon && f.bounded && f.label == PlacementVerdict::undecided) u += f.area;
+    return u;
+  };
+  const double lo1 = 4 * cs.caging_area, hi1 = 4 * (cs.caging_area + undecided_area(cs));
+  const double lo2 = ct.caging_area, hi2 = ct.caging_area + undecided_area(ct);
+  const double slack = 0.01 * lo1;
+  EXPECT_LE(lo1, hi2 + slack);
+  EXPECT_LE(lo2, hi1 + slack);
+  EXPECT_GT(lo2, 0);
+}
+
+TEST(CagingSet, ConvexCagingSetAboveUpperBaseLine) {
+  // Lemma 6.2.8: with the base fingers on a horizontal line below a convex P whose lower base
+  // line is above them, and the extensions of their vertically adjacent edges meeting below
+  // that line, C(a, b) lies above the upper base line. Rhombus: base line y = 0 (the chord
+  // through (0,0) and (4,0)); the fingers' adjacent edges meet at (2,-2), below y = -1.1.
+  const Polygon P = Polygon::from_vertices({{0, 0}, {2, -2}, {4, 0}, {2, 2}});
+  PlacementDecider d(P, quick());
+  const CagingSet cs = caging_set(P, {1, -1.1}, {3, -1.1}, [&](const Point2& x, const Point2& y,
+                                                               const Point2& z) {
+    return d.decide(x, y, z).verdict;
+  });
+  for (const auto& f : cs.faces) {
+    if (f.inside_polygon || f.label != PlacementVerdict::caging) continue;
+    EXPECT_GT(f.interior_point.y, 0);
+    for (const Point2& q : f.outline) EXPECT_GT(q.y, -1e-9);
+  }
 }
 
 TEST(CagingSet, BasePairAloneCagesGivesAllOfF) {
