@@ -21,6 +21,7 @@
 #pragma once
 
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "cagekit/geometry/kernel.hpp"
@@ -130,9 +131,10 @@ struct CagingSetOptions {
 /// Faces whose oracle answer is `undecided` stay undecided (never guessed). Unbounded faces are
 /// non-caging without asking unless (a, b) alone cage P, in which case every face is caging
 /// (one oracle call with the third finger far away decides that, thesis section 5.3).
-/// Throws InputError(bad_finger) for base fingers in int P or coinciding, and
-/// InputError(unsupported) where a sample point cannot be certified (a face thinner than
-/// double resolution) — such a face is reported undecided instead when possible.
+/// Throws InputError(bad_finger) for base fingers in int P or coinciding. A face for which no
+/// double sample point can be certified strictly inside (thinner than double resolution) gets
+/// no interior point; a region without any is reported undecided (method "no certified
+/// interior point").
 /// Complexity: dominated by the arrangement of the O(n^3) supports (docs/three-finger.md has
 /// measurements) and one oracle call per region.
 CagingSet caging_set(const Polygon& P, const Point2& a, const Point2& b,
