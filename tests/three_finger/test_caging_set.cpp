@@ -120,22 +120,35 @@ TEST(CagingSet, AreaInvariantUnderSimilarity) {
   EXPECT_GT(lo2, 0);
 }
 
-TEST(CagingSet, ConvexCagingSetAboveUpperBaseLine) {
-  // Lemma 6.2.8: with the base fingers on a horizontal line below a convex P whose lower base
-  // line is above them, and the extensions of their vertically adjacent edges meeting below
-  // that line, C(a, b) lies above the upper base line. Rhombus: base line y = 0 (the chord
-  // through (0,0) and (4,0)); the fingers' adjacent edges meet at (2,-2), below y = -1.1.
-  const Polygon P = Polygon::from_vertices({{0, 0}, {2, -2}, {4, 0}, {2, 2}});
+TEST(CagingSet, ConvexCagingSetAboveUpperBaseLineAndAboveP) {
+  // Lemmas 6.2.8 / 6.2.9: with the base fingers on a horizontal line below a convex P whose
+  // lower base line is above them, and the extensions of their vertically adjacent edges
+  // meeting below that line, C(a, b) lies above the upper base line and vertically above P.
+  // Triangle pointing down: base line y = 0 (its top edge, the longest horizontal chord); the
+  // fingers' adjacent edges meet at (2, -3), below the fingers' line y = -1.52.
+  const Polygon P = Polygon::from_vertices({{0, 0}, {2, -3}, {4, 0}});
   PlacementDecider d(P, quick());
-  const CagingSet cs = caging_set(P, {1, -1.1}, {3, -1.1}, [&](const Point2& x, const Point2& y,
-                                                               const Point2& z) {
-    return d.decide(x, y, z).verdict;
-  });
+  const CagingSet cs = caging_set(P, {0.97, -1.52}, {3.03, -1.52},
+                                  [&](const Point2& x, const Point2& y, const Point2& z) {
+                                    return d.decide(x, y, z).verdict;
+                                  });
+  std::size_t caging = 0;
   for (const auto& f : cs.faces) {
     if (f.inside_polygon || f.label != PlacementVerdict::caging) continue;
+    ++caging;
     EXPECT_GT(f.interior_point.y, 0);
-    for (const Point2& q : f.outline) EXPECT_GT(q.y, -1e-9);
+    for (const Point2& q : f.outline) {
+      EXPECT_GT(q.y, -1e-9);
+      EXPECT_GT(q.x, -1e-9);
+      EXPECT_LT(q.x, 4 + 1e-9);
+    }
   }
+  // (2, 0.5) cages (a vertex-free immobilizing grasp pulled back), so C(a, b) is not empty
+  // unless the budgeted search left its face undecided.
+  std::size_t undecided = 0;
+  for (const auto& f : cs.faces)
+    if (!f.inside_polygon && f.label == PlacementVerdict::undecided) ++undecided;
+  EXPECT_GT(caging + undecided, 0u);
 }
 
 TEST(CagingSet, BasePairAloneCagesGivesAllOfF) {
