@@ -18,6 +18,7 @@
 #include <cmath>
 #include <climits>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <unordered_map>
 
@@ -160,6 +161,39 @@ struct DPoly {
   }
 };
 
+// What bounds an x-monotone arc of the curve in y (for candidate filtering, made conservative
+// by padding): lines and pairs of lines are monotone (end points bound the arc); a circle's
+// arc also reaches cy +- r when cx is in its x-range; other curves use CGAL's Arc_2::bbox.
+struct Shape {
+  enum Kind { lines, circle, other } kind = other;
+  double cx = 0, cy = 0, r = 0;
+};
+Shape shape_of(const IntPoly2& p) {
+  int deg = 0;
+  mpq_class xx, yy, xy, x, y, c;
+  for (const auto& [i, j, v] : p.terms) {
+    if (v == 0) continue;
+    deg = std::max(deg, i + j);
+    if (i == 2 && j == 0) xx = v;
+    if (i == 0 && j == 2) yy = v;
+    if (i == 1 && j == 1) xy = v;
+    if (i == 1 && j == 0) x = v;
+    if (i == 0 && j == 1) y = v;
+    if (i == 0 && j == 0) c = v;
+  }
+  Shape s;
+  if (deg <= 1) s.kind = Shape::lines;
+  else if (deg == 2 && xy == 0 && xx == yy && xx != 0) {
+    s.kind = Shape::circle;
+    const mpq_class cx = -x / (2 * xx), cy = -y / (2 * xx);
+    const mpq_class r2 = cx * cx + cy * cy - c / xx;
+    s.cx = cx.get_d(), s.cy = cy.get_d(), s.r = std::sqrt(std::max(0.0, r2.get_d()));
+  } else if (deg == 2) {
+    s.kind = Shape::lines;  // our only other quadratics: conjugate pairs of lines
+  }
+  return s;
+}
+
 Point2 dbl(const Point& p) {
   const auto d = p.to_double();
   return {d.first, d.second};
@@ -173,8 +207,10 @@ ArrResult build_arrangement(const std::vector<ArrInput>& inputs, const ArrOption
   std::vector<XCurve> xcurves;
   std::unordered_map<std::size_t, std::vector<long>> tags_of_curve;  // Curve id -> tags
   std::unordered_map<std::size_t, DPoly> dpoly_of_curve;              // Curve id -> doubles
+  std::unordered_map<std::size_t, Shape> shape_of_curve;              // Curve id -> shape
   auto note = [&](const Curve& c, long tag, const IntPoly2& poly) {
-    if (!dpoly_of_curve.count(c.id())) dpoly_of_curve[c.id()] = DPoly(poly);
+    if (!dpoly_of_curve.count(c.id()))
+      dpoly_of_curve[c.id()] = DPoly(poly), shape_of_curve[c.id()] = shape_of(poly);
     auto& v = tags_of_curve[c.id()];
     if (std::find(v.begin(), v.end(), tag) == v.end()) v.push_back(tag);
   };
@@ -347,12 +383,14 @@ ArrResult build_arrangement(const std::vector<ArrInput>& inputs, const ArrOption
     span[i] = {lo - pad, hi + pad};
   }
   auto cmp_xy = traits().compare_xy_2_object();
+  std::vector<std::optional<CGAL::Bbox_2>> bbox(res.edges.size());
   auto sample_at = [&](std::size_t edge, bool face_above, double x0, Point2& out) -> bool {
     const Alg X(gq(x0));
     const XCurve& xh = edge_he[edge]->curve();
     if (xh.is_vertical() || !xh.is_in_x_range_interior(X)) return false;
     const Point ph = traits().construct_point_2_object()(X, xh);
-    std::optional<Point> best;
+    // Pass 1 (exact, cheap): the edges crossing x = x0; reject x0 at any vertex's x.
+    std::vector<std::size_t> crossing;
     for (std::size_t i = 0; i < res.edges.size(); ++i) {
       if (i == edge || x0 < span[i].lo || x0 > span[i].hi) continue;
       const XCurve& xc = edge_he[i]->curve();
@@ -363,14 +401,58 @@ ArrResult build_arrangement(const std::vector<ArrInput>& inputs, const ArrOption
       bool eq_min = false, eq_max = false;
       if (!xc.is_in_x_range(X, &eq_min, &eq_max)) continue;
       if (eq_min || eq_max) return false;  // x0 is a vertex's x: try another
-      const Point pc = traits().construct_point_2_object()(X, xc);
+      crossing.push_back(i);
+    }
+    // Pass 2: nearest crossing point above (below) h's, in the order of the edges' conservative
+    // bounding boxes (CGAL's Arc_2::bbox: interval bounds and the y-extremal points), so that
+    // exact points are constructed only for edges that can be nearer than the best so far.
+    const double yh0 = ph.to_double().second;
+    const double pad = 1e-9 * (1 + std::abs(yh0));
+    std::vector<std::pair<double, std::size_t>> order;
+    for (std::size_t i : crossing) {
+      if (!bbox[i]) {
+        const auto& E = res.edges[i];
+        const double x0e = std::min(E.source_d.x, E.target_d.x), x1e = std::max(E.source_d.x, E.target_d.x);
+        double y0e = std::min(E.source_d.y, E.target_d.y), y1e = std::max(E.source_d.y, E.target_d.y);
+        const Shape& sh = shape_of_curve[edge_he[i]->curve().curve().id()];
+        if (sh.kind == Shape::circle) {
+          const double pr = 1e-9 * (1 + std::abs(sh.cx) + sh.r);
+          if (sh.cx >= x0e - pr && sh.cx <= x1e + pr)
+            y0e = std::min(y0e, sh.cy - sh.r), y1e = std::max(y1e, sh.cy + sh.r);
+        }
+        if (sh.kind == Shape::other) {
+          try {
+            bbox[i] = edge_he[i]->curve().bbox();
+          } catch (const CGAL::internal::Zero_resultant_exception<Polynomial_2>&) {
+            bbox[i] = CGAL::Bbox_2(x0e, -INFINITY, x1e, INFINITY);  // no bound: always a candidate
+          }
+        } else {
+          const double py = 1e-9 * (1 + std::abs(y0e) + std::abs(y1e));
+          bbox[i] = CGAL::Bbox_2(x0e, y0e - py, x1e, y1e + py);
+        }
+      }
+      const CGAL::Bbox_2& bx = *bbox[i];
+      if (face_above ? bx.ymax() < yh0 - pad : bx.ymin() > yh0 + pad) continue;
+      order.emplace_back(face_above ? bx.ymin() : -bx.ymax(), i);
+    }
+    std::sort(order.begin(), order.end());
+    std::optional<Point> best;
+    double best_key = INFINITY;
+    for (auto [key, i] : order) {
+      if (best && key > best_key + pad) break;
+      const Point pc = traits().construct_point_2_object()(X, edge_he[i]->curve());
       const CGAL::Comparison_result r = cmp_xy(pc, ph);
       if (r == CGAL::EQUAL) return false;  // cannot happen off vertices
       if ((r == CGAL::LARGER) != face_above) continue;
       if (!best || (face_above ? cmp_xy(pc, *best) == CGAL::SMALLER
-                               : cmp_xy(pc, *best) == CGAL::LARGER))
+                               : cmp_xy(pc, *best) == CGAL::LARGER)) {
         best = pc;
+        const double yb = pc.to_double().second;
+        best_key = face_above ? yb : -yb;
+      }
     }
+    // y* strictly between, certified by the exact isolating intervals of the two y-values
+    // (rational bounds, refined until they separate), without constructing a point at y*.
     const double yh = ph.to_double().second;
     double ystar;
     if (best) {
@@ -379,9 +461,22 @@ ArrResult build_arrangement(const std::vector<ArrInput>& inputs, const ArrOption
       const double off = 1 + std::abs(yh);
       ystar = face_above ? yh + off : yh - off;
     }
-    const Point R(gq(x0), gq(ystar));
-    if (cmp_xy(R, ph) != (face_above ? CGAL::LARGER : CGAL::SMALLER)) return false;
-    if (best && cmp_xy(R, *best) != (face_above ? CGAL::SMALLER : CGAL::LARGER)) return false;
+    const Bound Y = gq(ystar);
+    auto strictly_between = [&]() {
+      if (face_above) {
+        if (!(ph.xy().upper_bound_y() < Y)) return false;
+        return !best || Y < best->xy().lower_bound_y();
+      }
+      if (!(Y < ph.xy().lower_bound_y())) return false;
+      return !best || best->xy().upper_bound_y() < Y;
+    };
+    bool ok = strictly_between();
+    for (int it = 0; !ok && it < 40; ++it) {
+      ph.xy().refine_y();
+      if (best) best->xy().refine_y();
+      ok = strictly_between();
+    }
+    if (!ok) return false;
     out = {x0, ystar};
     return true;
   };
