@@ -169,7 +169,7 @@ void run_caging_set(const Polygon& P, const Point2& a, const Point2& b, bool jso
                           {"curves", pc.curves}, {"source", pc.source}, {"target", pc.target},
                           {"faces", {pc.face_left, pc.face_right}},
                           {"caging_curve", pc.on_caging_curve},
-                          {"equilibrium_certain", pc.equilibrium_certain}};
+                          {"may_carry_equilibrium", pc.may_carry_equilibrium}};
       if (!pc.curves.empty()) {
         const auto& cv = cs.curves[pc.curves.front()];
         q["curve_type"] = to_string(cv.type);

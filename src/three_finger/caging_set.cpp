@@ -309,9 +309,9 @@ CagingSet caging_set(const Polygon& P, const Point2& a, const Point2& b,
       }
     }
     if (pc.support < 0 && pc.polygon_edge < 0) unknown_support = true;
-    pc.equilibrium_certain = covered_maybe || unknown_support || pc.support < 0;
     mergeable[i] = options.merge_faces && pc.polygon_edge < 0 && !unknown_support && !covered_maybe;
-    if (pc.support >= 0 && !covered_maybe) pc.equilibrium_certain = false;
+    // Only an arc of a whole circle / limaçon far from all its pieces is known to carry none.
+    pc.may_carry_equilibrium = !(pc.support >= 0 && !covered_maybe && !unknown_support);
     out.pieces.push_back(std::move(pc));
   }
 

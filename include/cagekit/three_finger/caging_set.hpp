@@ -45,11 +45,12 @@ struct ArrangementPiece {
   long polygon_edge = -1;  // the edge of P it lies on (-1: none)
   /// The curves (indices into CagingSet::curves) whose equilibrium piece contains this edge,
   /// decided at the edge's midpoint against the curves' polylines (reports and merging only,
-  /// see `equilibrium_certain`).
+  /// see `may_carry_equilibrium`).
   std::vector<std::size_t> curves;
-  /// false: no curve on this support passes within the merge margin of the midpoint, so the
-  /// edge is (certainly) not covered by an equilibrium piece and its two faces were merged.
-  bool equilibrium_certain = true;
+  /// false: the edge lies on a whole circle / limaçon support and no curve on that support
+  /// passes within the merge margin of its midpoint, so (part of) it carries no equilibrium
+  /// piece and its two faces belong to one face of A(E_P(a, b) ∪ ∂P) (they were merged).
+  bool may_carry_equilibrium = true;
   std::string source, target;  // exact end points (algebraic numbers, CGAL notation)
   std::vector<Point2> polyline;  // drawing
   std::size_t face_left = 0, face_right = 0;  // indices into CagingSet::faces
