@@ -38,6 +38,10 @@ add_library(cagekit STATIC ${CAGEKIT_SOURCES})
 target_include_directories(cagekit PUBLIC ${PROJECT_SOURCE_DIR}/include PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(cagekit PUBLIC PkgConfig::GMPXX PRIVATE CGAL::CGAL nlohmann_json::nlohmann_json)
 target_compile_options(cagekit PRIVATE -Wall -Wextra -Wno-unused-parameter)
+if(CAGEKIT_SANITIZE)
+  # CGAL 5.5's algebraic kernel copies uninitialized enum/bool members (UB inside CGAL): ASan only.
+  set_source_files_properties(src/three_finger/arrangement_cgal.cpp PROPERTIES COMPILE_OPTIONS "-fno-sanitize=undefined")
+endif()
 
 file(GLOB CAGEKIT_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/cagekit/*.cpp)
 add_executable(cagekit_cli ${CAGEKIT_APP_SOURCES})
