@@ -14,7 +14,15 @@ cat out/hourglass-placements.txt; echo
 run "$CAGEKIT" query examples/hourglass.json --json < out/hourglass-placements.txt
 run "$CAGEKIT" check examples/hourglass.json --svg out/hourglass-check.svg < out/hourglass-placements.txt
 
+echo "== Three fingers: where may the third finger go? The exact caging set C(a, b) of a triangle"
+run "$CAGEKIT" caging-set examples/triangle.json --base 2 -0.05 -0.05 1.5 --svg out/triangle-caging-set.svg
+printf '2 -0.05 -0.05 1.5 2.1 1.6\n2 -0.05 -0.05 1.5 2.5 2\n' | "$CAGEKIT" query examples/triangle.json
+echo
+
 echo "== A hollow flask: a disk finger of radius 0.6 inside cannot leave through the slot"
 run "$CAGEKIT" free-space examples/flask.json --radius 0.6 --at 6 5 6 11
 run "$CAGEKIT" render examples/flask.json 6 5 --radius 0.6 -o out/flask.svg
+echo "== Disk fingers of radius 0.2 squeezing the hourglass waist (query answers disk lines soundly)"
+printf '-0.15 4.5 6.15 4.5\n-0.25 4.5 6.25 4.5\n' | "$CAGEKIT" query examples/hourglass.json --radius 0.2
+echo
 echo "Pictures written to out/: $(ls out/*.svg | tr '\n' ' ')"
