@@ -19,18 +19,7 @@ namespace {
 
 using namespace cagekit;
 
-Point2 ray_point(const Polygon& P, double phi, double out) {
-  const double ux = std::cos(phi), uy = std::sin(phi);
-  double best = 0;
-  for (std::size_t e = 0; e < P.size(); ++e) {
-    const Point2 a = P.vertex(e), b = P.vertex(e + 1);
-    const double ex = b.x - a.x, ey = b.y - a.y, det = ux * (-ey) - uy * (-ex);
-    if (det == 0) continue;
-    const double s = (a.x * (-ey) - a.y * (-ex)) / det, r = (ux * a.y - uy * a.x) / det;
-    if (r >= 0 && r <= 1 && s > best) best = s;
-  }
-  return {(best + out) * ux, (best + out) * uy};
-}
+Point2 ray_point(const Polygon& P, double phi, double out) { return test::star_ray_point(P, phi, out); }
 
 struct Scene {
   Polygon polygon;

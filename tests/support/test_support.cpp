@@ -60,6 +60,20 @@ Polygon random_star_polygon(std::mt19937_64& rng, std::size_t n, double rmin, do
   }
 }
 
+Point2 star_ray_point(const Polygon& P, double phi, double out) {
+  const double ux = std::cos(phi), uy = std::sin(phi);
+  double best = 0;
+  for (std::size_t e = 0; e < P.size(); ++e) {
+    const Point2 a = P.vertex(e), b = P.vertex(e + 1);
+    // Solve s u = a + r (b − a).
+    const double ex = b.x - a.x, ey = b.y - a.y, det = ux * (-ey) - uy * (-ex);
+    if (det == 0) continue;
+    const double s = (a.x * (-ey) - a.y * (-ex)) / det, r = (ux * a.y - uy * a.x) / det;
+    if (r >= 0 && r <= 1 && s > best) best = s;
+  }
+  return {(best + out) * ux, (best + out) * uy};
+}
+
 Polygon random_convex_polygon(std::mt19937_64& rng, std::size_t n) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
   const double ax = 0.6 + 0.8 * u(rng), by = 0.6 + 0.8 * u(rng);

@@ -27,6 +27,10 @@ Polygon random_star_polygon(std::mt19937_64& rng, std::size_t n, double rmin = 0
 /// A random convex polygon with n vertices (points on an ellipse at random angles).
 Polygon random_convex_polygon(std::mt19937_64& rng, std::size_t n);
 
+/// The farthest boundary point of P (star-shaped around the origin) on the ray from the origin in
+/// direction phi, pushed out along the ray by `out` (double; finger placement in tests/benches).
+Point2 star_ray_point(const Polygon& P, double phi, double out);
+
 /// Seed for a property test: CAGEKIT_SEED from the environment or a fixed default. Logged.
 std::uint64_t test_seed(std::uint64_t fallback);
 

@@ -180,17 +180,9 @@ Point2 scaled(Point2 p, int e) { return {std::ldexp(p.x, e), std::ldexp(p.y, e)}
 // The boundary point of a polygon star-shaped around the origin in direction phi, pushed out
 // along the ray by `out` (same construction as test_connectivity_graph.cpp), snapped to 2^-20.
 Point2 ray_point(const Polygon& P, double phi, double out) {
-  const double ux = std::cos(phi), uy = std::sin(phi);
-  double best = 0;
-  for (std::size_t e = 0; e < P.size(); ++e) {
-    const Point2 a = P.vertex(e), b = P.vertex(e + 1);
-    const double ex = b.x - a.x, ey = b.y - a.y, det = ux * (-ey) - uy * (-ex);
-    if (det == 0) continue;
-    const double s = (a.x * (-ey) - a.y * (-ex)) / det, r = (ux * a.y - uy * a.x) / det;
-    if (r >= 0 && r <= 1 && s > best) best = s;
-  }
+  const Point2 p = test::star_ray_point(P, phi, out);
   const double k = 1 << 20;
-  return {std::round((best + out) * ux * k) / k, std::round((best + out) * uy * k) / k};
+  return {std::round(p.x * k) / k, std::round(p.y * k) / k};
 }
 
 // Verdicts of a scene and of the scene scaled exactly by 2^e.
