@@ -24,6 +24,19 @@
 
 #include "cagekit/geometry/errors.hpp"
 
+
+#if defined(__SANITIZE_ADDRESS__)
+// Under LeakSanitizer (CAGEKIT_SANITIZE builds only): CGAL's algebraic kernel keeps process-wide
+// curve and status-line caches (a singleton with reference-counted handles) that are never
+// released. They are reported as leaks at exit by every program that builds an arrangement (the
+// CLI, the tests); they are not ours to free, so they are suppressed here, next to their cause.
+extern "C" const char* __lsan_default_suppressions() {
+  return "leak:Xy_coordinate_2\nleak:Curve_analysis_2\nleak:Algebraic_curve_kernel_2\n"
+         "leak:Curved_kernel_via_analysis_2\nleak:Status_line_CA_1\nleak:Bitstream_descartes\n"
+         "leak:CORE::\nleak:build_arrangement\n";
+}
+#endif
+
 namespace cagekit::three_finger::detail {
 namespace {
 

@@ -13,13 +13,7 @@
 #include "cagekit/three_finger/placement.hpp"
 #include "support/test_support.hpp"
 
-// Under LeakSanitizer (CAGEKIT_SANITIZE): CGAL's algebraic kernel keeps process-wide curve and
-// status-line caches (a singleton with reference-counted handles) that are never released.
-extern "C" const char* __lsan_default_suppressions() {
-  return "leak:Xy_coordinate_2\nleak:Curve_analysis_2\nleak:Algebraic_curve_kernel_2\n"
-         "leak:Curved_kernel_via_analysis_2\nleak:Status_line_CA_1\nleak:Bitstream_descartes\n"
-         "leak:CORE::\nleak:build_arrangement\n";
-}
+// (LeakSanitizer suppressions for CGAL's process-wide caches: src/three_finger/arrangement_cgal.cpp.)
 
 namespace cagekit::three_finger {
 namespace {
