@@ -23,6 +23,6 @@ echo "== A hollow flask: a disk finger of radius 0.6 inside cannot leave through
 run "$CAGEKIT" free-space examples/flask.json --radius 0.6 --at 6 5 6 11
 run "$CAGEKIT" render examples/flask.json 6 5 --radius 0.6 -o out/flask.svg
 echo "== Disk fingers of radius 0.2 squeezing the hourglass waist (query answers disk lines soundly)"
-printf '-0.15 4.5 6.15 4.5\n-0.25 4.5 6.25 4.5\n' | "$CAGEKIT" query examples/hourglass.json --radius 0.2
+printf -- '-0.15 4.5 6.15 4.5\n-0.25 4.5 6.25 4.5\n' | "$CAGEKIT" query examples/hourglass.json --radius 0.2
 echo
 echo "Pictures written to out/: $(ls out/*.svg | tr '\n' ' ')"
