@@ -71,7 +71,7 @@ bool escapes_by_translation(const Polygon& polygon, const ExactPlacement& q,
   // With three convex obstacles the union has a hole iff they overlap pairwise and not all
   // three at once (nerve theorem), and 0 lies in that hole iff the triangle through one point
   // of each pairwise overlap (a loop inside the union) winds around it. More fingers would
-  // need longer cycles of the nerve: not implemented.
+  // need longer cycles of the nerve; they are refused with InputError(unsupported) below.
   const std::size_t k = obstacles.size();
   if (k < 3) return true;
   if (k > 3)

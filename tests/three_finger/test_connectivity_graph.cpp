@@ -77,6 +77,34 @@ struct Tally {
   std::size_t nodes = 0;
 };
 
+// One placement: G_δ against the certifier (skipped when a finger is inside P or the
+// certifier is undecided); the tally counts agreements, and a disagreement fails the test.
+void tally_against_certifier(const Polygon& P, const ConnectivityGraph& g, const certify::SearchOptions& so,
+                             const std::vector<Point2>& f, Tally& t) {
+  bool bad = false;
+  for (const Point2& p : f) bad = bad || P.locate(p) < 0;
+  if (bad) return;
+  const auto d = g.decide(f[0], f[1], f[2]);
+  const auto r = certify::certify_cage(P, f, 0.0, so);
+  t.graph_s += d.stats.seconds;
+  t.cert_s += r.seconds;
+  t.nodes = std::max(t.nodes, d.stats.nodes_visited);
+  if (r.verdict == certify::CageVerdict::unknown) {
+    ++t.unknown;
+    return;
+  }
+  const bool c = r.verdict == certify::CageVerdict::caging;
+  t.caging += c;
+  if (c == d.caging) {
+    ++t.agree;
+  } else {
+    ++t.disagree;
+    ADD_FAILURE() << "disagreement: graph " << d.caging << " (" << d.reason << "), certifier " << c << " ("
+                  << r.reason << ") fingers " << f[0].x << " " << f[0].y << " " << f[1].x << " " << f[1].y << " "
+                  << f[2].x << " " << f[2].y;
+  }
+}
+
 // Random placements near P: fingers on random edges pushed out by a random clearance.
 void cross_check(const Polygon& P, std::mt19937_64& rng, int placements, Tally& t, double max_out) {
   ConnectivityGraph g(P);
@@ -89,28 +117,7 @@ void cross_check(const Polygon& P, std::mt19937_64& rng, int placements, Tally& 
   for (int k = 0; k < placements; ++k) {
     std::vector<Point2> f;
     for (int i = 0; i < 3; ++i) f.push_back(boundary_point(P, edge(rng), s01(rng), out(rng) * scale));
-    bool bad = false;
-    for (const Point2& p : f) bad = bad || P.locate(p) < 0;
-    if (bad) continue;
-    const auto d = g.decide(f[0], f[1], f[2]);
-    const auto r = certify::certify_cage(P, f, 0.0, so);
-    t.graph_s += d.stats.seconds;
-    t.cert_s += r.seconds;
-    t.nodes = std::max(t.nodes, d.stats.nodes_visited);
-    if (r.verdict == certify::CageVerdict::unknown) {
-      ++t.unknown;
-      continue;
-    }
-    const bool c = r.verdict == certify::CageVerdict::caging;
-    t.caging += c;
-    if (c == d.caging) {
-      ++t.agree;
-    } else {
-      ++t.disagree;
-      ADD_FAILURE() << "disagreement: graph " << d.caging << " (" << d.reason << "), certifier " << c << " ("
-                    << r.reason << ") fingers " << f[0].x << " " << f[0].y << " " << f[1].x << " " << f[1].y << " "
-                    << f[2].x << " " << f[2].y;
-    }
+    tally_against_certifier(P, g, so, f, t);
   }
 }
 
@@ -130,28 +137,7 @@ void cross_check_spread(const Polygon& P, std::mt19937_64& rng, int placements, 
     const double phi = ang(rng);
     std::vector<Point2> f;
     for (int i = 0; i < 3; ++i) f.push_back(ray_point(P, phi + 2 * M_PI * i / 3 + jit(rng), out(rng) * scale));
-    bool bad = false;
-    for (const Point2& p : f) bad = bad || P.locate(p) < 0;
-    if (bad) continue;
-    const auto d = g.decide(f[0], f[1], f[2]);
-    const auto r = certify::certify_cage(P, f, 0.0, so);
-    t.graph_s += d.stats.seconds;
-    t.cert_s += r.seconds;
-    t.nodes = std::max(t.nodes, d.stats.nodes_visited);
-    if (r.verdict == certify::CageVerdict::unknown) {
-      ++t.unknown;
-      continue;
-    }
-    const bool c = r.verdict == certify::CageVerdict::caging;
-    t.caging += c;
-    if (c == d.caging) {
-      ++t.agree;
-    } else {
-      ++t.disagree;
-      ADD_FAILURE() << "disagreement: graph " << d.caging << " (" << d.reason << "), certifier " << c << " ("
-                    << r.reason << ") fingers " << f[0].x << " " << f[0].y << " " << f[1].x << " " << f[1].y << " "
-                    << f[2].x << " " << f[2].y;
-    }
+    tally_against_certifier(P, g, so, f, t);
   }
 }
 
