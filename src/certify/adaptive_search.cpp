@@ -11,6 +11,7 @@
 //      leaves from the identity to the shell, corner-connected) and on the cheapest escape
 //      candidates (face-connected) are split, and the next round starts.
 #include "adaptive_search.hpp"
+#include "flat_map.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -44,51 +45,11 @@ Key make_key(int depth, std::int64_t i, std::int64_t j, std::int64_t k) {
               static_cast<std::uint64_t>(static_cast<std::uint32_t>(static_cast<std::int32_t>(j)))};
 }
 
-// Open-addressing hash map Key -> node index (linear probing). The empty key (all ones) never
-// occurs: depth < 2^15.
-class NodeMap {
- public:
-  NodeMap() { rehash(1 << 12); }
-  std::int32_t find(const Key& key) const {
-    std::size_t h = hash(key) & mask_;
-    while (!(slots_[h].key == Key{})) {
-      if (slots_[h].key == key) return slots_[h].val;
-      h = (h + 1) & mask_;
-    }
-    return -1;
-  }
-  void insert(const Key& key, std::int32_t val) {
-    if ((size_ + 1) * 10 > slots_.size() * 7) rehash(slots_.size() * 2);
-    std::size_t h = hash(key) & mask_;
-    while (!(slots_[h].key == Key{}) && !(slots_[h].key == key)) h = (h + 1) & mask_;
-    if (slots_[h].key == Key{}) ++size_;
-    slots_[h].key = key;
-    slots_[h].val = val;
-  }
-
- private:
-  struct Slot {
-    Key key;
-    std::int32_t val = -1;
-  };
-  static std::size_t hash(const Key& k) {
-    std::uint64_t x = k.a * 0x9e3779b97f4a7c15ULL ^ k.b;
-    x ^= x >> 31;
-    x *= 0xbf58476d1ce4e5b9ULL;
-    x ^= x >> 29;
-    return static_cast<std::size_t>(x);
-  }
-  void rehash(std::size_t cap) {
-    std::vector<Slot> old = std::move(slots_);
-    slots_.assign(cap, Slot{});
-    mask_ = cap - 1;
-    size_ = 0;
-    for (const Slot& s : old)
-      if (!(s.key == Key{})) insert(s.key, s.val);
-  }
-  std::vector<Slot> slots_;
-  std::size_t mask_ = 0, size_ = 0;
+struct KeyHash {
+  std::uint64_t operator()(const Key& k) const { return detail::mix64(k.a * 0x9e3779b97f4a7c15ULL ^ k.b); }
 };
+// Key -> node index. The empty key (all ones) never occurs: depth < 2^15.
+using NodeMap = detail::FlatMap<Key, std::int32_t, KeyHash>;
 
 // A cell of the hierarchy: at depth d it spans, in offsets from the reference point c,
 //   x' - c_x in [-h0 + i w_d, -h0 + (i + 1) w_d]   (w_d = 2 h0 2^-d; the same for y with j),
@@ -191,12 +152,13 @@ class Adaptive {
 
   // ---- the hierarchy ----
   std::int32_t find(int d, std::int64_t i, std::int64_t j, std::int64_t k) const {
-    return map_.find(make_key(d, i, j, k));
+    const std::int32_t* idx = map_.find(make_key(d, i, j, k));
+    return idx ? *idx : -1;
   }
   std::int32_t add(const Node& n) {
     const auto idx = static_cast<std::int32_t>(nodes_.size());
     nodes_.push_back(n);
-    map_.insert(make_key(n.depth, n.i, n.j, n.k), idx);
+    map_.emplace(make_key(n.depth, n.i, n.j, n.k), idx) = idx;
     return idx;
   }
   // Root cell (0, i, j, k), classified on first use. -1 when the budget stops the search.
@@ -452,7 +414,7 @@ class Adaptive {
   std::uint64_t ticks_ = 0;
   Stop stop_ = Stop::none;
   std::vector<Node> nodes_;
-  NodeMap map_;
+  NodeMap map_{Key{}};
   std::uint32_t stamp_ = 0;
   // Escape starts that leave the identity by an exactly verified translation (offsets of q1,
   // and the free leaf it lands in; free leaves are never split, so the entry stays valid).

@@ -16,6 +16,7 @@
 #include "cagekit/geometry/errors.hpp"
 #include "adaptive_search.hpp"
 #include "pose_classifier.hpp"
+#include "flat_map.hpp"
 
 namespace cagekit::certify {
 
@@ -57,56 +58,16 @@ struct CellInfo {
   std::uint8_t parent = 7;
 };
 
-// Open-addressing hash map from packed cell index to CellInfo (linear probing, key and value
-// in one slot: one cache miss per lookup). The key ~0 never occurs: indices are bounded by
-// kIndexLimit.
-class CellMap {
- public:
-  CellMap() { rehash(1 << 12); }
-  CellInfo* find(std::uint64_t key) {
-    std::size_t h = hash(key) & mask_;
-    while (slots_[h].key != kEmpty) {
-      if (slots_[h].key == key) return &slots_[h].val;
-      h = (h + 1) & mask_;
-    }
-    return nullptr;
-  }
-  CellInfo& insert(std::uint64_t key, const CellInfo& v) {
-    if ((size_ + 1) * 10 > slots_.size() * 7) rehash(slots_.size() * 2);
-    std::size_t h = hash(key) & mask_;
-    while (slots_[h].key != kEmpty && slots_[h].key != key) h = (h + 1) & mask_;
-    if (slots_[h].key == kEmpty) {
-      slots_[h].key = key;
-      slots_[h].val = v;
-      ++size_;
-    }
-    return slots_[h].val;
-  }
-  std::size_t size() const { return size_; }
-
- private:
-  static constexpr std::uint64_t kEmpty = ~std::uint64_t{0};
-  struct Slot {
-    std::uint64_t key = kEmpty;
-    CellInfo val;
-  };
-  static std::size_t hash(std::uint64_t x) {
+struct CellKeyHash {
+  std::uint64_t operator()(std::uint64_t x) const {
     x ^= x >> 31;
     x *= 0x9e3779b97f4a7c15ULL;
     x ^= x >> 29;
-    return static_cast<std::size_t>(x);
+    return x;
   }
-  void rehash(std::size_t cap) {
-    std::vector<Slot> old = std::move(slots_);
-    slots_.assign(cap, Slot{});
-    mask_ = cap - 1;
-    size_ = 0;
-    for (const Slot& sl : old)
-      if (sl.key != kEmpty) insert(sl.key, sl.val);
-  }
-  std::vector<Slot> slots_;
-  std::size_t mask_ = 0, size_ = 0;
 };
+// Packed cell index -> CellInfo. The key ~0 never occurs: indices are bounded by kIndexLimit.
+using CellMap = detail::FlatMap<std::uint64_t, CellInfo, CellKeyHash>;
 
 enum class Stop { none, budget, time, cancelled, resolution };
 
@@ -137,7 +98,7 @@ class Level {
     v.cls = scene_.classify(cx(i), cy(j), static_cast<double>(k) * dtheta_, h_, h_, 0.5 * dtheta_,
                             2.0, true);
     ++cells_;
-    return &map_.insert(key, v);
+    return &map_.emplace(key, v);
   }
 
   // Distance still to go to the shell from the centre of column (i, j) (search priority).
@@ -295,7 +256,7 @@ class Level {
   std::size_t& cells_;
   const SearchOptions& opt_;
   Clock::time_point t0_;
-  CellMap map_;
+  CellMap map_{~std::uint64_t{0}};
   Stop stop_ = Stop::none;
 };
 
