@@ -4,10 +4,13 @@
 // chapter 3 (two_finger::CagingQuery); three-finger lines are decided one by one by
 // three_finger::PlacementDecider (an exact two-finger sub-cage test, then the exact connectivity
 // graph G_δ, or with --three-finger-method certify the certifying search).
-// Disk fingers (--radius R > 0) are not covered by the exact structures yet (docs/two-finger.md,
-// "Disk fingers"): such lines are decided by the exact theorems that apply (two fingers never cage
-// a convex polygon; a finger in a bounded pocket of F_R cages) and otherwise by the sound
-// certifying search, whose verdicts are proofs; an undecided line stops the run (exit 1).
+// Disk fingers (--radius R > 0; docs/two-finger.md, "Disk fingers"): the exact theorems that apply
+// (two fingers never cage a convex polygon; a finger in a bounded pocket of F_R cages), then the
+// certified sandwich P ⊕ Q_in ⊆ P_R ⊆ P ⊕ Q_out decided by the exact point-finger structures
+// (two_finger::DiskFingerDecider, built once per run), and only for lines inside the sandwich
+// gap the sound certifying search, whose verdicts are proofs; an undecided line stops the run
+// (exit 1).
+#include <cmath>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -19,6 +22,7 @@
 #include "cagekit/geometry/polygon_io.hpp"
 #include "cagekit/three_finger/placement.hpp"
 #include "cagekit/two_finger/caging.hpp"
+#include "cagekit/two_finger/disk_fingers.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
 
@@ -56,8 +60,14 @@ void add_query_command(CLI::App& app) {
                   "three-finger lines: 'graph' (exact connectivity graph G_δ) or 'certify' (certifying search)")
       ->check(CLI::IsMember({"graph", "certify"}))
       ->capture_default_str();
+  auto disk_method = std::make_shared<std::string>("sandwich");
+  sub->add_option("--disk-method", *disk_method,
+                  "disk-finger lines: 'sandwich' (exact point-finger structures on certified inner/outer "
+                  "polygons of P ⊕ D_R, the certifying search only inside the gap) or 'certify' (the search alone)")
+      ->check(CLI::IsMember({"sandwich", "certify"}))
+      ->capture_default_str();
   set_example(sub, "echo '0 0 10 0' | cagekit query examples/hourglass.json --json");
-  sub->callback([path, radius, json, budget, method3] {
+  sub->callback([path, radius, json, budget, method3, disk_method] {
     const Polygon p = read_polygon(*path);
     const Exact r2 = parse_radius(*radius);
     const bool want_json = *json;
@@ -67,6 +77,13 @@ void add_query_command(CLI::App& app) {
     std::unique_ptr<three_finger::PlacementDecider> three;  // built on the first three-finger line
     std::size_t line = 0;
     const bool convex = p.is_convex();
+    std::unique_ptr<two_finger::DiskFingerDecider> sandwich;  // disk fingers: built on first use
+    auto bounds_json = [](const two_finger::DistanceBounds& b) {
+      nlohmann::json j = nlohmann::json::array();
+      j.push_back(b.lo);
+      if (std::isfinite(b.hi)) j.push_back(b.hi); else j.push_back(nullptr);
+      return j;
+    };
     // Disk fingers: exact theorems first, then the sound certifying search.
     auto decide_disks = [&](const std::vector<Point2>& f) {
       Verdict v;
@@ -79,6 +96,29 @@ void add_query_command(CLI::App& app) {
         }
         return v;
       }
+      std::string sandwich_note;
+      if (*disk_method == "sandwich") {
+        if (!sandwich) sandwich = std::make_unique<two_finger::DiskFingerDecider>(p, *radius);
+        const auto d = sandwich->decide(f);
+        if (want_json && f.size() == 2) {
+          if (d.critical_max.known()) v.detail["critical_max_distance_bounds"] = bounds_json(d.critical_max);
+          if (d.critical_min.known()) v.detail["critical_min_distance_bounds"] = bounds_json(d.critical_min);
+          if (d.kind_known) v.detail["kind"] = two_finger::to_string(d.kind);
+        }
+        if (d.verdict != two_finger::DiskVerdict::undecided) {
+          v.verdict = d.verdict == two_finger::DiskVerdict::caging ? "caging" : "not-caging";
+          if (want_json) {
+            v.detail["method"] = d.sides > 0 ? "sandwich" : d.method;
+            if (d.sides > 0) {
+              v.detail["sides"] = d.sides;
+              v.detail["reason"] = d.method;
+            }
+            v.detail["seconds"] = d.seconds;
+          }
+          return v;
+        }
+        sandwich_note = d.method;
+      }
       certify::SearchOptions so;
       so.time_limit_seconds = *budget;
       so.max_cells = 40'000'000;
@@ -87,12 +127,14 @@ void add_query_command(CLI::App& app) {
       if (r.verdict == certify::CageVerdict::unknown)
         throw UndecidedLine{"disk-finger arrangement #" + std::to_string(line) +
                             " could not be decided by the certifying search (" + r.reason +
+                            (sandwich_note.empty() ? std::string() : "; sandwich: " + sandwich_note) +
                             "; --budget " + std::to_string(*budget) +
                             " s): it lies on or extremely near a critical placement, or a finger touches the part "
                             "where the escape must start with a rotation; nothing was guessed"};
       v.verdict = r.verdict == certify::CageVerdict::caging ? "caging" : "not-caging";
       if (want_json) {
-        v.detail["method"] = "certifying search (sound; exact disk-finger structure not implemented): " + r.reason;
+        v.detail["method"] = "certifying search (sound): " + r.reason;
+        if (!sandwich_note.empty()) v.detail["sandwich"] = sandwich_note;
         v.detail["seconds"] = r.seconds;
       }
       return v;

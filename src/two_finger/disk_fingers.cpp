@@ -1,0 +1,239 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Disk-finger verdicts by a certified sandwich P_in ⊆ P_r ⊆ P_out (two_finger/disk_fingers.hpp;
+// proofs in docs/two-finger.md, "Disk fingers").
+#include "cagekit/two_finger/disk_fingers.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <optional>
+#include <stdexcept>
+
+#include "cagekit/geometry/errors.hpp"
+#include "cagekit/geometry/free_space.hpp"
+#include "cagekit/geometry/offset.hpp"
+#include "cagekit/three_finger/placement.hpp"
+
+namespace cagekit::two_finger {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+bool has_squeezing(CageKind k) { return k == CageKind::squeezing || k == CageKind::both; }
+bool has_stretching(CageKind k) { return k == CageKind::stretching || k == CageKind::both; }
+
+// One side (inner or outer) of one level: the certified polygon and its point-finger structures.
+struct Side {
+  std::optional<Polygon> polygon;
+  std::optional<CagingQuery> two;                                // built on first two-finger use
+  std::unique_ptr<three_finger::PlacementDecider> three;         // built on first three-finger use
+  std::string failure;
+  // Point fingers must not lie in int(polygon) for the point-finger structures (the inner
+  // polygon lies in P ⊕ D_{r-m+e}, strictly closer to P than r, so admissible disk fingers
+  // never are; the outer one may contain fingers close to ∂P_r).
+  bool admits(const std::vector<Point2>& f) const {
+    for (const auto& p : f)
+      if (polygon->locate(p) < 0) return false;
+    return true;
+  }
+};
+
+struct Level {
+  int sides = 0;
+  Side inner, outer;
+  DiskLevelStats stats;
+};
+
+}  // namespace
+
+struct DiskFingerDecider::Impl {
+  Polygon polygon;
+  double radius;
+  Exact r2;
+  DiskFingerOptions options;
+  std::vector<std::unique_ptr<Level>> levels;  // built lazily, in options.sides order
+  std::optional<FreeSpace> free_space;          // pockets of F_r, built on first use
+
+  Level& level(std::size_t i) {
+    while (levels.size() <= i) {
+      auto L = std::make_unique<Level>();
+      L->sides = options.sides[levels.size()];
+      L->stats.sides = L->sides;
+      const auto t0 = std::chrono::steady_clock::now();
+      for (OffsetSide s : {OffsetSide::inner, OffsetSide::outer}) {
+        OffsetBound b = certified_offset(polygon, radius, L->sides, s);
+        Side& side = s == OffsetSide::inner ? L->inner : L->outer;
+        side.polygon = std::move(b.polygon);
+        side.failure = b.failure;
+        if (s == OffsetSide::inner) {
+          L->stats.inner_vertices = side.polygon ? side.polygon->size() : 0;
+          L->stats.inner_failure = b.failure;
+          L->stats.inner_gap = b.gap;
+        } else {
+          L->stats.outer_vertices = side.polygon ? side.polygon->size() : 0;
+          L->stats.outer_failure = b.failure;
+          L->stats.outer_holes = b.holes;
+          L->stats.outer_gap = b.gap;
+        }
+      }
+      L->stats.seconds_offsets = seconds_since(t0);
+      levels.push_back(std::move(L));
+    }
+    return *levels[i];
+  }
+
+  // The two-finger structure of a side, built on first use; nullptr when unavailable (no
+  // certified polygon, or the structure refused it: e.g. magnitudes out of its range).
+  const CagingQuery* two(Level& L, Side& s) {
+    if (!s.polygon) return nullptr;
+    if (!s.two && s.failure.empty()) {
+      const auto t0 = std::chrono::steady_clock::now();
+      try {
+        s.two = CagingQuery::build(*s.polygon);
+      } catch (const InputError& e) {
+        s.failure = std::string("two-finger structure refused the bound: ") + e.what();
+      }
+      L.stats.seconds_two_finger += seconds_since(t0);
+    }
+    return s.two ? &*s.two : nullptr;
+  }
+
+  const three_finger::PlacementDecider* three(Level& L, Side& s) {
+    if (!s.polygon) return nullptr;
+    if (!s.three && s.failure.empty()) {
+      const auto t0 = std::chrono::steady_clock::now();
+      try {
+        three_finger::PlacementOptions po;
+        po.time_limit_seconds = options.three_finger_time_limit_seconds;
+        s.three = std::make_unique<three_finger::PlacementDecider>(*s.polygon, po);
+      } catch (const InputError& e) {
+        s.failure = std::string("three-finger structure refused the bound: ") + e.what();
+      }
+      L.stats.seconds_three_finger += seconds_since(t0);
+    }
+    return s.three.get();
+  }
+};
+
+DiskFingerDecider::DiskFingerDecider(const Polygon& polygon, double radius, const DiskFingerOptions& options)
+    : impl_(std::make_unique<Impl>(Impl{polygon, radius, Exact(0), options, {}, {}})) {
+  if (!(radius > 0) || !std::isfinite(radius))
+    throw InputError(InputErrorCode::bad_parameter, "disk-finger radius must be finite and > 0");
+  if (options.sides.empty()) throw InputError(InputErrorCode::bad_parameter, "no sandwich level given");
+  impl_->r2 = Exact(radius) * Exact(radius);
+}
+DiskFingerDecider::~DiskFingerDecider() = default;
+DiskFingerDecider::DiskFingerDecider(DiskFingerDecider&&) noexcept = default;
+DiskFingerDecider& DiskFingerDecider::operator=(DiskFingerDecider&&) noexcept = default;
+
+std::vector<DiskLevelStats> DiskFingerDecider::levels() const {
+  std::vector<DiskLevelStats> out;
+  for (const auto& L : impl_->levels) out.push_back(L->stats);
+  return out;
+}
+
+DiskDecision DiskFingerDecider::decide(const std::vector<Point2>& f) const {
+  Impl& I = *impl_;
+  const auto t0 = std::chrono::steady_clock::now();
+  if (f.size() != 2 && f.size() != 3)
+    throw InputError(InputErrorCode::bad_finger, "disk-finger sandwich: two or three fingers expected");
+  for (std::size_t i = 0; i < f.size(); ++i)
+    if (!I.polygon.admits_disk(f[i], I.r2))
+      throw InputError(InputErrorCode::bad_finger, "finger " + std::to_string(i) + " penetrates the polygon",
+                       static_cast<long>(i));
+  DiskDecision d;
+  auto done = [&]() {
+    d.seconds = seconds_since(t0);
+    return d;
+  };
+  if (I.options.use_free_space_pockets) {
+    if (!I.free_space) I.free_space = FreeSpace::build(I.polygon, I.radius);
+    for (const auto& p : f)
+      if (I.free_space->component_of(p) > 0) {
+        d.verdict = DiskVerdict::caging;
+        d.method = "theorem: a finger in a bounded pocket of F_r cages (exact)";
+        return done();
+      }
+  }
+  // Two fingers: settled kinds (by monotonicity of the critical distances, see header).
+  std::optional<bool> squeezing, stretching;
+  std::string why = "no level decided";
+  for (std::size_t li = 0; li < I.options.sides.size(); ++li) {
+    Level& L = I.level(li);
+    const std::string tag = "sandwich k=" + std::to_string(L.sides);
+    if (f.size() == 2) {
+      const CagingQuery* qi = I.two(L, L.inner);
+      const CagingQuery* qo = L.outer.polygon && L.outer.admits(f) ? I.two(L, L.outer) : nullptr;
+      std::optional<QueryResult> ri, ro;
+      if (qi) ri = qi->query(f[0], f[1]);
+      if (qo) ro = qo->query(f[0], f[1]);
+      if (ri) {
+        d.critical_max.lo = std::max(d.critical_max.lo, ri->critical_max_distance.value);
+        if (!ri->critical_min_distance.infinite)
+          d.critical_min.hi = std::min(d.critical_min.hi, ri->critical_min_distance.value);
+        if (has_squeezing(ri->kind)) squeezing = true;
+        if (has_stretching(ri->kind)) stretching = true;
+      }
+      if (ro) {
+        if (!ro->critical_max_distance.infinite)
+          d.critical_max.hi = std::min(d.critical_max.hi, ro->critical_max_distance.value);
+        d.critical_min.lo = std::max(d.critical_min.lo, ro->critical_min_distance.value);
+        if (!has_squeezing(ro->kind)) squeezing = false;
+        if (!has_stretching(ro->kind)) stretching = false;
+      }
+      if (ri && ri->caging && ro && !ro->caging)
+        throw std::logic_error("disk-finger sandwich: P_in caged but P_out not (P_in ⊆ P_out violated)");
+      if (squeezing && stretching) {
+        d.kind_known = true;
+        d.kind = *squeezing ? (*stretching ? CageKind::both : CageKind::squeezing)
+                            : (*stretching ? CageKind::stretching : CageKind::none);
+      }
+      if (ri && ri->caging) {
+        d.verdict = DiskVerdict::caging;
+        d.sides = L.sides;
+        d.method = tag + ": point fingers cage P ⊕ Q_in ⊆ P_r (exact two-finger structure)";
+        return done();
+      }
+      if (ro && !ro->caging) {
+        d.verdict = DiskVerdict::not_caging;
+        d.sides = L.sides;
+        d.method = tag + ": point fingers do not cage P ⊕ Q_out ⊇ P_r (exact two-finger structure)";
+        return done();
+      }
+      why = tag + ": " + (!qi ? "inner bound unavailable (" + L.inner.failure + ")"
+                          : !L.outer.polygon ? "outer bound unavailable (" + L.outer.failure + ")"
+                          : !L.outer.admits(f) ? "a finger lies inside the outer bound"
+                          : !qo ? "outer bound unavailable (" + L.outer.failure + ")"
+                                : "inside the sandwich gap (near a critical placement)");
+    } else {
+      using three_finger::PlacementVerdict;
+      const auto* di = I.three(L, L.inner);
+      const auto* dout = L.outer.polygon && L.outer.admits(f) ? I.three(L, L.outer) : nullptr;
+      std::optional<three_finger::PlacementDecision> ri, ro;
+      if (di) ri = di->decide(f[0], f[1], f[2]);
+      if (ri && ri->verdict == PlacementVerdict::caging) {
+        d.verdict = DiskVerdict::caging;
+        d.sides = L.sides;
+        d.method = tag + ": point fingers cage P ⊕ Q_in ⊆ P_r (" + ri->method + ")";
+        return done();
+      }
+      if (dout) ro = dout->decide(f[0], f[1], f[2]);
+      if (ro && ro->verdict == PlacementVerdict::non_caging) {
+        d.verdict = DiskVerdict::not_caging;
+        d.sides = L.sides;
+        d.method = tag + ": point fingers do not cage P ⊕ Q_out ⊇ P_r (" + ro->method + ")";
+        return done();
+      }
+      why = tag + ": " + (!di ? "inner bound unavailable (" + L.inner.failure + ")"
+                          : !L.outer.polygon ? "outer bound unavailable (" + L.outer.failure + ")"
+                          : !L.outer.admits(f) ? "a finger lies inside the outer bound"
+                          : !dout ? "outer bound unavailable (" + L.outer.failure + ")"
+                                  : "inside the sandwich gap (near a critical placement) or a point-finger decision undecided");
+    }
+  }
+  d.method = why;
+  return done();
+}
+
+}  // namespace cagekit::two_finger
