@@ -54,6 +54,15 @@ struct DiskFingerDecider::Impl {
   DiskFingerOptions options;
   std::vector<std::unique_ptr<Level>> levels;  // built lazily, in options.sides order
   std::optional<FreeSpace> free_space;          // pockets of F_r, built on first use
+  // P itself is an inner bound too (P ⊆ P_r, exact, no rounding): the fallback of a level whose
+  // certified inner polygon is unavailable (e.g. P ⊕ Q_in has holes). Shared by all levels.
+  Side p_itself;
+
+  Side& inner_of(Level& L) {
+    if (L.inner.polygon) return L.inner;
+    if (!p_itself.polygon) p_itself.polygon = polygon;
+    return p_itself;
+  }
 
   Level& level(std::size_t i) {
     while (levels.size() <= i) {
@@ -163,7 +172,8 @@ DiskDecision DiskFingerDecider::decide(const std::vector<Point2>& f) const {
     Level& L = I.level(li);
     const std::string tag = "sandwich k=" + std::to_string(L.sides);
     if (f.size() == 2) {
-      const CagingQuery* qi = I.two(L, L.inner);
+      Side& inner = I.inner_of(L);
+      const CagingQuery* qi = I.two(L, inner);
       const CagingQuery* qo = L.outer.polygon && L.outer.admits(f) ? I.two(L, L.outer) : nullptr;
       std::optional<QueryResult> ri, ro;
       if (qi) ri = qi->query(f[0], f[1]);
@@ -192,7 +202,8 @@ DiskDecision DiskFingerDecider::decide(const std::vector<Point2>& f) const {
       if (ri && ri->caging) {
         d.verdict = DiskVerdict::caging;
         d.sides = L.sides;
-        d.method = tag + ": point fingers cage P ⊕ Q_in ⊆ P_r (exact two-finger structure)";
+        d.method = tag + (L.inner.polygon ? ": point fingers cage P ⊕ Q_in ⊆ P_r" : ": point fingers cage P ⊆ P_r (" + L.inner.failure + ")") +
+                   " (exact two-finger structure)";
         return done();
       }
       if (ro && !ro->caging) {
@@ -201,21 +212,23 @@ DiskDecision DiskFingerDecider::decide(const std::vector<Point2>& f) const {
         d.method = tag + ": point fingers do not cage P ⊕ Q_out ⊇ P_r (exact two-finger structure)";
         return done();
       }
-      why = tag + ": " + (!qi ? "inner bound unavailable (" + L.inner.failure + ")"
+      why = tag + ": " + (!qi ? "inner bound unavailable (" + inner.failure + ")"
                           : !L.outer.polygon ? "outer bound unavailable (" + L.outer.failure + ")"
                           : !L.outer.admits(f) ? "a finger lies inside the outer bound"
                           : !qo ? "outer bound unavailable (" + L.outer.failure + ")"
                                 : "inside the sandwich gap (near a critical placement)");
     } else {
       using three_finger::PlacementVerdict;
-      const auto* di = I.three(L, L.inner);
+      Side& inner = I.inner_of(L);
+      const auto* di = I.three(L, inner);
       const auto* dout = L.outer.polygon && L.outer.admits(f) ? I.three(L, L.outer) : nullptr;
       std::optional<three_finger::PlacementDecision> ri, ro;
       if (di) ri = di->decide(f[0], f[1], f[2]);
       if (ri && ri->verdict == PlacementVerdict::caging) {
         d.verdict = DiskVerdict::caging;
         d.sides = L.sides;
-        d.method = tag + ": point fingers cage P ⊕ Q_in ⊆ P_r (" + ri->method + ")";
+        d.method = tag + (L.inner.polygon ? ": point fingers cage P ⊕ Q_in ⊆ P_r (" : ": point fingers cage P ⊆ P_r (") +
+                   ri->method + ")";
         return done();
       }
       if (dout) ro = dout->decide(f[0], f[1], f[2]);
@@ -225,7 +238,7 @@ DiskDecision DiskFingerDecider::decide(const std::vector<Point2>& f) const {
         d.method = tag + ": point fingers do not cage P ⊕ Q_out ⊇ P_r (" + ro->method + ")";
         return done();
       }
-      why = tag + ": " + (!di ? "inner bound unavailable (" + L.inner.failure + ")"
+      why = tag + ": " + (!di ? "inner bound unavailable (" + inner.failure + ")"
                           : !L.outer.polygon ? "outer bound unavailable (" + L.outer.failure + ")"
                           : !L.outer.admits(f) ? "a finger lies inside the outer bound"
                           : !dout ? "outer bound unavailable (" + L.outer.failure + ")"

@@ -32,6 +32,9 @@ std::vector<Polygon> test_polygons(std::mt19937_64& rng) {
   out.push_back(poly({{0, 0}, {6, 0}, {6, 3}, {4, 4.5}, {6, 6}, {6, 9}, {0, 9}, {0, 6}, {2, 4.5}, {0, 3}}));  // hourglass
   out.push_back(poly({{0, 0}, {3, 0}, {3, 4}, {7, 4}, {7, 0}, {10, 0}, {10, 10}, {7, 10}, {7, 6}, {3, 6}, {3, 10}, {0, 10}}));  // H
   out.push_back(poly({{0, 0}, {10, 0}, {10, 8}, {8, 8}, {8, 2}, {2, 2}, {2, 8}, {0, 8}}));  // cup
+  // flask: slot of width 1; at r = 0.04 diag > 0.5 the inner sum has a hole (P itself is used)
+  out.push_back(poly({{0, 0}, {12, 0}, {12, 10}, {6.5, 10}, {6.5, 9}, {11, 9}, {11, 1}, {1, 1}, {1, 9}, {5.5, 9},
+                      {5.5, 10}, {0, 10}}));
   for (int k = 0; k < 6; ++k) out.push_back(test::random_star_polygon(rng, 7 + (k % 4) * 3, 0.25, 1.0));
   int glyphs = 0;
   for (const auto& f : test::shape_files("glyphs", 10, 40)) {
