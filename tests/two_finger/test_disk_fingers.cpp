@@ -266,14 +266,14 @@ TEST(DiskFingerSandwich, ThreeFingerLinesAgreeWithTheCertifier) {
   so.max_cells = 400'000;
   std::size_t decided = 0, both = 0, caging = 0;
   std::vector<Polygon> polys = {test::random_star_polygon(rng, 8, 0.4, 1.0), test::random_star_polygon(rng, 10, 0.4, 1.0),
-                                test::random_convex_polygon(rng, 7)};
+                                test::random_convex_polygon(rng, 7), test::random_star_polygon(rng, 12, 0.4, 1.0)};
   for (std::size_t pi = 0; pi < polys.size(); ++pi) {
     const Polygon& P = polys[pi];
     const double r = 0.03;
     const Exact r2 = Exact(r) * Exact(r);
     const two_finger::DiskFingerDecider D(P, r);
     std::uniform_real_distribution<double> u(0, 2 * M_PI), o(0.0, 0.25);
-    for (int s = 0; s < 6; ++s) {
+    for (int s = 0; s < 8; ++s) {
       const double phi = u(rng);
       std::vector<Point2> f;
       for (int j = 0; j < 3; ++j) f.push_back(test::star_ray_point(P, phi + j * 2 * M_PI / 3 + 0.3 * (o(rng) - 0.12), r + o(rng) * 0.3));
@@ -290,6 +290,26 @@ TEST(DiskFingerSandwich, ThreeFingerLinesAgreeWithTheCertifier) {
       EXPECT_EQ(d.verdict == two_finger::DiskVerdict::caging, c.verdict == certify::CageVerdict::caging)
           << "polygon " << pi << " sandwich: " << d.method << "; certifier: " << c.reason;
     }
+  }
+  // A hand-made cage: three disks just off the edge midpoints of a triangle (clearance 0.01):
+  // the triangle can neither translate nor turn out (caging), decided by the inner side.
+  {
+    const Polygon T = poly({{0, 0}, {4, 0}, {2, 3.5}});
+    const double r = 0.25, c = r + 0.01;
+    std::vector<Point2> f = {{2, -c}};
+    for (const auto& [p, q] : {std::pair<Point2, Point2>{{4, 0}, {2, 3.5}}, {{2, 3.5}, {0, 0}}}) {
+      const double len = std::hypot(q.x - p.x, q.y - p.y);
+      f.push_back({(p.x + q.x) / 2 + c * (q.y - p.y) / len, (p.y + q.y) / 2 - c * (q.x - p.x) / len});
+    }
+    const two_finger::DiskFingerDecider D(T, r);
+    const auto d = D.decide(f);
+    EXPECT_EQ(d.verdict, two_finger::DiskVerdict::caging) << d.method;
+    const auto cc = certify::certify_cage(T, f, r, so);
+    if (cc.verdict != certify::CageVerdict::unknown) {
+      ++both;
+      EXPECT_EQ(cc.verdict, certify::CageVerdict::caging) << cc.reason;
+    }
+    caging += d.verdict == two_finger::DiskVerdict::caging;
   }
   std::cout << "[disk sandwich, three fingers] decided " << decided << ", compared " << both << " (" << caging
             << " caging)\n";
