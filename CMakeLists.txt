@@ -41,6 +41,8 @@ target_compile_options(cagekit PRIVATE -Wall -Wextra -Wno-unused-parameter)
 if(CAGEKIT_SANITIZE)
   # CGAL 5.5's algebraic kernel copies uninitialized enum/bool members (UB inside CGAL): ASan only.
   set_source_files_properties(src/three_finger/arrangement_cgal.cpp PROPERTIES COMPILE_OPTIONS "-fno-sanitize=undefined")
+  # CGAL 5.5's arrangement iterators (inside minkowski_sum_2) downcast face bases before they are Faces (UBSan vptr).
+  set_source_files_properties(src/geometry/offset_cgal.cpp PROPERTIES COMPILE_OPTIONS "-fno-sanitize=vptr")
 endif()
 
 file(GLOB CAGEKIT_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/cagekit/*.cpp)
