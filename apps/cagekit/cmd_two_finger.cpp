@@ -138,6 +138,13 @@ void add_two_finger_command(CLI::App& app) {
     parse_radius(*r, "--radius");
     const double s_val = s_opt->count() > 0 ? *s : *r;
     parse_radius(s_val, "--radius2");
+    if (*r > 0 || s_val > 0)
+      // The exact structure of P ⊕ D_r is not built (docs/two-finger.md, "Disk fingers"); single
+      // placements are decided exactly by the certified sandwich of `query --radius`.
+      throw InputError(InputErrorCode::unsupported,
+                       "two-finger with disk fingers (--radius/--radius2 > 0): the caging structure of P ⊕ D_R is not "
+                       "built; `cagekit query POLYGON --radius R` decides disk-finger placements exactly (certified "
+                       "sandwich, docs/two-finger.md \"Disk fingers\")");
     two_finger::TwoFingerOptions opt;
     opt.radius_a = *r;
     opt.radius_b = s_val;
