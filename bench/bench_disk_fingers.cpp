@@ -4,7 +4,7 @@
 // settings but a smaller budget). Reports, per polygon and radius: the build time of each
 // sandwich level, the fraction of lines each level decides, the time per line, and for a subset
 // of the same lines the certifier's time per line and its undecided count (docs/performance.md).
-//   ./build/bench/bench_disk_fingers [--quick] [--budget=SECONDS]
+//   ./build/bench/bench_disk_fingers [--quick] [--budget=SECONDS] [--three (three-finger table only)]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -119,11 +119,17 @@ int main(int argc, char** argv) {
   }
   cases.push_back({"random star n=16", test::random_star_polygon(rng, 16, 0.3, 1.0)});
   const int count = quick ? 40 : 200;
+  const bool three_only = [&] {
+    for (int i = 1; i < argc; ++i)
+      if (std::string(argv[i]) == "--three") return true;
+    return false;
+  }();
   const int cert_every = quick ? 4 : 5;  // the certifier runs on every cert_every-th line
   std::printf("| polygon | r/diag | lines | build k=32 / 128 / 512 (s) | decided by k=32 / 128 / 512 / certifier | "
               "sandwich per line (median, max) | certifier per line (median, max; lines; unknown) |\n");
   std::printf("|---|---|---|---|---|---|---|\n");
   for (const auto& c : cases) {
+    if (three_only) break;
     for (double rel : {0.01, 0.03}) {
       const double r = rel * c.polygon.bbox().diagonal();
       two_finger::DiskFingerDecider warm(c.polygon, r);  // generates the lines (and their steps)
@@ -171,6 +177,59 @@ int main(int argc, char** argv) {
                   tc.size(), cert_unknown);
       std::fflush(stdout);
     }
+  }
+  // Three-finger lines: three disks just outside random edges (pushed out by 1 to 1.5 r), on
+  // the smaller polygons (each line is two G_δ decisions on the bounds).
+  std::printf("\n| polygon (three fingers) | r/diag | lines | decided by k=32 / 128 / 512 / certifier | "
+              "sandwich per line (median, max) | certifier per line (median, max; lines; unknown) |\n");
+  std::printf("|---|---|---|---|---|---|\n");
+  for (std::size_t ci = 0; ci < cases.size(); ++ci) {
+    const auto& c = cases[ci];
+    if (c.polygon.size() > 40) continue;
+    const double rel = 0.02, r = rel * c.polygon.bbox().diagonal();
+    const Exact r2 = Exact(r) * Exact(r);
+    const Polygon& P = c.polygon;
+    std::uniform_real_distribution<double> u01(0, 1);
+    auto near_edge = [&]() {
+      const std::size_t e = rng() % P.size();
+      const Point2 p = P.vertex(e), q = P.vertex(e + 1);
+      const double t = u01(rng), len = std::hypot(q.x - p.x, q.y - p.y), s = r * (1 + 0.5 * u01(rng));
+      return Point2{p.x + t * (q.x - p.x) + s * (q.y - p.y) / len, p.y + t * (q.y - p.y) - s * (q.x - p.x) / len};
+    };
+    std::vector<std::vector<Point2>> lines;
+    for (int guard = 0; static_cast<int>(lines.size()) < (quick ? 10 : 40) && guard < 100000; ++guard) {
+      std::vector<Point2> f = {near_edge(), near_edge(), near_edge()};
+      if (P.admits_disk(f[0], r2) && P.admits_disk(f[1], r2) && P.admits_disk(f[2], r2)) lines.push_back(f);
+    }
+    two_finger::DiskFingerDecider D(P, r);
+    std::map<int, int> by_level;
+    int undecided = 0, caging = 0;
+    std::vector<double> t;
+    for (const auto& f : lines) {
+      const double t0 = now();
+      const auto d = D.decide(f);
+      t.push_back(now() - t0);
+      if (d.verdict == two_finger::DiskVerdict::undecided) ++undecided; else ++by_level[d.sides];
+      caging += d.verdict == two_finger::DiskVerdict::caging;
+    }
+    std::sort(t.begin(), t.end());
+    certify::SearchOptions so;
+    so.time_limit_seconds = budget;
+    so.max_cells = 40'000'000;
+    so.max_levels = 12;
+    std::vector<double> tc;
+    int cert_unknown = 0;
+    for (std::size_t i = 0; i < lines.size(); i += 4) {
+      const auto s = certify::certify_cage(P, lines[i], r, so);
+      tc.push_back(s.seconds);
+      cert_unknown += s.verdict == certify::CageVerdict::unknown;
+    }
+    std::sort(tc.begin(), tc.end());
+    std::printf("| %s | %.2f | %zu (%d caging) | %d / %d / %d / %d | %.2f ms, %.3f s | %.3f s, %.2f s; %zu; %d |\n",
+                c.name.c_str(), rel, lines.size(), caging, by_level[32], by_level[128], by_level[512], undecided,
+                1e3 * t[t.size() / 2], t.back(), tc.empty() ? 0 : tc[tc.size() / 2], tc.empty() ? 0 : tc.back(),
+                tc.size(), cert_unknown);
+    std::fflush(stdout);
   }
   return 0;
 }
