@@ -47,7 +47,7 @@ std::vector<std::vector<Point2>> lines_for(const Polygon& P, double r, const two
   auto ok = [&](const Point2& p) { return P.admits_disk(p, r2); };
   auto add = [&](const Point2& a, const Point2& c) {
     out.push_back({a, c});
-    const auto d = D.decide({a, c});
+    const auto d = D.decide({a, c}, two_finger::DiskQueryOptions{true});
     if (d.verdict != two_finger::DiskVerdict::caging || !d.kind_known || d.kind != two_finger::CageKind::squeezing ||
         !std::isfinite(d.critical_max.hi))
       return;

@@ -99,8 +99,11 @@ void add_query_command(CLI::App& app) {
       std::string sandwich_note;
       if (*disk_method == "sandwich") {
         if (!sandwich) sandwich = std::make_unique<two_finger::DiskFingerDecider>(p, *radius);
-        const auto d = sandwich->decide(f);
+        two_finger::DiskQueryOptions dq;
+        dq.bounds = want_json;
+        const auto d = sandwich->decide(f, dq);
         if (want_json && f.size() == 2) {
+          // certified enclosures (outward rounded) of P_R's critical distances
           if (d.critical_max.known()) v.detail["critical_max_distance_bounds"] = bounds_json(d.critical_max);
           if (d.critical_min.known()) v.detail["critical_min_distance_bounds"] = bounds_json(d.critical_min);
           if (d.kind_known) v.detail["kind"] = two_finger::to_string(d.kind);

@@ -4,6 +4,8 @@
 #include "cagekit/two_finger/disk_fingers.hpp"
 
 #include <chrono>
+#include <limits>
+#include <utility>
 #include <cmath>
 #include <optional>
 #include <stdexcept>
@@ -19,6 +21,26 @@ namespace {
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
+
+// [lo, hi] with lo <= sqrt(q) <= hi, both doubles, checked exactly (lo^2 <= q <= hi^2); a few
+// ulps wide. Falls back to [0, inf] when the double range cannot hold sqrt(q) tightly.
+std::pair<double, double> sqrt_enclosure(const Exact& q) {
+  if (q <= 0) return {0.0, 0.0};
+  mpf_class f(q, 192);
+  f = sqrt(f);
+  const double d = f.get_d();
+  double lo = d, hi = d;
+  for (int i = 0; i < 8 && Exact(lo) * Exact(lo) > q; ++i) lo = std::nextafter(lo, 0.0);
+  for (int i = 0; i < 8 && std::isfinite(hi) && Exact(hi) * Exact(hi) < q; ++i)
+    hi = std::nextafter(hi, std::numeric_limits<double>::infinity());
+  if (Exact(lo) * Exact(lo) > q) lo = 0;
+  if (!std::isfinite(hi) || Exact(hi) * Exact(hi) < q) hi = std::numeric_limits<double>::infinity();
+  return {lo, hi};
+}
+
+// Certified lower / upper end of a critical distance from the structure's exact square.
+double lower_of(const CriticalDistance& c) { return c.infinite ? std::numeric_limits<double>::infinity() : sqrt_enclosure(Exact(c.squared)).first; }
+double upper_of(const CriticalDistance& c) { return c.infinite ? std::numeric_limits<double>::infinity() : sqrt_enclosure(Exact(c.squared)).second; }
 
 bool has_squeezing(CageKind k) { return k == CageKind::squeezing || k == CageKind::both; }
 bool has_stretching(CageKind k) { return k == CageKind::stretching || k == CageKind::both; }
@@ -54,6 +76,7 @@ struct DiskFingerDecider::Impl {
   DiskFingerOptions options;
   std::vector<std::unique_ptr<Level>> levels;  // built lazily, in options.sides order
   std::optional<FreeSpace> free_space;          // pockets of F_r, built on first use
+  bool free_space_refused = false;
   // P itself is an inner bound too (P ⊆ P_r, exact, no rounding): the fallback of a level whose
   // certified inner polygon is unavailable (e.g. P ⊕ Q_in has holes). Shared by all levels.
   Side p_itself;
@@ -142,7 +165,7 @@ std::vector<DiskLevelStats> DiskFingerDecider::levels() const {
   return out;
 }
 
-DiskDecision DiskFingerDecider::decide(const std::vector<Point2>& f) const {
+DiskDecision DiskFingerDecider::decide(const std::vector<Point2>& f, const DiskQueryOptions& q) const {
   Impl& I = *impl_;
   const auto t0 = std::chrono::steady_clock::now();
   if (f.size() != 2 && f.size() != 3)
@@ -156,8 +179,18 @@ DiskDecision DiskFingerDecider::decide(const std::vector<Point2>& f) const {
     d.seconds = seconds_since(t0);
     return d;
   };
-  if (I.options.use_free_space_pockets) {
-    if (!I.free_space) I.free_space = FreeSpace::build(I.polygon, I.radius);
+  if (I.options.use_free_space_pockets && !I.free_space_refused) {
+    // Only a shortcut: a module refusal (magnitude range) just skips it (the sandwich is sound
+    // without it; the outer bound fills a pocket, so such a finger is then left undecided).
+    if (!I.free_space) {
+      try {
+        I.free_space = FreeSpace::build(I.polygon, I.radius);
+      } catch (const InputError&) {
+        I.free_space_refused = true;
+      }
+    }
+  }
+  if (I.free_space) {
     for (const auto& p : f)
       if (I.free_space->component_of(p) > 0) {
         d.verdict = DiskVerdict::caging;
@@ -176,19 +209,24 @@ DiskDecision DiskFingerDecider::decide(const std::vector<Point2>& f) const {
       const CagingQuery* qi = I.two(L, inner);
       const CagingQuery* qo = L.outer.polygon && L.outer.admits(f) ? I.two(L, L.outer) : nullptr;
       std::optional<QueryResult> ri, ro;
-      if (qi) ri = qi->query(f[0], f[1]);
-      if (qo) ro = qo->query(f[0], f[1]);
+      QueryOptions qopt;
+      qopt.exact_values = q.bounds;  // exact squares for the certified enclosures
+      if (qi) ri = qi->query(f[0], f[1], qopt);
+      if (qo) ro = qo->query(f[0], f[1], qopt);
+      if (ri && q.bounds) {
+        d.critical_max.lo = std::max(d.critical_max.lo, lower_of(ri->critical_max_distance));
+        d.critical_min.hi = std::min(d.critical_min.hi, upper_of(ri->critical_min_distance));
+      }
+      if (ro && q.bounds) {
+        d.critical_max.hi = std::min(d.critical_max.hi, upper_of(ro->critical_max_distance));
+        if (!ro->critical_min_distance.infinite)
+          d.critical_min.lo = std::max(d.critical_min.lo, lower_of(ro->critical_min_distance));
+      }
       if (ri) {
-        d.critical_max.lo = std::max(d.critical_max.lo, ri->critical_max_distance.value);
-        if (!ri->critical_min_distance.infinite)
-          d.critical_min.hi = std::min(d.critical_min.hi, ri->critical_min_distance.value);
         if (has_squeezing(ri->kind)) squeezing = true;
         if (has_stretching(ri->kind)) stretching = true;
       }
       if (ro) {
-        if (!ro->critical_max_distance.infinite)
-          d.critical_max.hi = std::min(d.critical_max.hi, ro->critical_max_distance.value);
-        d.critical_min.lo = std::max(d.critical_min.lo, ro->critical_min_distance.value);
         if (!has_squeezing(ro->kind)) squeezing = false;
         if (!has_stretching(ro->kind)) stretching = false;
       }

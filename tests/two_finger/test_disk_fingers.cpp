@@ -20,6 +20,8 @@ using namespace cagekit;
 
 namespace {
 
+const two_finger::DiskQueryOptions kBounds{true};
+
 Polygon poly(std::vector<Point2> v) { return Polygon::from_vertices(std::move(v)); }
 
 // P_r membership, exact: in P or within distance r of its boundary.
@@ -107,7 +109,7 @@ std::vector<Line> placements(const Polygon& P, double r, const two_finger::DiskF
   std::vector<Line> out;
   auto ok = [&](const Point2& p) { return P.admits_disk(p, r2); };
   auto add_steps = [&](const Point2& a, const Point2& c) {
-    const auto d = D.decide({a, c});
+    const auto d = D.decide({a, c}, kBounds);
     if (d.verdict != two_finger::DiskVerdict::caging || !d.kind_known) return;
     const auto& bd = d.kind == two_finger::CageKind::stretching ? d.critical_min : d.critical_max;
     if (!std::isfinite(bd.hi) || !(bd.lo > 0)) return;
@@ -178,7 +180,7 @@ TEST(DiskFingerSandwich, ZeroDisagreementsWithTheCertifier) {
       for (const auto& line : placements(P, r, D, rng, 3)) {
         const auto& f = line.f;
         ++lines;
-        const auto d = D.decide(f);
+        const auto d = D.decide(f, kBounds);
         // Monotonicity of the critical distances: crit(P_in) <= crit(P_out), crit_min reversed.
         EXPECT_LE(d.critical_max.lo, d.critical_max.hi);
         EXPECT_LE(d.critical_min.lo, d.critical_min.hi);
@@ -217,7 +219,7 @@ TEST(DiskFingerSandwich, TouchingFingersAreAdmissibleAndDecided) {
   const Point2 a{1.375, 4.5}, b{4.625, 4.5};
   ASSERT_EQ(P.squared_distance_to_boundary(a), Exact(r) * Exact(r));  // touching, exactly
   const two_finger::DiskFingerDecider D(P, r);
-  const auto d = D.decide({a, b});
+  const auto d = D.decide({a, b}, kBounds);
   EXPECT_EQ(d.verdict, two_finger::DiskVerdict::caging) << d.method;
   // Touching fingers lie inside the outer bound, so only the inner side answers: a certified
   // lower bound of the critical distance, no upper bound (kind not settled: stretching unknown).
@@ -257,6 +259,20 @@ TEST(DiskFingerSandwich, RefinementDecidesCloserToCritical) {
     EXPECT_EQ(out.verdict, two_finger::DiskVerdict::not_caging) << eps << " " << out.method;
   }
   EXPECT_GE(D.levels().size(), 2u);  // the closest pair needed a refined level
+  // The certified enclosure of the critical maximum distance 7 (exact), from the levels tried.
+  const auto b = D.decide({{3 - 3.4995, 4.5}, {3 + 3.4995, 4.5}}, kBounds);
+  EXPECT_LE(b.critical_max.lo, 7.0);
+  EXPECT_GE(b.critical_max.hi, 7.0);
+  EXPECT_LT(b.critical_max.hi - b.critical_max.lo, 1e-2);  // decided at k = 32: its gap
+  // Tiny magnitudes: the enclosure is computed from the exact squares, not from doubles.
+  std::vector<Point2> tiny;
+  for (const auto& v : P.vertices()) tiny.push_back({v.x * 1e-160, v.y * 1e-160});
+  const two_finger::DiskFingerDecider Dt(poly(tiny), r * 1e-160);
+  const auto t = Dt.decide({{(3 - 3.4) * 1e-160, 4.5e-160}, {(3 + 3.4) * 1e-160, 4.5e-160}}, kBounds);
+  EXPECT_EQ(t.verdict, two_finger::DiskVerdict::caging) << t.method;
+  EXPECT_LE(t.critical_max.lo, 7.0000001e-160);
+  EXPECT_GT(t.critical_max.lo, 6.99e-160);
+  EXPECT_GE(t.critical_max.hi, 6.9999999e-160);
 }
 
 TEST(DiskFingerSandwich, ThreeFingerLinesAgreeWithTheCertifier) {

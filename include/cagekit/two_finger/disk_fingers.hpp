@@ -53,9 +53,10 @@ struct DiskDecision {
   DiskVerdict verdict = DiskVerdict::undecided;
   int sides = 0;            // k of the level that decided (0: pocket theorem or undecided)
   std::string method;       // what decided, or why nothing did
-  /// Two fingers: certified enclosures of P_r's critical distances from the levels tried
-  /// (the tightest over the levels; display values rounded outward by the double queries
-  /// are not guaranteed, see docs), and the cage kind when both kinds are settled.
+  /// Two fingers, with DiskQueryOptions::bounds: certified enclosures of P_r's critical
+  /// distances (the tightest over the levels tried; square roots of the structures' exact
+  /// squares rounded outward, checked exactly); otherwise [0, inf]. Always: the cage kind
+  /// when both kinds are settled.
   DistanceBounds critical_max, critical_min;
   bool kind_known = false;
   CageKind kind = CageKind::none;
@@ -74,6 +75,10 @@ struct DiskLevelStats {
 /// Decides disk-finger placements of one polygon and radius; builds each level on first use
 /// and keeps it (two CagingQuery structures, and two PlacementDeciders for three fingers).
 /// Not thread-safe (lazy construction inside decide).
+struct DiskQueryOptions {
+  bool bounds = false;  // fill DiskDecision::critical_max / critical_min (exact squares, slower)
+};
+
 class DiskFingerDecider {
  public:
   /// Preconditions: P valid, r > 0 finite (InputError bad_parameter otherwise).
@@ -85,7 +90,7 @@ class DiskFingerDecider {
   /// Two or three fingers, each admissible for radius r (Polygon::admits_disk; InputError
   /// bad_finger otherwise). Never a wrong definite verdict; `undecided` when no level decides.
   /// Cost: O(log n) per level already built (two fingers), one G_δ search (three fingers).
-  DiskDecision decide(const std::vector<Point2>& fingers) const;
+  DiskDecision decide(const std::vector<Point2>& fingers, const DiskQueryOptions& q = {}) const;
 
   /// Levels built so far.
   std::vector<DiskLevelStats> levels() const;
