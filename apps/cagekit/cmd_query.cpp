@@ -107,11 +107,13 @@ void add_query_command(CLI::App& app) {
           if (d.critical_max.known()) v.detail["critical_max_distance_bounds"] = bounds_json(d.critical_max);
           if (d.critical_min.known()) v.detail["critical_min_distance_bounds"] = bounds_json(d.critical_min);
           if (d.kind_known) v.detail["kind"] = two_finger::to_string(d.kind);
+          if (!d.critical_max_exact.empty()) v.detail["critical_max_distance_exact"] = d.critical_max_exact;
+          if (!d.critical_min_exact.empty()) v.detail["critical_min_distance_exact"] = d.critical_min_exact;
         }
         if (d.verdict != two_finger::DiskVerdict::undecided) {
           v.verdict = d.verdict == two_finger::DiskVerdict::caging ? "caging" : "not-caging";
           if (want_json) {
-            v.detail["method"] = d.sides > 0 ? "sandwich" : d.method;
+            v.detail["method"] = d.sides > 0 ? (d.snapped ? "sandwich+snap" : "sandwich") : d.method;
             if (d.sides > 0) {
               v.detail["sides"] = d.sides;
               v.detail["reason"] = d.method;

@@ -13,7 +13,9 @@
 #include "cagekit/geometry/errors.hpp"
 #include "cagekit/geometry/free_space.hpp"
 #include "cagekit/geometry/offset.hpp"
+#include "cagekit/geometry/predicates.hpp"
 #include "cagekit/three_finger/placement.hpp"
+#include "disk_snap.hpp"
 
 namespace cagekit::two_finger {
 namespace {
@@ -80,6 +82,12 @@ struct DiskFingerDecider::Impl {
   // P itself is an inner bound too (P ⊆ P_r, exact, no rounding): the fallback of a level whose
   // certified inner polygon is unavailable (e.g. P ⊕ Q_in has holes). Shared by all levels.
   Side p_itself;
+  std::optional<detail::GraspDistances> grasp_distances;  // snapping candidates, built on first use
+
+  const detail::GraspDistances& candidates() {
+    if (!grasp_distances) grasp_distances = detail::GraspDistances::build(polygon, radius);
+    return *grasp_distances;
+  }
 
   Side& inner_of(Level& L) {
     if (L.inner.polygon) return L.inner;
@@ -201,6 +209,82 @@ DiskDecision DiskFingerDecider::decide(const std::vector<Point2>& f, const DiskQ
   // Two fingers: settled kinds (by monotonicity of the critical distances, see header).
   std::optional<bool> squeezing, stretching;
   std::string why = "no level decided";
+  // Exact squares of the tightest sandwich of the critical distances seen so far:
+  // in_max2 <= crit_max(P_r)^2 <= out_max2, out_min2 <= crit_min(P_r)^2 <= in_min2.
+  std::optional<Exact> in_max2, out_max2, in_min2, out_min2;
+  auto collect = [&](const std::optional<QueryResult>& ri, const std::optional<QueryResult>& ro) {
+    auto upd = [](std::optional<Exact>& slot, const CriticalDistance& c, bool take_max) {
+      if (c.infinite || c.squared.empty()) return;
+      const Exact v(c.squared);
+      if (!slot || (take_max ? v > *slot : v < *slot)) slot = v;
+    };
+    if (ri) {
+      upd(in_max2, ri->critical_max_distance, true);
+      upd(in_min2, ri->critical_min_distance, false);
+    }
+    if (ro) {
+      upd(out_max2, ro->critical_max_distance, false);
+      upd(out_min2, ro->critical_min_distance, true);
+    }
+  };
+  // With bounds: the exact critical distance when exactly one candidate lies in its enclosure
+  // (the true value is a candidate when the kind holds: Rimon-Blake, disk_snap.hpp).
+  auto snap_values = [&]() {
+    if (!q.bounds || !I.options.snap || f.size() != 2) return;
+    const auto& G = I.candidates();
+    if (!G.complete()) return;
+    if (squeezing == true && in_max2 && out_max2) {
+      const auto h = G.in_interval(*in_max2, false, *out_max2, false);
+      if (h.count == 1) {
+        d.critical_max_exact = h.text;
+        d.snapped = true;
+      }
+    }
+    if (stretching == true && in_min2 && out_min2) {
+      const auto h = G.in_interval(*out_min2, false, *in_min2, false);
+      if (h.count == 1) {
+        d.critical_min_exact = h.text;
+        d.snapped = true;
+      }
+    }
+  };
+  // Two fingers left in the gap: crit_max(P_r) lies in [|ab|, crit_max(P_out)] and equals |ab|
+  // unless it is the distance of an equilibrium grasp of P_r (Rimon-Blake; disk_snap.hpp). No
+  // candidate in (|ab|, crit_max(P_out)] therefore proves "not squeezing"; likewise no candidate
+  // in [crit_min(P_out), |ab|) proves "not stretching"; both: not caging (Theorem 3.2.2).
+  // Tried after each level that leaves the line undecided (cheaper than a finer level).
+  std::string snap_note;
+  auto try_snap = [&](Level& L, const std::optional<QueryResult>& ri_plain, const std::optional<QueryResult>& ro_plain) {
+    if (!I.options.snap || !ro_plain) return false;
+    QueryOptions qx;
+    qx.exact_values = true;
+    std::optional<QueryResult> ri, ro;
+    if (ri_plain) ri = I.inner_of(L).two->query(f[0], f[1], qx);
+    ro = L.outer.two->query(f[0], f[1], qx);
+    collect(ri, ro);
+    if (!out_max2 || !out_min2) return false;
+    const auto& G = I.candidates();
+    if (!G.complete()) {
+      snap_note = "; snap unavailable (grasp enumeration incomplete or refused)";
+      return false;
+    }
+    const Exact L2 = squared_distance(f[0], f[1]);
+    const bool not_sq = squeezing == false || G.in_interval(L2, true, *out_max2, false).count == 0;
+    const bool not_st = stretching == false || G.in_interval(*out_min2, false, L2, true).count == 0;
+    if (!(not_sq && not_st)) {
+      snap_note = "; snap: a candidate critical distance lies between |ab| and the outer bound";
+      return false;
+    }
+    d.verdict = DiskVerdict::not_caging;
+    d.snapped = true;
+    d.sides = L.sides;
+    d.kind_known = true;
+    d.kind = CageKind::none;
+    d.method = "sandwich+snap k=" + std::to_string(L.sides) +
+               ": no equilibrium-grasp distance of P_r between |ab| and the outer bounds of its critical distances (" +
+               std::to_string(G.size()) + " exact candidates), so neither squeezing nor stretching caging";
+    return true;
+  };
   for (std::size_t li = 0; li < I.options.sides.size(); ++li) {
     Level& L = I.level(li);
     const std::string tag = "sandwich k=" + std::to_string(L.sides);
@@ -213,6 +297,7 @@ DiskDecision DiskFingerDecider::decide(const std::vector<Point2>& f, const DiskQ
       qopt.exact_values = q.bounds;  // exact squares for the certified enclosures
       if (qi) ri = qi->query(f[0], f[1], qopt);
       if (qo) ro = qo->query(f[0], f[1], qopt);
+      if (q.bounds) collect(ri, ro);
       if (ri && q.bounds) {
         d.critical_max.lo = std::max(d.critical_max.lo, lower_of(ri->critical_max_distance));
         d.critical_min.hi = std::min(d.critical_min.hi, upper_of(ri->critical_min_distance));
@@ -242,12 +327,14 @@ DiskDecision DiskFingerDecider::decide(const std::vector<Point2>& f, const DiskQ
         d.sides = L.sides;
         d.method = tag + (L.inner.polygon ? ": point fingers cage P ⊕ Q_in ⊆ P_r" : ": point fingers cage P ⊆ P_r (" + L.inner.failure + ")") +
                    " (exact two-finger structure)";
+        snap_values();
         return done();
       }
       if (ro && !ro->caging) {
         d.verdict = DiskVerdict::not_caging;
         d.sides = L.sides;
         d.method = tag + ": point fingers do not cage P ⊕ Q_out ⊇ P_r (exact two-finger structure)";
+        snap_values();
         return done();
       }
       why = tag + ": " + (!qi ? "inner bound unavailable (" + inner.failure + ")"
@@ -255,6 +342,7 @@ DiskDecision DiskFingerDecider::decide(const std::vector<Point2>& f, const DiskQ
                           : !L.outer.admits(f) ? "a finger lies inside the outer bound"
                           : !qo ? "outer bound unavailable (" + L.outer.failure + ")"
                                 : "inside the sandwich gap (near a critical placement)");
+      if (try_snap(L, ri, ro)) return done();
     } else {
       using three_finger::PlacementVerdict;
       Side& inner = I.inner_of(L);
@@ -283,7 +371,7 @@ DiskDecision DiskFingerDecider::decide(const std::vector<Point2>& f, const DiskQ
                                   : "inside the sandwich gap (near a critical placement) or a point-finger decision undecided");
     }
   }
-  d.method = why;
+  d.method = why + snap_note;
   return done();
 }
 

@@ -171,7 +171,7 @@ TEST(DiskFingerSandwich, ZeroDisagreementsWithTheCertifier) {
   certify::SearchOptions so;
   so.time_limit_seconds = 0.5;
   so.max_cells = 400'000;
-  std::size_t lines = 0, sandwich_decided = 0, both = 0, unknown = 0, caging = 0, near = 0;
+  std::size_t lines = 0, sandwich_decided = 0, both = 0, unknown = 0, caging = 0, near = 0, snapped = 0;
   for (std::size_t pi = 0; pi < polys.size(); ++pi) {
     const Polygon& P = polys[pi];
     for (double rel : {0.01, 0.04}) {
@@ -184,6 +184,7 @@ TEST(DiskFingerSandwich, ZeroDisagreementsWithTheCertifier) {
         // Monotonicity of the critical distances: crit(P_in) <= crit(P_out), crit_min reversed.
         EXPECT_LE(d.critical_max.lo, d.critical_max.hi);
         EXPECT_LE(d.critical_min.lo, d.critical_min.hi);
+        if (!d.critical_max_exact.empty()) ++snapped;
         if (d.verdict == two_finger::DiskVerdict::undecided) continue;
         ++sandwich_decided;
         const auto s = certify::certify_cage(P, f, r, so);
@@ -202,7 +203,7 @@ TEST(DiskFingerSandwich, ZeroDisagreementsWithTheCertifier) {
   }
   std::cout << "[disk sandwich] lines " << lines << ", decided by the sandwich " << sandwich_decided
             << ", compared " << both << " (" << caging << " caging, " << near << " stepped to 0.9-1.1 x critical), certifier unknown "
-            << unknown << "\n";
+            << unknown << ", exact critical distance snapped on " << snapped << "\n";
   EXPECT_GT(both, 40u);
   EXPECT_GT(caging, 4u);  // seeds 1..15: 8-16 caging
   EXPECT_GT(near, 8u);
@@ -242,6 +243,32 @@ TEST(DiskFingerSandwich, TouchingFingersAreAdmissibleAndDecided) {
   EXPECT_NE(e2.verdict, two_finger::DiskVerdict::caging);
   // Penetrating: an InputError, not a verdict.
   EXPECT_THROW(D.decide({{1.4, 4.5}, {4.625, 4.5}}), InputError);
+}
+
+TEST(DiskFingerSandwich, SnapDecidesExactlyCriticalLinesAndReportsExactValues) {
+  // Hourglass, r = 3/8: the waist squeeze has the critical maximum distance 6 + 2r = 27/4 exactly
+  // (the grasp across the wide parts, |uv| = 6). At |ab| = 27/4 exactly the fingers slide out
+  // (closed free space): not caging — inside the sandwich gap at every level, decided by
+  // snapping. Inside, the exact value is reported.
+  const Polygon P = poly({{0, 0}, {6, 0}, {6, 3}, {4, 4.5}, {6, 6}, {6, 9}, {0, 9}, {0, 6}, {2, 4.5}, {0, 3}});
+  const two_finger::DiskFingerDecider D(P, 0.375);
+  const auto at = D.decide({{-0.375, 4.5}, {6.375, 4.5}}, kBounds);
+  EXPECT_EQ(at.verdict, two_finger::DiskVerdict::not_caging) << at.method;
+  EXPECT_TRUE(at.snapped);
+  const auto in = D.decide({{-0.3, 4.5}, {6.3, 4.5}}, kBounds);
+  EXPECT_EQ(in.verdict, two_finger::DiskVerdict::caging) << in.method;
+  EXPECT_EQ(in.critical_max_exact, "6 + 3/4");
+  // Without snapping the exactly critical line stays undecided (the gap never closes).
+  two_finger::DiskFingerOptions no;
+  no.snap = false;
+  no.sides = {32};
+  const two_finger::DiskFingerDecider Dn(P, 0.375, no);
+  EXPECT_EQ(Dn.decide({{-0.375, 4.5}, {6.375, 4.5}}).verdict, two_finger::DiskVerdict::undecided);
+  // The certifier agrees where it decides.
+  certify::SearchOptions so;
+  so.time_limit_seconds = 2;
+  const auto c = certify::certify_cage(P, {{-0.375, 4.5}, {6.375, 4.5}}, 0.375, so);
+  if (c.verdict != certify::CageVerdict::unknown) EXPECT_EQ(c.verdict, certify::CageVerdict::not_caging);
 }
 
 TEST(DiskFingerSandwich, RefinementDecidesCloserToCritical) {

@@ -38,6 +38,11 @@ struct DiskFingerOptions {
   double three_finger_time_limit_seconds = 10;
   /// Answer "caging" when a finger lies in a bounded pocket of F_r (exact, free_space.hpp).
   bool use_free_space_pockets = true;
+  /// Two fingers: snap to the exact equilibrium-grasp distances of P_r (docs/two-finger.md,
+  /// "Snapping"): decide a line left in the gap as not caging when no candidate critical
+  /// distance lies between |ab| and the outer bounds, and (with bounds) report a critical
+  /// distance exactly when one candidate lies in its enclosure. Enumerates the grasps once.
+  bool snap = true;
 };
 
 enum class DiskVerdict { caging, not_caging, undecided };
@@ -60,6 +65,10 @@ struct DiskDecision {
   DistanceBounds critical_max, critical_min;
   bool kind_known = false;
   CageKind kind = CageKind::none;
+  /// Snapping: the verdict came from it, and / or the exact critical distances it identified
+  /// (the grasp's exact text, e.g. "sqrt(36) + 2/5"; empty when not identified).
+  bool snapped = false;
+  std::string critical_max_exact, critical_min_exact;
   double seconds = 0;
 };
 
