@@ -34,7 +34,8 @@ TEST(QueryDisksSandwich, HourglassJsonAndAgreementWithCertify) {
   const std::vector<std::string> want = {"caging", "caging", "not-caging", "caging", "not-caging"};
   for (std::size_t i = 0; i < j.size(); ++i) {
     EXPECT_EQ(j[i]["verdict"], want[i]) << i;
-    EXPECT_EQ(j[i]["method"], "sandwich") << i;
+    // "sandwich", or "sandwich+snap" when an exact critical distance was identified too
+    EXPECT_EQ(j[i]["method"].get<std::string>().rfind("sandwich", 0), 0u) << i;
     EXPECT_GT(j[i]["sides"].get<int>(), 0);
   }
   const auto& b = j[0]["critical_max_distance_bounds"];
@@ -42,6 +43,8 @@ TEST(QueryDisksSandwich, HourglassJsonAndAgreementWithCertify) {
   EXPECT_LE(b[0].get<double>(), 6.4);
   EXPECT_GE(b[1].get<double>(), 6.4);
   EXPECT_EQ(j[0]["kind"], "squeezing");
+  // 6 + 2r exactly, with r the double nearest 0.2 (taken as the exact rational it denotes)
+  EXPECT_EQ(j[0]["critical_max_distance_exact"], "6 + 3602879701896397/9007199254740992");
   // The certifier alone gives the same verdicts (these lines are 0.1 from critical or more).
   const auto c = test::run_cli({"query", example("hourglass.json"), "--radius", "0.2", "--disk-method", "certify",
                                 "--budget", "20"},
@@ -60,8 +63,22 @@ TEST(QueryDisksSandwich, NearCriticalLinesDecidedWithoutTheSearch) {
   ASSERT_EQ(j.size(), 2u);
   EXPECT_EQ(j[0]["verdict"], "caging");
   EXPECT_EQ(j[1]["verdict"], "not-caging");
-  EXPECT_EQ(j[0]["method"], "sandwich");
-  EXPECT_EQ(j[1]["method"], "sandwich");
+  EXPECT_EQ(j[0]["method"].get<std::string>().rfind("sandwich", 0), 0u);
+  EXPECT_EQ(j[1]["method"].get<std::string>().rfind("sandwich", 0), 0u);
+}
+
+TEST(QueryDisksSandwich, SnapExactlyCriticalAndExactValue) {
+  // r = 3/8: the waist squeeze's critical maximum distance is 6 + 2r = 27/4 exactly. At exactly
+  // 27/4 the part slides out (not caging, by snapping); inside, the exact value is reported.
+  const auto r = test::run_cli({"query", example("hourglass.json"), "--radius", "0.375", "--json", "--budget", "0.5"},
+                               "-0.375 4.5 6.375 4.5\n-0.3 4.5 6.3 4.5\n");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = json_lines(r.out);
+  ASSERT_EQ(j.size(), 2u);
+  EXPECT_EQ(j[0]["verdict"], "not-caging");
+  EXPECT_EQ(j[0]["method"], "sandwich+snap");
+  EXPECT_EQ(j[1]["verdict"], "caging");
+  EXPECT_EQ(j[1]["critical_max_distance_exact"], "6 + 3/4");
 }
 
 }  // namespace
