@@ -72,6 +72,7 @@ struct Level {
 }  // namespace
 
 struct DiskFingerDecider::Impl {
+  Impl(const Polygon& p, double r, const DiskFingerOptions& o) : polygon(p), radius(r), options(o) {}
   Polygon polygon;
   double radius;
   Exact r2;
@@ -157,7 +158,7 @@ struct DiskFingerDecider::Impl {
 };
 
 DiskFingerDecider::DiskFingerDecider(const Polygon& polygon, double radius, const DiskFingerOptions& options)
-    : impl_(std::make_unique<Impl>(Impl{polygon, radius, Exact(0), options, {}, {}})) {
+    : impl_(std::make_unique<Impl>(polygon, radius, options)) {
   if (!(radius > 0) || !std::isfinite(radius))
     throw InputError(InputErrorCode::bad_parameter, "disk-finger radius must be finite and > 0");
   if (options.sides.empty()) throw InputError(InputErrorCode::bad_parameter, "no sandwich level given");
