@@ -7,9 +7,9 @@
 // Disk fingers (--radius R > 0; docs/two-finger.md, "Disk fingers"): the exact theorems that apply
 // (two fingers never cage a convex polygon; a finger in a bounded pocket of F_R cages), then the
 // certified sandwich P ⊕ Q_in ⊆ P_R ⊆ P ⊕ Q_out decided by the exact point-finger structures
-// (two_finger::DiskFingerDecider, built once per run), and only for lines inside the sandwich
-// gap the sound certifying search, whose verdicts are proofs; an undecided line stops the run
-// (exit 1).
+// (two_finger::DiskFingerDecider, built once per run; two-finger lines also snapped to the exact
+// equilibrium-grasp distances of P_R), and only for lines it leaves undecided the sound
+// certifying search, whose verdicts are proofs; an undecided line stops the run (exit 1).
 #include <cmath>
 #include <iostream>
 #include <memory>

@@ -13,8 +13,13 @@
 // For two fingers also the critical distances are sandwiched (more free space, more paths):
 // crit_max(P_in) <= crit_max(P_r) <= crit_max(P_out) and
 // crit_min(P_out) <= crit_min(P_r) <= crit_min(P_in) (two_finger/caging.hpp).
+// Snapping (two fingers): a critical distance other than |ab| is the distance of an equilibrium
+// grasp of P_r (thesis 2.1.2, Rimon-Blake; section 4.4), so a line in the gap with no exact
+// candidate between |ab| and the outer bounds is not caging, and a single candidate inside an
+// enclosure is the exact critical distance (src/two_finger/disk_snap.cpp, CORE::Expr).
 // Levels with growing k (sides of the k-gons) are built lazily and cached; a placement left
-// undecided by every level is reported undecided (the caller falls back to the certifier).
+// undecided by every level (and by snapping) is reported undecided (the caller falls back to
+// the certifier).
 #pragma once
 
 #include <cstddef>
