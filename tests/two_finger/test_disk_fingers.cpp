@@ -210,6 +210,59 @@ TEST(DiskFingerSandwich, ZeroDisagreementsWithTheCertifier) {
   EXPECT_GT(sandwich_decided * 10, lines * 8);  // the sandwich decides the vast majority
 }
 
+TEST(DiskFingerSandwich, SnapVerdictsAgreeWithTheRefinedSandwich) {
+  // One coarse level (k = 8: gap about 0.08 r) leaves many lines near critical in the gap; every
+  // line decided there by snapping is compared with an independent oracle: the refined sandwich
+  // (k = 32, 128, 512) with snapping off (and the certifier is too slow this close to critical).
+  std::mt19937_64 rng(test::test_seed(53));
+  const auto polys = test_polygons(rng);
+  two_finger::DiskFingerOptions coarse, refined;
+  coarse.sides = {8};
+  refined.snap = false;
+  std::size_t snapped = 0, compared = 0, gap = 0;
+  for (std::size_t pi = 0; pi < polys.size(); ++pi) {
+    const Polygon& P = polys[pi];
+    for (double rel : {0.02, 0.04}) {
+      const double r = rel * P.bbox().diagonal();
+      const Exact r2 = Exact(r) * Exact(r);
+      const two_finger::DiskFingerDecider oracle(P, r, refined);
+      const two_finger::DiskFingerDecider D(P, r, coarse);
+      std::vector<std::vector<Point2>> lines;
+      for (const auto& line : placements(P, r, oracle, rng, 8)) {
+        lines.push_back(line.f);
+        // just outside the critical maximum distance: in the k = 8 gap, not caging
+        const auto e = oracle.decide(line.f, kBounds);
+        if (e.verdict != two_finger::DiskVerdict::caging || !e.kind_known || e.kind != two_finger::CageKind::squeezing ||
+            !std::isfinite(e.critical_max.hi))
+          continue;
+        const Point2 a = line.f[0], c = line.f[1];
+        const double len = std::sqrt(to_double(squared_distance(a, c)));
+        const Point2 mid{(a.x + c.x) / 2, (a.y + c.y) / 2}, u{(c.x - a.x) / len, (c.y - a.y) / len};
+        for (double k : {1.001, 1.003, 1.01, 1.03}) {
+          const double h = e.critical_max.hi * k / 2;
+          const Point2 a2{mid.x - u.x * h, mid.y - u.y * h}, c2{mid.x + u.x * h, mid.y + u.y * h};
+          if (P.admits_disk(a2, r2) && P.admits_disk(c2, r2)) lines.push_back({a2, c2});
+        }
+      }
+      for (const auto& f : lines) {
+        const auto d = D.decide(f);
+        if (d.verdict == two_finger::DiskVerdict::undecided) ++gap;
+        if (!d.snapped || d.verdict == two_finger::DiskVerdict::undecided) continue;
+        ++snapped;
+        const auto o = oracle.decide(f);
+        if (o.verdict == two_finger::DiskVerdict::undecided) continue;
+        ++compared;
+        EXPECT_EQ(o.verdict, two_finger::DiskVerdict::not_caging)
+            << "polygon " << pi << " a=(" << f[0].x << ", " << f[0].y << ") b=(" << f[1].x << ", " << f[1].y
+            << ") snap: " << d.method << "; refined sandwich: " << o.method;
+      }
+    }
+  }
+  std::cout << "[disk snap, k = 8] decided by snapping " << snapped << " (compared with the refined sandwich "
+            << compared << "), left undecided " << gap << "\n";
+  EXPECT_GT(compared, 10u);
+}
+
 TEST(DiskFingerSandwich, TouchingFingersAreAdmissibleAndDecided) {
   // Hourglass notches: reflex vertices (2, 4.5), (4, 4.5) with edges of slope ±3/4. A disk of
   // radius r = 3/8 centred 5r/3 = 0.625 from the vertex on the waist line touches both notch
