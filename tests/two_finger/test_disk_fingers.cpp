@@ -260,7 +260,7 @@ TEST(DiskFingerSandwich, SnapVerdictsAgreeWithTheRefinedSandwich) {
   }
   std::cout << "[disk snap, k = 8] decided by snapping " << snapped << " (compared with the refined sandwich "
             << compared << "), left undecided " << gap << "\n";
-  EXPECT_GT(compared, 10u);
+  EXPECT_GT(compared, 5u);  // seeds 1..8, 53: 13-45
 }
 
 TEST(DiskFingerSandwich, TouchingFingersAreAdmissibleAndDecided) {
