@@ -1,0 +1,379 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Disk-finger verdicts by a certified sandwich P_in ⊆ P_r ⊆ P_out (two_finger/disk_fingers.hpp;
+// proofs in docs/two-finger.md, "Disk fingers").
+#include "cagekit/two_finger/disk_fingers.hpp"
+
+#include <chrono>
+#include <limits>
+#include <utility>
+#include <cmath>
+#include <optional>
+#include <stdexcept>
+
+#include "cagekit/geometry/errors.hpp"
+#include "cagekit/geometry/free_space.hpp"
+#include "cagekit/geometry/offset.hpp"
+#include "cagekit/geometry/predicates.hpp"
+#include "cagekit/three_finger/placement.hpp"
+#include "disk_snap.hpp"
+
+namespace cagekit::two_finger {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// [lo, hi] with lo <= sqrt(q) <= hi, both doubles, checked exactly (lo^2 <= q <= hi^2); a few
+// ulps wide. Falls back to [0, inf] when the double range cannot hold sqrt(q) tightly.
+std::pair<double, double> sqrt_enclosure(const Exact& q) {
+  if (q <= 0) return {0.0, 0.0};
+  mpf_class f(q, 192);
+  f = sqrt(f);
+  const double d = f.get_d();
+  double lo = d, hi = d;
+  for (int i = 0; i < 8 && Exact(lo) * Exact(lo) > q; ++i) lo = std::nextafter(lo, 0.0);
+  for (int i = 0; i < 8 && std::isfinite(hi) && Exact(hi) * Exact(hi) < q; ++i)
+    hi = std::nextafter(hi, std::numeric_limits<double>::infinity());
+  if (Exact(lo) * Exact(lo) > q) lo = 0;
+  if (!std::isfinite(hi) || Exact(hi) * Exact(hi) < q) hi = std::numeric_limits<double>::infinity();
+  return {lo, hi};
+}
+
+// Certified lower / upper end of a critical distance from the structure's exact square.
+double lower_of(const CriticalDistance& c) { return c.infinite ? std::numeric_limits<double>::infinity() : sqrt_enclosure(Exact(c.squared)).first; }
+double upper_of(const CriticalDistance& c) { return c.infinite ? std::numeric_limits<double>::infinity() : sqrt_enclosure(Exact(c.squared)).second; }
+
+bool has_squeezing(CageKind k) { return k == CageKind::squeezing || k == CageKind::both; }
+bool has_stretching(CageKind k) { return k == CageKind::stretching || k == CageKind::both; }
+
+// One side (inner or outer) of one level: the certified polygon and its point-finger structures.
+struct Side {
+  std::optional<Polygon> polygon;
+  std::optional<CagingQuery> two;                                // built on first two-finger use
+  std::unique_ptr<three_finger::PlacementDecider> three;         // built on first three-finger use
+  std::string failure;
+  // Point fingers must not lie in int(polygon) for the point-finger structures (the inner
+  // polygon lies in P ⊕ D_{r-m+e}, strictly closer to P than r, so admissible disk fingers
+  // never are; the outer one may contain fingers close to ∂P_r).
+  bool admits(const std::vector<Point2>& f) const {
+    for (const auto& p : f)
+      if (polygon->locate(p) < 0) return false;
+    return true;
+  }
+};
+
+struct Level {
+  int sides = 0;
+  Side inner, outer;
+  DiskLevelStats stats;
+};
+
+}  // namespace
+
+struct DiskFingerDecider::Impl {
+  Impl(const Polygon& p, double r, const DiskFingerOptions& o) : polygon(p), radius(r), options(o) {}
+  Polygon polygon;
+  double radius;
+  Exact r2;
+  DiskFingerOptions options;
+  std::vector<std::unique_ptr<Level>> levels;  // built lazily, in options.sides order
+  std::optional<FreeSpace> free_space;          // pockets of F_r, built on first use
+  bool free_space_refused = false;
+  // P itself is an inner bound too (P ⊆ P_r, exact, no rounding): the fallback of a level whose
+  // certified inner polygon is unavailable (e.g. P ⊕ Q_in has holes). Shared by all levels.
+  Side p_itself;
+  std::optional<detail::GraspDistances> grasp_distances;  // snapping candidates, built on first use
+
+  const detail::GraspDistances& candidates() {
+    if (!grasp_distances) grasp_distances = detail::GraspDistances::build(polygon, radius);
+    return *grasp_distances;
+  }
+
+  Side& inner_of(Level& L) {
+    if (L.inner.polygon) return L.inner;
+    if (!p_itself.polygon) p_itself.polygon = polygon;
+    return p_itself;
+  }
+
+  Level& level(std::size_t i) {
+    while (levels.size() <= i) {
+      auto L = std::make_unique<Level>();
+      L->sides = options.sides[levels.size()];
+      L->stats.sides = L->sides;
+      const auto t0 = std::chrono::steady_clock::now();
+      for (OffsetSide s : {OffsetSide::inner, OffsetSide::outer}) {
+        OffsetBound b = certified_offset(polygon, radius, L->sides, s);
+        Side& side = s == OffsetSide::inner ? L->inner : L->outer;
+        side.polygon = std::move(b.polygon);
+        side.failure = b.failure;
+        if (s == OffsetSide::inner) {
+          L->stats.inner_vertices = side.polygon ? side.polygon->size() : 0;
+          L->stats.inner_failure = b.failure;
+          L->stats.inner_gap = b.gap;
+        } else {
+          L->stats.outer_vertices = side.polygon ? side.polygon->size() : 0;
+          L->stats.outer_failure = b.failure;
+          L->stats.outer_holes = b.holes;
+          L->stats.outer_gap = b.gap;
+        }
+      }
+      L->stats.seconds_offsets = seconds_since(t0);
+      levels.push_back(std::move(L));
+    }
+    return *levels[i];
+  }
+
+  // The two-finger structure of a side, built on first use; nullptr when unavailable (no
+  // certified polygon, or the structure refused it: e.g. magnitudes out of its range).
+  const CagingQuery* two(Level& L, Side& s) {
+    if (!s.polygon) return nullptr;
+    if (!s.two && s.failure.empty()) {
+      const auto t0 = std::chrono::steady_clock::now();
+      try {
+        s.two = CagingQuery::build(*s.polygon);
+      } catch (const InputError& e) {
+        s.failure = std::string("two-finger structure refused the bound: ") + e.what();
+      }
+      L.stats.seconds_two_finger += seconds_since(t0);
+    }
+    return s.two ? &*s.two : nullptr;
+  }
+
+  const three_finger::PlacementDecider* three(Level& L, Side& s) {
+    if (!s.polygon) return nullptr;
+    if (!s.three && s.failure.empty()) {
+      const auto t0 = std::chrono::steady_clock::now();
+      try {
+        three_finger::PlacementOptions po;
+        po.time_limit_seconds = options.three_finger_time_limit_seconds;
+        s.three = std::make_unique<three_finger::PlacementDecider>(*s.polygon, po);
+      } catch (const InputError& e) {
+        s.failure = std::string("three-finger structure refused the bound: ") + e.what();
+      }
+      L.stats.seconds_three_finger += seconds_since(t0);
+    }
+    return s.three.get();
+  }
+};
+
+DiskFingerDecider::DiskFingerDecider(const Polygon& polygon, double radius, const DiskFingerOptions& options)
+    : impl_(std::make_unique<Impl>(polygon, radius, options)) {
+  if (!(radius > 0) || !std::isfinite(radius))
+    throw InputError(InputErrorCode::bad_parameter, "disk-finger radius must be finite and > 0");
+  if (options.sides.empty()) throw InputError(InputErrorCode::bad_parameter, "no sandwich level given");
+  impl_->r2 = Exact(radius) * Exact(radius);
+}
+DiskFingerDecider::~DiskFingerDecider() = default;
+DiskFingerDecider::DiskFingerDecider(DiskFingerDecider&&) noexcept = default;
+DiskFingerDecider& DiskFingerDecider::operator=(DiskFingerDecider&&) noexcept = default;
+
+std::vector<DiskLevelStats> DiskFingerDecider::levels() const {
+  std::vector<DiskLevelStats> out;
+  for (const auto& L : impl_->levels) out.push_back(L->stats);
+  return out;
+}
+
+DiskDecision DiskFingerDecider::decide(const std::vector<Point2>& f, const DiskQueryOptions& q) const {
+  Impl& I = *impl_;
+  const auto t0 = std::chrono::steady_clock::now();
+  if (f.size() != 2 && f.size() != 3)
+    throw InputError(InputErrorCode::bad_finger, "disk-finger sandwich: two or three fingers expected");
+  for (std::size_t i = 0; i < f.size(); ++i)
+    if (!I.polygon.admits_disk(f[i], I.r2))
+      throw InputError(InputErrorCode::bad_finger, "finger " + std::to_string(i) + " penetrates the polygon",
+                       static_cast<long>(i));
+  DiskDecision d;
+  auto done = [&]() {
+    d.seconds = seconds_since(t0);
+    return d;
+  };
+  if (I.options.use_free_space_pockets && !I.free_space_refused) {
+    // Only a shortcut: a module refusal (magnitude range) just skips it (the sandwich is sound
+    // without it; the outer bound fills a pocket, so such a finger is then left undecided).
+    if (!I.free_space) {
+      try {
+        I.free_space = FreeSpace::build(I.polygon, I.radius);
+      } catch (const InputError&) {
+        I.free_space_refused = true;
+      }
+    }
+  }
+  if (I.free_space) {
+    for (const auto& p : f)
+      if (I.free_space->component_of(p) > 0) {
+        d.verdict = DiskVerdict::caging;
+        d.method = "theorem: a finger in a bounded pocket of F_r cages (exact)";
+        return done();
+      }
+  }
+  // Two fingers: settled kinds (by monotonicity of the critical distances, see header).
+  std::optional<bool> squeezing, stretching;
+  std::string why = "no level decided";
+  // Exact squares of the tightest sandwich of the critical distances seen so far:
+  // in_max2 <= crit_max(P_r)^2 <= out_max2, out_min2 <= crit_min(P_r)^2 <= in_min2.
+  std::optional<Exact> in_max2, out_max2, in_min2, out_min2;
+  auto collect = [&](const std::optional<QueryResult>& ri, const std::optional<QueryResult>& ro) {
+    auto upd = [](std::optional<Exact>& slot, const CriticalDistance& c, bool take_max) {
+      if (c.infinite || c.squared.empty()) return;
+      const Exact v(c.squared);
+      if (!slot || (take_max ? v > *slot : v < *slot)) slot = v;
+    };
+    if (ri) {
+      upd(in_max2, ri->critical_max_distance, true);
+      upd(in_min2, ri->critical_min_distance, false);
+    }
+    if (ro) {
+      upd(out_max2, ro->critical_max_distance, false);
+      upd(out_min2, ro->critical_min_distance, true);
+    }
+  };
+  // With bounds: the exact critical distance when exactly one candidate lies in its enclosure
+  // (the true value is a candidate when the kind holds: Rimon-Blake, disk_snap.hpp).
+  auto snap_values = [&]() {
+    if (!q.bounds || !I.options.snap || f.size() != 2) return;
+    const auto& G = I.candidates();
+    if (!G.complete()) return;
+    if (squeezing == true && in_max2 && out_max2) {
+      const auto h = G.in_interval(*in_max2, false, *out_max2, false);
+      if (h.count == 1) {
+        d.critical_max_exact = h.text;
+        d.snapped = true;
+      }
+    }
+    if (stretching == true && in_min2 && out_min2) {
+      const auto h = G.in_interval(*out_min2, false, *in_min2, false);
+      if (h.count == 1) {
+        d.critical_min_exact = h.text;
+        d.snapped = true;
+      }
+    }
+  };
+  // Two fingers left in the gap: crit_max(P_r) lies in [|ab|, crit_max(P_out)] and equals |ab|
+  // unless it is the distance of an equilibrium grasp of P_r (Rimon-Blake; disk_snap.hpp). No
+  // candidate in (|ab|, crit_max(P_out)] therefore proves "not squeezing"; likewise no candidate
+  // in [crit_min(P_out), |ab|) proves "not stretching"; both: not caging (Theorem 3.2.2).
+  // Tried after each level that leaves the line undecided (cheaper than a finer level).
+  std::string snap_note;
+  auto try_snap = [&](Level& L, const std::optional<QueryResult>& ri_plain, const std::optional<QueryResult>& ro_plain) {
+    if (!I.options.snap || !ro_plain) return false;
+    QueryOptions qx;
+    qx.exact_values = true;
+    std::optional<QueryResult> ri, ro;
+    if (ri_plain) ri = I.inner_of(L).two->query(f[0], f[1], qx);
+    ro = L.outer.two->query(f[0], f[1], qx);
+    collect(ri, ro);
+    if (!out_max2 || !out_min2) return false;
+    const auto& G = I.candidates();
+    if (!G.complete()) {
+      snap_note = "; snap unavailable (grasp enumeration incomplete or refused)";
+      return false;
+    }
+    const Exact L2 = squared_distance(f[0], f[1]);
+    const bool not_sq = squeezing == false || G.in_interval(L2, true, *out_max2, false).count == 0;
+    const bool not_st = stretching == false || G.in_interval(*out_min2, false, L2, true).count == 0;
+    if (!(not_sq && not_st)) {
+      snap_note = "; snap: a candidate critical distance lies between |ab| and the outer bound";
+      return false;
+    }
+    d.verdict = DiskVerdict::not_caging;
+    d.snapped = true;
+    d.sides = L.sides;
+    d.kind_known = true;
+    d.kind = CageKind::none;
+    d.method = "sandwich+snap k=" + std::to_string(L.sides) +
+               ": no equilibrium-grasp distance of P_r between |ab| and the outer bounds of its critical distances (" +
+               std::to_string(G.size()) + " exact candidates), so neither squeezing nor stretching caging";
+    return true;
+  };
+  for (std::size_t li = 0; li < I.options.sides.size(); ++li) {
+    Level& L = I.level(li);
+    const std::string tag = "sandwich k=" + std::to_string(L.sides);
+    if (f.size() == 2) {
+      Side& inner = I.inner_of(L);
+      const CagingQuery* qi = I.two(L, inner);
+      const CagingQuery* qo = L.outer.polygon && L.outer.admits(f) ? I.two(L, L.outer) : nullptr;
+      std::optional<QueryResult> ri, ro;
+      QueryOptions qopt;
+      qopt.exact_values = q.bounds;  // exact squares for the certified enclosures
+      if (qi) ri = qi->query(f[0], f[1], qopt);
+      if (qo) ro = qo->query(f[0], f[1], qopt);
+      if (q.bounds) collect(ri, ro);
+      if (ri && q.bounds) {
+        d.critical_max.lo = std::max(d.critical_max.lo, lower_of(ri->critical_max_distance));
+        d.critical_min.hi = std::min(d.critical_min.hi, upper_of(ri->critical_min_distance));
+      }
+      if (ro && q.bounds) {
+        d.critical_max.hi = std::min(d.critical_max.hi, upper_of(ro->critical_max_distance));
+        if (!ro->critical_min_distance.infinite)
+          d.critical_min.lo = std::max(d.critical_min.lo, lower_of(ro->critical_min_distance));
+      }
+      if (ri) {
+        if (has_squeezing(ri->kind)) squeezing = true;
+        if (has_stretching(ri->kind)) stretching = true;
+      }
+      if (ro) {
+        if (!has_squeezing(ro->kind)) squeezing = false;
+        if (!has_stretching(ro->kind)) stretching = false;
+      }
+      if (ri && ri->caging && ro && !ro->caging)
+        throw std::logic_error("disk-finger sandwich: P_in caged but P_out not (P_in ⊆ P_out violated)");
+      if (squeezing && stretching) {
+        d.kind_known = true;
+        d.kind = *squeezing ? (*stretching ? CageKind::both : CageKind::squeezing)
+                            : (*stretching ? CageKind::stretching : CageKind::none);
+      }
+      if (ri && ri->caging) {
+        d.verdict = DiskVerdict::caging;
+        d.sides = L.sides;
+        d.method = tag + (L.inner.polygon ? ": point fingers cage P ⊕ Q_in ⊆ P_r" : ": point fingers cage P ⊆ P_r (" + L.inner.failure + ")") +
+                   " (exact two-finger structure)";
+        snap_values();
+        return done();
+      }
+      if (ro && !ro->caging) {
+        d.verdict = DiskVerdict::not_caging;
+        d.sides = L.sides;
+        d.method = tag + ": point fingers do not cage P ⊕ Q_out ⊇ P_r (exact two-finger structure)";
+        snap_values();
+        return done();
+      }
+      why = tag + ": " + (!qi ? "inner bound unavailable (" + inner.failure + ")"
+                          : !L.outer.polygon ? "outer bound unavailable (" + L.outer.failure + ")"
+                          : !L.outer.admits(f) ? "a finger lies inside the outer bound"
+                          : !qo ? "outer bound unavailable (" + L.outer.failure + ")"
+                                : "inside the sandwich gap (near a critical placement)");
+      if (try_snap(L, ri, ro)) return done();
+    } else {
+      using three_finger::PlacementVerdict;
+      Side& inner = I.inner_of(L);
+      const auto* di = I.three(L, inner);
+      const auto* dout = L.outer.polygon && L.outer.admits(f) ? I.three(L, L.outer) : nullptr;
+      std::optional<three_finger::PlacementDecision> ri, ro;
+      if (di) ri = di->decide(f[0], f[1], f[2]);
+      if (ri && ri->verdict == PlacementVerdict::caging) {
+        d.verdict = DiskVerdict::caging;
+        d.sides = L.sides;
+        d.method = tag + (L.inner.polygon ? ": point fingers cage P ⊕ Q_in ⊆ P_r (" : ": point fingers cage P ⊆ P_r (") +
+                   ri->method + ")";
+        return done();
+      }
+      if (dout) ro = dout->decide(f[0], f[1], f[2]);
+      if (ro && ro->verdict == PlacementVerdict::non_caging) {
+        d.verdict = DiskVerdict::not_caging;
+        d.sides = L.sides;
+        d.method = tag + ": point fingers do not cage P ⊕ Q_out ⊇ P_r (" + ro->method + ")";
+        return done();
+      }
+      why = tag + ": " + (!di ? "inner bound unavailable (" + inner.failure + ")"
+                          : !L.outer.polygon ? "outer bound unavailable (" + L.outer.failure + ")"
+                          : !L.outer.admits(f) ? "a finger lies inside the outer bound"
+                          : !dout ? "outer bound unavailable (" + L.outer.failure + ")"
+                                  : "inside the sandwich gap (near a critical placement) or a point-finger decision undecided");
+    }
+  }
+  d.method = why + snap_note;
+  return done();
+}
+
+}  // namespace cagekit::two_finger
