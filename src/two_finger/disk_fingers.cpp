@@ -3,6 +3,7 @@
 // proofs in docs/two-finger.md, "Disk fingers").
 #include "cagekit/two_finger/disk_fingers.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <limits>
 #include <utility>
@@ -68,6 +69,60 @@ struct Level {
   Side inner, outer;
   DiskLevelStats stats;
 };
+
+// A hand close to ∂P_r lies inside the outer bound P_out, so P_out cannot speak for it
+// directly. But a rigid translation v of the whole hand (the same vector for every finger: P
+// translated by -v) along which every finger stays at distance >= r from P is a collision-free
+// motion of P_r, so the placement and its translate lie in the same component of P_r's free
+// poses; if the translate lies outside int P_out and does not cage P_out, it does not cage P_r
+// (see the header), hence neither does the original. Only the exact checks below decide: the
+// direction (away from the nearest boundary points of the close fingers) is a heuristic in
+// doubles. v is a multiple of a power of two no smaller than every finger coordinate's ulp, and
+// each moved coordinate is checked to be the exact sum, so the translation is exactly rigid.
+// Returns the moved fingers, or nothing when no such translation was found.
+std::optional<std::vector<Point2>> lift_off(const Polygon& P, double r, const Exact& r2,
+                                            const std::vector<Point2>& f, double step) {
+  double sx = 0, sy = 0, maxabs = 0;
+  bool close = false;
+  for (const Point2& q : f) {
+    maxabs = std::max({maxabs, std::fabs(q.x), std::fabs(q.y)});
+    double best = std::numeric_limits<double>::infinity(), ux = 0, uy = 0;
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      const Point2 &a = P.edge_source(i), &b = P.edge_target(i);
+      const double ex = b.x - a.x, ey = b.y - a.y, l2 = ex * ex + ey * ey;
+      double t = l2 > 0 ? ((q.x - a.x) * ex + (q.y - a.y) * ey) / l2 : 0;
+      t = std::clamp(t, 0.0, 1.0);
+      const double px = a.x + t * ex, py = a.y + t * ey, dx = q.x - px, dy = q.y - py;
+      const double dd = std::hypot(dx, dy);
+      if (dd < best) {
+        best = dd;
+        ux = dd > 0 ? dx / dd : 0;
+        uy = dd > 0 ? dy / dd : 0;
+      }
+    }
+    if (best < r + 4 * step) {
+      close = true;
+      sx += ux;
+      sy += uy;
+    }
+  }
+  const double norm = std::hypot(sx, sy);
+  if (!close || !(norm > 0.25)) return std::nullopt;  // contacts roughly opposed: no such v
+  const double unit = std::ldexp(1.0, std::ilogb(std::max(maxabs, std::numeric_limits<double>::min())) - 52);
+  const double vx = std::round(step * sx / norm / unit) * unit, vy = std::round(step * sy / norm / unit) * unit;
+  const Exact evx(vx), evy(vy);
+  std::vector<Point2> moved;
+  for (const Point2& q : f) {
+    const Point2 m{q.x + vx, q.y + vy};
+    if (Exact(m.x) != Exact(q.x) + evx || Exact(m.y) != Exact(q.y) + evy) return std::nullopt;
+    // The swept segment q -> m keeps distance >= r from P: it then meets no edge and no
+    // interior point of P either (q is outside P and the segment never gets closer than r > 0).
+    for (std::size_t i = 0; i < P.size(); ++i)
+      if (squared_distance_segment_segment(q, m, P.edge_source(i), P.edge_target(i)) < r2) return std::nullopt;
+    moved.push_back(m);
+  }
+  return moved;
+}
 
 }  // namespace
 
@@ -255,6 +310,14 @@ DiskDecision DiskFingerDecider::decide(const std::vector<Point2>& f, const DiskQ
   // in [crit_min(P_out), |ab|) proves "not stretching"; both: not caging (Theorem 3.2.2).
   // Tried after each level that leaves the line undecided (cheaper than a finer level).
   std::string snap_note;
+  // Translates of the hand out of the outer bound of level L (steps of a few gaps).
+  auto lift_off_outer = [&](const Level& L, const std::vector<Point2>& fingers) -> std::optional<std::vector<Point2>> {
+    for (double factor : {3.0, 30.0}) {
+      const double step = factor * std::max(L.stats.outer_gap, 1e-300);
+      if (auto g = lift_off(I.polygon, I.radius, I.r2, fingers, step); g && L.outer.admits(*g)) return g;
+    }
+    return std::nullopt;
+  };
   auto try_snap = [&](Level& L, const std::optional<QueryResult>& ri_plain, const std::optional<QueryResult>& ro_plain) {
     if (!I.options.snap || !ro_plain) return false;
     QueryOptions qx;
@@ -343,6 +406,16 @@ DiskDecision DiskFingerDecider::decide(const std::vector<Point2>& f, const DiskQ
                           : !L.outer.admits(f) ? "a finger lies inside the outer bound"
                           : !qo ? "outer bound unavailable (" + L.outer.failure + ")"
                                 : "inside the sandwich gap (near a critical placement)");
+      if (L.outer.polygon && !L.outer.admits(f)) {
+        if (const auto g = lift_off_outer(L, f)) {
+          if (const CagingQuery* qm = I.two(L, L.outer); qm && !qm->query((*g)[0], (*g)[1]).caging) {
+            d.verdict = DiskVerdict::not_caging;
+            d.sides = L.sides;
+            d.method = tag + ": the hand translated along a free path of P_r to a placement outside P ⊕ Q_out ⊇ P_r that does not cage it (exact two-finger structure)";
+            return done();
+          }
+        }
+      }
       if (try_snap(L, ri, ro)) return done();
     } else {
       using three_finger::PlacementVerdict;
@@ -364,6 +437,19 @@ DiskDecision DiskFingerDecider::decide(const std::vector<Point2>& f, const DiskQ
         d.sides = L.sides;
         d.method = tag + ": point fingers do not cage P ⊕ Q_out ⊇ P_r (" + ro->method + ")";
         return done();
+      }
+      if (!dout && L.outer.polygon && !L.outer.admits(f)) {
+        if (const auto g = lift_off_outer(L, f)) {
+          if (const auto* dm = I.three(L, L.outer)) {
+            const auto rm = dm->decide((*g)[0], (*g)[1], (*g)[2]);
+            if (rm.verdict == PlacementVerdict::non_caging) {
+              d.verdict = DiskVerdict::not_caging;
+              d.sides = L.sides;
+              d.method = tag + ": the hand translated along a free path of P_r to a placement outside P ⊕ Q_out ⊇ P_r that does not cage it (" + rm.method + ")";
+              return done();
+            }
+          }
+        }
       }
       why = tag + ": " + (!di ? "inner bound unavailable (" + inner.failure + ")"
                           : !L.outer.polygon ? "outer bound unavailable (" + L.outer.failure + ")"
