@@ -4,7 +4,7 @@
 // time per placement, `query` against `check` (the certifier) on the same placements, and the
 // chapter 4 scan against the sweeps it skips. Medians of repeated runs (the machine is shared:
 // CPU times of this process, not wall times).
-// Run: build/bench/bench_two_finger [--quick] [--only=builds|queries|chapter4|check|big]
+// Run: build/bench/bench_two_finger [--quick] [--only=builds|queries|degenerate|chapter4|check|big]
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -141,6 +141,111 @@ void bench_queries(bool quick) {
   }
 }
 
+// Degenerate placements at n ~ 1000 (and the U glyph): the cases that leave the generic
+// floating-point path of the query. Sets of 1024 placements each:
+//   vertex  both fingers exactly on polygon vertices (ties with the vertex pairs' own levels);
+//   edge    both fingers exactly on polygon edges (points a + t (b - a), t = k/8, kept when
+//           exactly on the boundary);
+//   wall    a on the vertical line through a polygon vertex, b on the same vertical line
+//           (vertically aligned, on slab boundaries);
+//   tie     a on a polygon vertex, b at the same ordinate on the vertical line of another
+//           vertex: |ab| is a horizontal gap between two abscissae, exactly the kind of
+//           value the squeezing levels take;
+//   mixed   a on a vertex, b on an edge.
+// Median over 7 passes of the per-placement mean CPU time; the exact path (exact_only) is
+// timed on the same placements for comparison, and every answer is checked against it.
+struct DegenerateSets {
+  std::vector<std::pair<std::string, std::vector<std::pair<Point2, Point2>>>> sets;
+};
+DegenerateSets degenerate_sets(const Polygon& p, std::mt19937_64& rng, std::size_t count) {
+  const std::size_t n = p.size();
+  std::uniform_int_distribution<std::size_t> uv(0, n - 1);
+  const auto& bb = p.bbox();
+  std::uniform_real_distribution<double> uy(bb.ymin, bb.ymax), u01(0, 1);
+  auto on_edge = [&]() {
+    for (;;) {
+      const std::size_t i = uv(rng);
+      const Point2 a = p.vertex(i), b = p.vertex(i + 1);
+      const double t = static_cast<double>(1 + rng() % 7) / 8.0;
+      const Point2 x{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)};
+      if (p.locate(x) == 0) return x;
+    }
+  };
+  auto on_wall = [&](double x) {
+    for (;;) {
+      const Point2 q{x, uy(rng)};
+      if (p.locate(q) >= 0) return q;
+    }
+  };
+  DegenerateSets d;
+  std::vector<std::pair<Point2, Point2>> s;
+  for (std::size_t k = 0; k < count; ++k) s.push_back({p.vertex(uv(rng)), p.vertex(uv(rng))});
+  d.sets.push_back({"vertex", s});
+  s.clear();
+  for (std::size_t k = 0; k < count; ++k) s.push_back({on_edge(), on_edge()});
+  d.sets.push_back({"edge", s});
+  s.clear();
+  for (std::size_t k = 0; k < count; ++k) {
+    const double x = p.vertex(uv(rng)).x;
+    s.push_back({on_wall(x), on_wall(x)});
+  }
+  d.sets.push_back({"wall", s});
+  s.clear();
+  while (s.size() < count) {
+    const Point2 a = p.vertex(uv(rng));
+    const Point2 b{p.vertex(uv(rng)).x, a.y};
+    if (p.locate(b) >= 0) s.push_back({a, b});
+  }
+  d.sets.push_back({"tie", s});
+  s.clear();
+  for (std::size_t k = 0; k < count; ++k) s.push_back({p.vertex(uv(rng)), on_edge()});
+  d.sets.push_back({"mixed", s});
+  return d;
+}
+
+void bench_degenerate(bool quick) {
+  std::printf("\n== degenerate placements: query time per placement, median of 7 passes (CPU) ==\n");
+  std::printf("%-24s %5s %-7s %12s %12s %8s %9s %s\n", "shape", "n", "set", "default_us", "exact_us", "ratio",
+              "caging", "agree");
+  for (const Case& c : {Case{"countries", "italy_ITA_n972.json"}, Case{"countries", "japan_JPN_n1012.json"},
+                        Case{"countries", "norway_NOR_n989.json"}, Case{"glyphs", "dejavusans_u0055_U_n114.json"}}) {
+    const Polygon p = test::load_shape(c.sub, c.file);
+    const auto q = two_finger::CagingQuery::build(p);
+    std::mt19937_64 rng(5);
+    const DegenerateSets d = degenerate_sets(p, rng, quick ? 256 : 1024);
+    two_finger::QueryOptions exact;
+    exact.exact_only = true;
+    for (const auto& [name, pl] : d.sets) {
+      auto time = [&](const two_finger::QueryOptions& o) {
+        std::vector<double> per;
+        for (int pass = 0; pass < (quick ? 1 : 7); ++pass) {
+          const double c0 = cpu_now();
+          std::size_t sink = 0;
+          for (const auto& [a, b] : pl) sink += q.query(a, b, o).caging;
+          per.push_back((cpu_now() - c0) / static_cast<double>(pl.size()));
+          if (sink == 0xffffffff) std::printf(" ");
+        }
+        return median(per);
+      };
+      const double td = time({}), te = time(exact);
+      std::size_t caging = 0, agree = 0;
+      two_finger::QueryOptions ev;
+      ev.exact_values = true;
+      two_finger::QueryOptions eev = exact;
+      eev.exact_values = true;
+      for (const auto& [a, b] : pl) {
+        const auto r1 = q.query(a, b, ev), r2 = q.query(a, b, eev);
+        caging += r1.caging;
+        agree += r1.kind == r2.kind && r1.critical_max_distance.squared == r2.critical_max_distance.squared &&
+                 r1.critical_min_distance.squared == r2.critical_min_distance.squared;
+      }
+      std::printf("%-24s %5zu %-7s %12.3f %12.3f %8.1f %9zu %zu/%zu\n", c.file, p.size(), name.c_str(), 1e6 * td,
+                  1e6 * te, te / td, caging, agree, pl.size());
+      std::fflush(stdout);
+    }
+  }
+}
+
 // query vs check on the same placements, side by side: random free pairs and pairs inside
 // reported caging cells. check = certify::certify_cage with default options (one run each;
 // query: median of 2000 repetitions).
@@ -257,7 +362,7 @@ void bench_chapter4(bool quick) {
 
 int main(int argc, char** argv) {
   bool quick = false;
-  std::string only;  // --only=builds|queries|chapter4|check|big
+  std::string only;  // --only=builds|queries|degenerate|chapter4|check|big
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--quick") quick = true;
@@ -267,6 +372,7 @@ int main(int argc, char** argv) {
   if (only.empty() || only == "builds") bench_builds(big && std::string(big) == "1", quick);
   if (only == "big") bench_builds(true, quick, true);  // only the n ~ 5000 cases (about 3 GB)
   if (only.empty() || only == "queries") bench_queries(quick);
+  if (only.empty() || only == "degenerate") bench_degenerate(quick);
   if (only.empty() || only == "chapter4") bench_chapter4(quick);
   if (only.empty() || only == "check") bench_query_vs_check(quick);
   return 0;
