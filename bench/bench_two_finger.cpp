@@ -203,6 +203,23 @@ DegenerateSets degenerate_sets(const Polygon& p, std::mt19937_64& rng, std::size
   return d;
 }
 
+// --profile=SET: only the default query on one degenerate set of Italy n = 972, ~50 passes
+// (for perf record).
+void profile_degenerate(const std::string& set) {
+  const Polygon p = test::load_shape("countries", "italy_ITA_n972.json");
+  const auto q = two_finger::CagingQuery::build(p);
+  std::mt19937_64 rng(5);
+  const DegenerateSets d = degenerate_sets(p, rng, 1024);
+  for (const auto& [name, pl] : d.sets) {
+    if (name != set) continue;
+    const double c0 = cpu_now();
+    std::size_t caging = 0;
+    for (int pass = 0; pass < 50; ++pass)
+      for (const auto& [a, b] : pl) caging += q.query(a, b).caging;
+    std::printf("%s: %.3f us/placement (%zu caging)\n", name.c_str(), 1e6 * (cpu_now() - c0) / (50.0 * pl.size()), caging);
+  }
+}
+
 void bench_degenerate(bool quick) {
   std::printf("\n== degenerate placements: query time per placement, median of 7 passes (CPU) ==\n");
   std::printf("%-24s %5s %-7s %12s %12s %8s %9s %s\n", "shape", "n", "set", "default_us", "exact_us", "ratio",
@@ -362,11 +379,16 @@ void bench_chapter4(bool quick) {
 
 int main(int argc, char** argv) {
   bool quick = false;
-  std::string only;  // --only=builds|queries|degenerate|chapter4|check|big
+  std::string only, profile;  // --only=builds|queries|degenerate|chapter4|check|big
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--quick") quick = true;
     if (a.rfind("--only=", 0) == 0) only = a.substr(7);
+    if (a.rfind("--profile=", 0) == 0) profile = a.substr(10);
+  }
+  if (!profile.empty()) {
+    profile_degenerate(profile);
+    return 0;
   }
   const char* big = std::getenv("CAGEKIT_BENCH_BIG");
   if (only.empty() || only == "builds") bench_builds(big && std::string(big) == "1", quick);

@@ -5,6 +5,7 @@
 #include "cagekit/geometry/vertical_decomposition.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -12,8 +13,32 @@
 
 #include "cagekit/geometry/errors.hpp"
 #include "cagekit/geometry/predicates.hpp"
+#include "expansion.hpp"
 
 namespace cagekit {
+namespace {
+
+// Exact orientation of input doubles: the predicates.hpp one (Shewchuk's stage-A filter,
+// GMP otherwise) with an expansion stage in between, so that points exactly on segments --
+// fingers on edges and walls, the degenerate queries of the two-finger structure -- need no
+// rational arithmetic. Same sign in every case.
+int orientation_fast(const Point2& a, const Point2& b, const Point2& c) {
+  const double detleft = (b.x - a.x) * (c.y - a.y), detright = (b.y - a.y) * (c.x - a.x);
+  const double det = detleft - detright, detsum = std::fabs(detleft) + std::fabs(detright);
+  constexpr double eps = 1.1102230246251565e-16;  // 2^-53
+  const double bound = (3.0 + 16.0 * eps) * eps * detsum;  // Shewchuk's stage A, as in predicates.cpp
+  if (detsum > 1e-250 && detsum < 1e250 && std::isfinite(det)) {
+    if (det > bound) return 1;
+    if (-det > bound) return -1;
+  }
+  using expansion::exact_range;
+  if (exact_range(a.x) && exact_range(a.y) && exact_range(b.x) && exact_range(b.y) && exact_range(c.x) &&
+      exact_range(c.y))
+    return expansion::orientation_sign(a.x, a.y, b.x, b.y, c.x, c.y);
+  return orientation(a, b, c);
+}
+
+}  // namespace
 
 Exact VerticalDecomposition::segment_y(int s, const Exact& x) const {
   const Seg& g = seg_[s];
@@ -66,13 +91,13 @@ VerticalDecomposition VerticalDecomposition::build(const Polygon& polygon, const
     const Seg& S = seg[s];
     const Seg& T = seg[t];
     if (S.a.x >= T.a.x) {
-      const int o = orientation(T.a, T.b, S.a);
+      const int o = orientation_fast(T.a, T.b, S.a);
       if (o != 0) return o < 0;
-      return orientation(T.a, T.b, S.b) < 0;  // shared left endpoint
+      return orientation_fast(T.a, T.b, S.b) < 0;  // shared left endpoint
     }
-    const int o = orientation(S.a, S.b, T.a);
+    const int o = orientation_fast(S.a, S.b, T.a);
     if (o != 0) return o > 0;
-    return orientation(S.a, S.b, T.b) > 0;
+    return orientation_fast(S.a, S.b, T.b) > 0;
   };
 
   // Sweep over slabs with an ordered active set.
@@ -112,10 +137,10 @@ VerticalDecomposition VerticalDecomposition::build(const Polygon& polygon, const
         // between lo and hi (a wall starts there). lo and hi both cross xs[i], so such a vertex
         // is strictly between them.
         auto first_above = std::partition_point(vat.begin(), vat.end(), [&](const Point2& v) {
-          return orientation(seg[lo].a, seg[lo].b, v) <= 0;
+          return orientation_fast(seg[lo].a, seg[lo].b, v) <= 0;
         });
         const bool blocked =
-            first_above != vat.end() && orientation(seg[hi].a, seg[hi].b, *first_above) < 0;
+            first_above != vat.end() && orientation_fast(seg[hi].a, seg[hi].b, *first_above) < 0;
         if (!blocked) cell = it->second;
       }
       if (cell < 0) {
@@ -269,14 +294,14 @@ VerticalDecomposition VerticalDecomposition::build(const Polygon& polygon, const
 
 int VerticalDecomposition::locate_in_slab(std::size_t slab, const Point2& p) const {
   const auto& L = slab_seg_[slab];
-  auto above_or_on = [&](int s) { return orientation(seg_[s].a, seg_[s].b, p) >= 0; };
+  auto above_or_on = [&](int s) { return orientation_fast(seg_[s].a, seg_[s].b, p) >= 0; };
   const auto it = std::partition_point(L.begin(), L.end(), above_or_on);
   const long J = static_cast<long>(it - L.begin()) - 1;
   if (J < 0) return -1;
   const long k = static_cast<long>(L.size());
-  if (J == k - 1) return orientation(seg_[L[J]].a, seg_[L[J]].b, p) == 0 ? slab_cell_[slab][J - 1] : -1;
+  if (J == k - 1) return orientation_fast(seg_[L[J]].a, seg_[L[J]].b, p) == 0 ? slab_cell_[slab][J - 1] : -1;
   if (J % 2 == 0) return slab_cell_[slab][J];
-  if (orientation(seg_[L[J]].a, seg_[L[J]].b, p) == 0) return slab_cell_[slab][J - 1];
+  if (orientation_fast(seg_[L[J]].a, seg_[L[J]].b, p) == 0) return slab_cell_[slab][J - 1];
   return -1;
 }
 

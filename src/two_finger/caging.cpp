@@ -22,6 +22,7 @@
 #include "cagekit/geometry/predicates.hpp"
 #include "cagekit/geometry/vertical_decomposition.hpp"
 #include "cagekit/two_finger/extremal_grasps.hpp"
+#include "../geometry/expansion.hpp"
 
 namespace cagekit::two_finger {
 
@@ -463,11 +464,13 @@ struct CagingQuery::Impl {
   Exact st_exact(std::uint32_t lev) const { return st_exact_ref(st_levels[lev].ref); }
 
   /// sign(level - d2) where level's double is w with |w - exact| <= err.
-  template <class F, class G>
-  int compare_level(double w, const F& exact, const G& d2, double d2_approx, double d2_err) const {
+  template <class F, class G, class H>
+  int compare_level(double w, const F& exact, const G& d2, double d2_approx, double d2_err, const H& witness) const {
     const double slack = err + d2_err;
     if (w - d2_approx > slack) return 1;
     if (d2_approx - w > slack) return -1;
+    const int c = witness();  // exact without GMP for the common witnesses, 2 otherwise
+    if (c != 2) return c;
     return sgn(exact() - d2());
   }
 
@@ -476,6 +479,8 @@ struct CagingQuery::Impl {
   void sort_events(std::vector<Event>& ev, bool decreasing, bool squeezing);
   std::pair<int, int> ascend(const Point2& a, const Point2& b, int ca, int cb) const;
   int ascend_fast(const P2<double>& start, const P2<double>& other, int cell) const;
+  int ascend_on_boundary(const P2<double>& start, const P2<double>& other, int cell) const;
+  int witness_compare(const Witness& w, const Point2& a, const Point2& b) const;
   std::vector<std::array<int, 4>> corner_pos;  // per cell: index of each corner in its boundary
   double M = 0;                                 // coordinate scale (box)
 };
@@ -808,6 +813,78 @@ int CagingQuery::Impl::ascend_fast(const P2<double>& start, const P2<double>& ot
   return result;
 }
 
+// Degenerate placements (docs/two-finger.md, "Exact model"): a finger exactly on a vertex or
+// on a side of its cell. Both decisions are exact signs of polynomials in input doubles
+// (expansion arithmetic, no GMP); `other` must be exact doubles. Returns the vertex reached,
+// or -1 when start is not exactly on the boundary of the cell (or outside the validity
+// range of the expansions): then the generic ascent runs.
+// * start is a vertex v of the complex: the ascent is the empty path, v itself.
+// * start lies on side s = [u, w] of the cell, with direction e = w - u: the squared distance
+//   to `other` along start + t e is convex in t with derivative 2 e.(start - other) at t = 0;
+//   when that is >= 0 it never decreases for t >= 0, so the fingers slide to the corner w
+//   (else to u) with the distance >= its start value, inside the closed cell. No radial push
+//   is needed. Which vertex of g's component is reached does not change the answer: all of
+//   them have the same critical minimum distance at levels below |ab| (docs, query step 5).
+int CagingQuery::Impl::ascend_on_boundary(const P2<double>& start, const P2<double>& other, int cell) const {
+  const VdCell& c = vd.cells()[cell];
+  for (int v : c.boundary)
+    if (D[v].x == start.x && D[v].y == start.y && y_is_double[v]) return v;
+  using expansion::exact_range;
+  if (!exact_range(start.x) || !exact_range(start.y) || !exact_range(other.x) || !exact_range(other.y)) return -1;
+  int side = -1, g = 0;
+  if (start.x == c.x_left || start.x == c.x_right) {
+    // A vertical wall (or a vertical edge of P, or a box side): e = (0, -1) on the left side
+    // (top-left to bottom-left corner), (0, 1) on the right side.
+    side = start.x == c.x_left ? 3 : 1;
+    const int s = (start.y > other.y) - (start.y < other.y);
+    g = side == 1 ? s : -s;
+  } else {
+    for (int k : {0, 2}) {
+      const int seg = k == 0 ? c.lower : c.upper;
+      const Point2& L = vd.segment_left(seg);
+      const Point2& R = vd.segment_right(seg);
+      if (!exact_range(L.x) || !exact_range(L.y) || !exact_range(R.x) || !exact_range(R.y)) return -1;
+      if (expansion::orientation_sign(L.x, L.y, R.x, R.y, start.x, start.y) != 0) continue;
+      // On the floor (e from the bottom-left to the bottom-right corner: R - L) or the
+      // ceiling (top-right to top-left: L - R).
+      expansion::Sum dot;
+      dot.add_diff_product(R.x, L.x, start.x, other.x);
+      dot.add_diff_product(R.y, L.y, start.y, other.y);
+      side = k;
+      g = k == 0 ? dot.sign() : -dot.sign();
+      break;
+    }
+  }
+  if (side < 0) return -1;
+  return g >= 0 ? c.corner[(side + 1) % 4] : c.corner[side];
+}
+
+// sign(value(w) - |ab|^2) exactly without GMP when the witness's value is a square of a
+// difference of two doubles (horizontal gap) or a squared distance between two vertices with
+// double coordinates; 2 when it is neither (the caller then compares in rationals).
+int CagingQuery::Impl::witness_compare(const Witness& w, const Point2& a, const Point2& b) const {
+  using expansion::exact_range;
+  for (double v : {a.x, a.y, b.x, b.y})
+    if (!exact_range(v)) return 2;
+  expansion::Sum s;
+  if (w.p == -2) {
+    const double u = D[w.a].x, v = D[w.b].x;
+    if (!exact_range(u) || !exact_range(v)) return 2;
+    s.add_diff_product(u, v, u, v);
+  } else if (w.a == w.b && y_is_double[w.p] && y_is_double[w.a]) {
+    const P2<double>& P = D[w.p];
+    const P2<double>& Q = D[w.a];
+    if (!exact_range(P.x) || !exact_range(P.y) || !exact_range(Q.x) || !exact_range(Q.y)) return 2;
+    s.add_diff_product(P.x, Q.x, P.x, Q.x);
+    s.add_diff_product(P.y, Q.y, P.y, Q.y);
+  } else {
+    return 2;
+  }
+  s.add_diff_product(a.x, b.x, b.x, a.x);  // - (ax - bx)^2
+  s.add_diff_product(a.y, b.y, b.y, a.y);
+  return s.sign();
+}
+
 CagingQuery::CagingQuery(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 CagingQuery::CagingQuery(CagingQuery&&) noexcept = default;
 CagingQuery& CagingQuery::operator=(CagingQuery&&) noexcept = default;
@@ -938,13 +1015,25 @@ QueryResult CagingQuery::query(const Point2& a, const Point2& b, const QueryOpti
   for (const Point2* f : {&a, &b})
     if (std::fabs(f->x) > 1e60 || std::fabs(f->y) > 1e60)
       throw InputError(InputErrorCode::unsupported, "the two-finger structure supports finger coordinates up to 1e60 in magnitude");
-  auto admissible = [&](const Point2& p) {
-    if (m.fast_path) return m.polygon.locate(p) >= 0;
-    const bool in_box = p.x >= m.box.xmin && p.x <= m.box.xmax && p.y >= m.box.ymin && p.y <= m.box.ymax;
-    return !in_box || m.vd.locate(p) >= 0;  // exact: -1 only in int P
+  // Point location once per finger (exact orientation tests): a finger inside the box and
+  // not located is in int P; outside the box it is admissible, and its box projection is
+  // located instead (squeezing at the projection, docs step 6).
+  auto clampp = [&](const Point2& p) {
+    return Point2{std::clamp(p.x, m.box.xmin, m.box.xmax), std::clamp(p.y, m.box.ymin, m.box.ymax)};
   };
-  if (!admissible(a)) throw InputError(InputErrorCode::bad_finger, "finger a penetrates the polygon");
-  if (!admissible(b)) throw InputError(InputErrorCode::bad_finger, "finger b penetrates the polygon");
+  auto cell_of = [&](const Point2& p, const char* message) {
+    if (m.fast_path) {
+      if (m.polygon.locate(p) < 0) throw InputError(InputErrorCode::bad_finger, message);
+      return -1;
+    }
+    const bool in_box = p.x >= m.box.xmin && p.x <= m.box.xmax && p.y >= m.box.ymin && p.y <= m.box.ymax;
+    const int c = m.vd.locate(in_box ? p : clampp(p));
+    if (c < 0 && in_box) throw InputError(InputErrorCode::bad_finger, message);
+    if (c < 0) throw std::logic_error("two-finger query: point location failed");
+    return c;
+  };
+  const int ta = cell_of(a, "finger a penetrates the polygon");
+  const int tb = cell_of(b, "finger b penetrates the polygon");
   Exact d2_store;
   bool d2_known = false;
   auto d2 = [&]() -> const Exact& {
@@ -964,19 +1053,20 @@ QueryResult CagingQuery::query(const Point2& a, const Point2& b, const QueryOpti
   if (qo.exact_values) r.critical_max_distance.squared = r.critical_min_distance.squared = d2().get_str();
   if (m.fast_path) return r;  // convex: critical max = critical min = |ab| (not caging either way)
 
-  // Squeezing at the box projection (docs: projection onto the convex box Q is 1-Lipschitz
-  // and maps F_0 into F_0, so it preserves the answer at the same delta).
-  auto clampp = [&](const Point2& p) {
-    return Point2{std::clamp(p.x, m.box.xmin, m.box.xmax), std::clamp(p.y, m.box.ymin, m.box.ymax)};
-  };
-  const Point2 pa = clampp(a), pb = clampp(b);
-  const int ta = m.vd.locate(pa), tb = m.vd.locate(pb);
-  if (ta < 0 || tb < 0) throw std::logic_error("two-finger query: point location failed");
+  const bool filters = !qo.exact_only;
   bool squeezing = false, stretching = false;
   if (!m.sq_skip) {
+    // Squeezing at the box projection (docs: projection onto the convex box Q is 1-Lipschitz
+    // and maps F_0 into F_0, so it preserves the answer at the same delta).
     const std::uint32_t lev = m.sq_level[pair_index(ta, tb)];
     const double w = m.sq_levels[lev].w;
-    const int c = m.compare_level(w, [&] { return m.sq_exact(lev); }, d2, d2a, d2e);
+    auto witness = [&] {
+      if (!filters) return 2;
+      if (lev == 0) return a == b ? 0 : -1;  // level 0 against |ab|^2 (exact comparison of doubles)
+      const WDist wd = m.sq_wdist(m.sq_levels[lev].ref);
+      return wd.sure ? m.witness_compare(wd.wit, a, b) : 2;
+    };
+    const int c = m.compare_level(w, [&] { return m.sq_exact(lev); }, d2, d2a, d2e, witness);
     squeezing = c > 0;
     if (squeezing) {
       r.critical_max_distance.value = std::sqrt(w);
@@ -988,12 +1078,21 @@ QueryResult CagingQuery::query(const Point2& a, const Point2& b, const QueryOpti
     return p.x > m.box.xmin && p.x < m.box.xmax && p.y > m.box.ymin && p.y < m.box.ymax;
   };
   if (!m.st_skip && inside_box(a) && inside_box(b) && !(a == b)) {
-    int p = qo.exact_only ? -1 : m.ascend_fast({a.x, a.y}, {b.x, b.y}, ta);
-    int q = p >= 0 ? m.ascend_fast({b.x, b.y}, m.D[p], tb) : -1;
+    // Finger a first (b fixed), then b with a at the vertex p reached. Filters: a finger
+    // exactly on the boundary of its cell (exact, no GMP), then the generic double ascent
+    // with margins; the exact rational ascent when neither decides.
+    int p = -1, q = -1;
+    if (filters) {
+      p = m.ascend_on_boundary({a.x, a.y}, {b.x, b.y}, ta);
+      if (p < 0) p = m.ascend_fast({a.x, a.y}, {b.x, b.y}, ta);
+      if (p >= 0 && m.y_is_double[p]) q = m.ascend_on_boundary({b.x, b.y}, m.D[p], tb);
+      if (p >= 0 && q < 0) q = m.ascend_fast({b.x, b.y}, m.D[p], tb);
+    }
     if (p < 0 || q < 0) std::tie(p, q) = m.ascend(a, b, ta, tb);
     const std::uint32_t lev = m.st_level[pair_index(p, q)];
     const double w = m.st_levels[lev].w;
-    const int c = m.compare_level(w, [&] { return m.st_exact(lev); }, d2, d2a, d2e);
+    auto witness = [&] { return filters ? m.witness_compare(m.st_wdist(m.st_levels[lev].ref).wit, a, b) : 2; };
+    const int c = m.compare_level(w, [&] { return m.st_exact(lev); }, d2, d2a, d2e, witness);
     stretching = c < 0;
     if (stretching) {
       r.critical_min_distance.value = std::sqrt(w);
