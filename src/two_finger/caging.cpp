@@ -478,10 +478,8 @@ struct CagingQuery::Impl {
   void build_stretching();
   void sort_events(std::vector<Event>& ev, bool decreasing, bool squeezing);
   std::pair<int, int> ascend(const Point2& a, const Point2& b, int ca, int cb) const;
-  int ascend_fast(const P2<double>& start, const P2<double>& other, int cell) const;
-  int ascend_on_boundary(const P2<double>& start, const P2<double>& other, int cell) const;
+  int ascend_corner(const P2<double>& start, const P2<double>& other, int other_vertex, int cell) const;
   int witness_compare(const Witness& w, const Point2& a, const Point2& b) const;
-  std::vector<std::array<int, 4>> corner_pos;  // per cell: index of each corner in its boundary
   double M = 0;                                 // coordinate scale (box)
 };
 
@@ -751,112 +749,58 @@ std::pair<int, int> CagingQuery::Impl::ascend(const Point2& a, const Point2& b, 
   return {p, q};
 }
 
-// The same ascent in doubles for one finger: returns the vertex reached, or -1 when a decision
-// (exit side, slide direction, position among the boundary vertices of the side) is within a
-// generous error margin, in which case the exact ascent runs. With clear margins the double
-// decisions equal the exact ones, so both give the same vertex.
-int CagingQuery::Impl::ascend_fast(const P2<double>& start, const P2<double>& other, int cell) const {
+// Filtered ascent of one finger (docs/two-finger.md, "Query", step 5): a corner v of the
+// cell with (v - start).(start - other) >= 0. The segment from start to v lies in the convex
+// cell, and the squared distance to `other` along it is convex with slope
+// 2 (v - start).(start - other) >= 0 at start, so it never decreases: the fingers reach
+// (v, other) inside F x F with distance >= |start other|. Such a corner exists (start is a
+// convex combination of the corners). Any vertex reached this way gives the answer of the
+// exact ascent (all vertex pairs of g's component of F_{>=|ab|} have the same critical
+// minimum distance below |ab|). The corner with the largest double value is taken when that
+// value exceeds its error bound; otherwise (start on the boundary with `other` straight
+// behind it, or at a corner: value 0) the sign is decided exactly by expansions on double
+// coordinates, else in rationals (a few products, not the whole exact ascent).
+// other_vertex: -1 when `other` is exactly the given doubles (finger b), else the vertex it
+// approximates (finger a at the vertex p).
+int CagingQuery::Impl::ascend_corner(const P2<double>& start, const P2<double>& other, int other_vertex,
+                                     int cell) const {
   const VdCell& c = vd.cells()[cell];
-  const double dx = start.x - other.x, dy = start.y - other.y;
-  const double tol = 1e-9 * M;  // positions: far above the rounding error (~1e-15 M)
-  const double dn = std::fabs(dx) + std::fabs(dy);
-  if (!(dn > 0)) return -1;
-  double best = std::numeric_limits<double>::infinity(), second = best;
-  int side = -1;
-  for (int i = 0; i < 4; ++i) {
-    const int u = c.corner[i], w = c.corner[(i + 1) % 4];
-    if (u == w) continue;
-    const P2<double>& U = D[u];
-    const P2<double>& W = D[w];
-    const double ex = W.x - U.x, ey = W.y - U.y;
-    if (ex == 0 && dx == 0) continue;  // vertical side, vertical ray: exactly parallel
-    const double en = std::fabs(ex) + std::fabs(ey);
-    const double c1 = ex * dy - ey * dx;
-    if (std::fabs(c1) <= 1e-9 * en * dn) return -1;  // nearly parallel
-    if (c1 > 0) continue;
-    double c0 = ex * (start.y - U.y) - ey * (start.x - U.x);
-    if (c0 < -tol * en) return -1;  // start not clearly inside (should not happen)
-    if (c0 < 0) c0 = 0;
-    const double sv = c0 / (-c1);
-    if (sv < best) {
-      second = best;
-      best = sv;
-      side = i;
-    } else if (sv < second) {
-      second = sv;
-    }
-  }
-  if (side < 0 || (second - best) * dn <= tol) return -1;
-  const P2<double> hit{start.x + best * dx, start.y + best * dy};
-  const int u = c.corner[side], w = c.corner[(side + 1) % 4];
-  const double ex = D[w].x - D[u].x, ey = D[w].y - D[u].y;
-  const double en = std::fabs(ex) + std::fabs(ey);
-  const double g = ex * (hit.x - other.x) + ey * (hit.y - other.y);
-  if (std::fabs(g) <= tol * en) return -1;
-  // Boundary vertices of the side, from u to w: the first one beyond hit in the slide direction.
-  const auto& bd = c.boundary;
-  const std::size_t k = bd.size();
-  const std::size_t i0 = static_cast<std::size_t>(corner_pos[cell][side]);
-  const std::size_t i1 = static_cast<std::size_t>(corner_pos[cell][(side + 1) % 4]);
-  const double len2 = ex * ex + ey * ey;
-  auto lam = [&](const P2<double>& v) { return (ex * (v.x - D[u].x) + ey * (v.y - D[u].y)) / len2; };
-  const double lh = lam(hit);
-  const double ltol = tol / std::sqrt(len2);
-  int result = -1;
-  for (std::size_t i = i0;; i = (i + 1) % k) {
-    const double lv = lam(D[bd[i]]);
-    if (std::fabs(lv - lh) <= ltol) return -1;  // hit (nearly) at a boundary vertex
-    if (g > 0 && lv > lh && result < 0) result = bd[i];
-    if (g < 0 && lv < lh) result = bd[i];  // the last one before hit
-    if (i == i1) break;
-  }
-  return result;
-}
-
-// Degenerate placements (docs/two-finger.md, "Exact model"): a finger exactly on a vertex or
-// on a side of its cell. Both decisions are exact signs of polynomials in input doubles
-// (expansion arithmetic, no GMP); `other` must be exact doubles. Returns the vertex reached,
-// or -1 when start is not exactly on the boundary of the cell (or outside the validity
-// range of the expansions): then the generic ascent runs.
-// * start is a vertex v of the complex: the ascent is the empty path, v itself.
-// * start lies on side s = [u, w] of the cell, with direction e = w - u: the squared distance
-//   to `other` along start + t e is convex in t with derivative 2 e.(start - other) at t = 0;
-//   when that is >= 0 it never decreases for t >= 0, so the fingers slide to the corner w
-//   (else to u) with the distance >= its start value, inside the closed cell. No radial push
-//   is needed. Which vertex of g's component is reached does not change the answer: all of
-//   them have the same critical minimum distance at levels below |ab| (docs, query step 5).
-int CagingQuery::Impl::ascend_on_boundary(const P2<double>& start, const P2<double>& other, int cell) const {
-  const VdCell& c = vd.cells()[cell];
+  // start on a vertex of the complex: the empty path.
   for (int v : c.boundary)
     if (D[v].x == start.x && D[v].y == start.y && y_is_double[v]) return v;
+  const double gx = start.x - other.x, gy = start.y - other.y;
+  int best = -1;
+  double bval = 0;
+  for (int i = 0; i < 4; ++i) {
+    const P2<double>& V = D[c.corner[i]];
+    const double val = (V.x - start.x) * gx + (V.y - start.y) * gy;
+    if (best < 0 || val > bval) best = i, bval = val;
+  }
+  // |error| < 40 eps M^2 (used: 256 eps M^2): all points lie in the box, so coordinates are
+  // at most M and differences at most 2M in magnitude; the rounded ordinates of corners and of
+  // `other` are within eps M of the exact ones, each computed difference within 3 eps M of the
+  // exact one, each product within 16 eps M^2, plus the rounding of the sum.
+  if (bval > 256 * kEps * M * M) return c.corner[best];
+  // Near zero: start on a side with `other` straight behind it. Exact signs, by expansions
+  // when all coordinates are doubles, else in rationals.
   using expansion::exact_range;
-  if (!exact_range(start.x) || !exact_range(start.y) || !exact_range(other.x) || !exact_range(other.y)) return -1;
-  int side = -1, g = 0;
-  if (start.x == c.x_left || start.x == c.x_right) {
-    // A vertical wall (or a vertical edge of P, or a box side): e = (0, -1) on the left side
-    // (top-left to bottom-left corner), (0, 1) on the right side.
-    side = start.x == c.x_left ? 3 : 1;
-    const int s = (start.y > other.y) - (start.y < other.y);
-    g = side == 1 ? s : -s;
-  } else {
-    for (int k : {0, 2}) {
-      const int seg = k == 0 ? c.lower : c.upper;
-      const Point2& L = vd.segment_left(seg);
-      const Point2& R = vd.segment_right(seg);
-      if (!exact_range(L.x) || !exact_range(L.y) || !exact_range(R.x) || !exact_range(R.y)) return -1;
-      if (expansion::orientation_sign(L.x, L.y, R.x, R.y, start.x, start.y) != 0) continue;
-      // On the floor (e from the bottom-left to the bottom-right corner: R - L) or the
-      // ceiling (top-right to top-left: L - R).
-      expansion::Sum dot;
-      dot.add_diff_product(R.x, L.x, start.x, other.x);
-      dot.add_diff_product(R.y, L.y, start.y, other.y);
-      side = k;
-      g = k == 0 ? dot.sign() : -dot.sign();
-      break;
+  const bool other_double = other_vertex < 0 || y_is_double[other_vertex];
+  const bool range = exact_range(start.x) && exact_range(start.y) && exact_range(other.x) && exact_range(other.y);
+  for (int i = 0; i < 4; ++i) {
+    const int v = c.corner[i];
+    if (other_double && range && y_is_double[v] && exact_range(D[v].x) && exact_range(D[v].y)) {
+      expansion::Sum s;
+      s.add_diff_product(D[v].x, start.x, start.x, other.x);
+      s.add_diff_product(D[v].y, start.y, start.y, other.y);
+      if (s.sign() >= 0) return v;
+    } else {
+      const Exact sx(start.x), sy(start.y);
+      const Exact ox = other_vertex < 0 ? Exact(other.x) : X[other_vertex].x;
+      const Exact oy = other_vertex < 0 ? Exact(other.y) : X[other_vertex].y;
+      if (sgn((X[v].x - sx) * (sx - ox) + (X[v].y - sy) * (sy - oy)) >= 0) return v;
     }
   }
-  if (side < 0) return -1;
-  return g >= 0 ? c.corner[(side + 1) % 4] : c.corner[side];
+  throw std::logic_error("two-finger query: no ascending corner");  // impossible: start is in the cell
 }
 
 // sign(value(w) - |ab|^2) exactly without GMP when the witness's value is a square of a
@@ -956,12 +900,6 @@ CagingQuery CagingQuery::build(const Polygon& polygon, const TwoFingerOptions& o
   m.vd = VerticalDecomposition::build(polygon, m.box);
   m.dot_err = 64 * kEps * M * M;
   m.M = M;
-  for (const auto& cell : m.vd.cells()) {
-    std::array<int, 4> pos{};
-    for (int i = 0; i < 4; ++i)
-      pos[i] = static_cast<int>(std::find(cell.boundary.begin(), cell.boundary.end(), cell.corner[i]) - cell.boundary.begin());
-    m.corner_pos.push_back(pos);
-  }
   {
     std::map<Coord, int> first;
     for (std::size_t v = 0; v < m.vd.vertices().size(); ++v) {
@@ -1078,17 +1016,17 @@ QueryResult CagingQuery::query(const Point2& a, const Point2& b, const QueryOpti
     return p.x > m.box.xmin && p.x < m.box.xmax && p.y > m.box.ymin && p.y < m.box.ymax;
   };
   if (!m.st_skip && inside_box(a) && inside_box(b) && !(a == b)) {
-    // Finger a first (b fixed), then b with a at the vertex p reached. Filters: a finger
-    // exactly on the boundary of its cell (exact, no GMP), then the generic double ascent
-    // with margins; the exact rational ascent when neither decides.
+    // Finger a first (b fixed), then b with a at the vertex p reached: the corner ascent
+    // (doubles with an error bound; expansions or rationals on degenerate placements), or,
+    // with exact_only, the exact rational push-and-slide ascent (an independent method: both
+    // reach vertex pairs of g's component, with the same answer).
     int p = -1, q = -1;
     if (filters) {
-      p = m.ascend_on_boundary({a.x, a.y}, {b.x, b.y}, ta);
-      if (p < 0) p = m.ascend_fast({a.x, a.y}, {b.x, b.y}, ta);
-      if (p >= 0 && m.y_is_double[p]) q = m.ascend_on_boundary({b.x, b.y}, m.D[p], tb);
-      if (p >= 0 && q < 0) q = m.ascend_fast({b.x, b.y}, m.D[p], tb);
+      p = m.ascend_corner({a.x, a.y}, {b.x, b.y}, -1, ta);
+      q = m.ascend_corner({b.x, b.y}, m.D[p], p, tb);
+    } else {
+      std::tie(p, q) = m.ascend(a, b, ta, tb);
     }
-    if (p < 0 || q < 0) std::tie(p, q) = m.ascend(a, b, ta, tb);
     const std::uint32_t lev = m.st_level[pair_index(p, q)];
     const double w = m.st_levels[lev].w;
     auto witness = [&] { return filters ? m.witness_compare(m.st_wdist(m.st_levels[lev].ref).wit, a, b) : 2; };
