@@ -17,6 +17,11 @@
 #include <string>
 #include <tuple>
 #include <stdexcept>
+#include <cstdlib>
+#include <memory>
+#ifdef __linux__
+#include <sys/mman.h>
+#endif
 
 #include "cagekit/geometry/errors.hpp"
 #include "cagekit/geometry/predicates.hpp"
@@ -93,55 +98,107 @@ struct WDist {
   bool sure = true;
 };
 
+/// Allocator for the O(n^2) arrays of the build: blocks of 64 MB and more are aligned to 2 MB
+/// and marked for transparent huge pages (Linux; the sweeps access them at random, and with
+/// 4 KB pages nearly every access also misses the TLB at n ~ 5000). Smaller blocks and other
+/// systems: the default allocator.
+template <class T>
+struct BigAllocator {
+  using value_type = T;
+  static constexpr std::size_t kBig = std::size_t{64} << 20, kAlign = std::size_t{2} << 20;
+  BigAllocator() = default;
+  template <class U>
+  BigAllocator(const BigAllocator<U>&) {}
+  T* allocate(std::size_t n) {
+    const std::size_t bytes = n * sizeof(T);
+#ifdef __linux__
+    if (bytes >= kBig) {
+      void* p = std::aligned_alloc(kAlign, (bytes + kAlign - 1) / kAlign * kAlign);
+      if (!p) throw std::bad_alloc();
+      madvise(p, bytes, MADV_HUGEPAGE);  // advisory: ignored where not available
+      return static_cast<T*>(p);
+    }
+#endif
+    return std::allocator<T>().allocate(n);
+  }
+  void deallocate(T* p, std::size_t n) {
+#ifdef __linux__
+    if (n * sizeof(T) >= kBig) {
+      std::free(p);
+      return;
+    }
+#endif
+    std::allocator<T>().deallocate(p, n);
+  }
+  template <class U>
+  bool operator==(const BigAllocator<U>&) const { return true; }
+  template <class U>
+  bool operator!=(const BigAllocator<U>&) const { return false; }
+};
+template <class T>
+using BigVector = std::vector<T, BigAllocator<T>>;
+
 /// Union-find over nodes with circular member lists and a "target" flag per root (Kruskal
 /// sweep; the "maximal report" of section 3.3 assigns a level to all members of a component
-/// when it first joins the target).
+/// when it first joins the target). All per-node fields in one 16-byte record: the sweeps
+/// touch nodes in the (random) order of their weights, and one cache line per node visit
+/// instead of one per field is what the n ~ 5000 build needs (docs/performance.md). Union by
+/// rank (which root survives does not change any level: a component's levels are assigned to
+/// all its members at once).
 struct Sweep {
-  std::vector<std::uint32_t> parent, next, size;
-  std::vector<std::uint8_t> target;
-  std::vector<std::uint32_t> level;  // per node; kNoLevel until it joins the target
+  struct Node {
+    std::uint32_t parent, next, level;
+    std::uint8_t rank, target, active, pad;
+  };
+  BigVector<Node> node;
   static constexpr std::uint32_t kNoLevel = 0xffffffffu;
 
-  explicit Sweep(std::size_t n) : parent(n), next(n), size(n, 1), target(n, 0), level(n, kNoLevel) {
-    std::iota(parent.begin(), parent.end(), 0u);
-    std::iota(next.begin(), next.end(), 0u);
+  explicit Sweep(std::size_t n) : node(n) {
+    for (std::size_t k = 0; k < n; ++k)
+      node[k] = {static_cast<std::uint32_t>(k), static_cast<std::uint32_t>(k), kNoLevel, 0, 0, 0, 0};
   }
   std::uint32_t find(std::uint32_t x) {
-    while (parent[x] != x) {
-      parent[x] = parent[parent[x]];
-      x = parent[x];
+    while (node[x].parent != x) {
+      node[x].parent = node[node[x].parent].parent;
+      x = node[x].parent;
     }
     return x;
   }
   void assign(std::uint32_t root, std::uint32_t lev) {
     std::uint32_t x = root;
     do {
-      level[x] = lev;
-      x = next[x];
+      node[x].level = lev;
+      x = node[x].next;
     } while (x != root);
   }
   /// Make the component of u a target at level lev (assigning it to the members).
   void make_target(std::uint32_t u, std::uint32_t lev) {
     const std::uint32_t r = find(u);
-    if (target[r]) return;
+    if (node[r].target) return;
     assign(r, lev);
-    target[r] = 1;
+    node[r].target = 1;
   }
   /// Join u and v at level lev. Returns true when a non-target component joined the target.
   bool unite(std::uint32_t u, std::uint32_t v, std::uint32_t lev) {
     std::uint32_t ru = find(u), rv = find(v);
     if (ru == rv) return false;
     bool reported = false;
-    if (target[ru] != target[rv]) {
-      assign(target[ru] ? rv : ru, lev);
+    if (node[ru].target != node[rv].target) {
+      assign(node[ru].target ? rv : ru, lev);
       reported = true;
     }
-    if (size[ru] < size[rv]) std::swap(ru, rv);
-    parent[rv] = ru;
-    size[ru] += size[rv];
-    std::swap(next[ru], next[rv]);
-    target[ru] = target[ru] | target[rv];
+    if (node[ru].rank < node[rv].rank) std::swap(ru, rv);
+    node[rv].parent = ru;
+    if (node[ru].rank == node[rv].rank) ++node[ru].rank;
+    std::swap(node[ru].next, node[rv].next);
+    node[ru].target = node[ru].target | node[rv].target;
     return reported;
+  }
+  /// The levels, node by node (the kept part of the structure).
+  std::vector<std::uint32_t> levels() const {
+    std::vector<std::uint32_t> out(node.size());
+    for (std::size_t k = 0; k < node.size(); ++k) out[k] = node[k].level;
+    return out;
   }
 };
 
@@ -476,14 +533,14 @@ struct CagingQuery::Impl {
 
   void build_squeezing();
   void build_stretching();
-  void sort_events(std::vector<Event>& ev, bool decreasing, bool squeezing);
+  void sort_events(BigVector<Event>& ev, bool decreasing, bool squeezing);
   std::pair<int, int> ascend(const Point2& a, const Point2& b, int ca, int cb) const;
   int ascend_corner(const P2<double>& start, const P2<double>& other, int other_vertex, int cell) const;
   int witness_compare(const Witness& w, const Point2& a, const Point2& b) const;
   double M = 0;                                 // coordinate scale (box)
 };
 
-void CagingQuery::Impl::sort_events(std::vector<Event>& ev, bool decreasing, bool squeezing) {
+void CagingQuery::Impl::sort_events(BigVector<Event>& ev, bool decreasing, bool squeezing) {
   // Sort by the double key, then order exactly every run of keys within 2*err of their
   // neighbours (keys further apart are ordered correctly by their doubles). Inside a run,
   // events with the same witness have the same exact value; exact arithmetic runs once per
@@ -595,7 +652,7 @@ void CagingQuery::Impl::build_squeezing() {
   // An event whose wall meets t (t contains an endpoint of the wall: cells and edges of the
   // complex meet in common faces) joins two target nodes: skip it.
   std::vector<std::uint8_t> touches(C, 0);
-  std::vector<Event> ev;
+  BigVector<Event> ev;
   ev.reserve(interior_edges.size() * C);
   for (std::size_t k = 0; k < interior_edges.size(); ++k) {
     const VdEdge& w = edges[interior_edges[k]];
@@ -617,9 +674,9 @@ void CagingQuery::Impl::build_squeezing() {
     const std::uint32_t lev = static_cast<std::uint32_t>(sq_levels.size());
     if (sw.unite(u, v, lev)) sq_levels.push_back(e);
   }
+  sq_level = sw.levels();
   for (std::size_t k = 0; k < N; ++k)
-    if (sw.level[k] == Sweep::kNoLevel) throw std::logic_error("squeezing sweep: a node never joined");
-  sq_level = std::move(sw.level);
+    if (sq_level[k] == Sweep::kNoLevel) throw std::logic_error("squeezing sweep: a node never joined");
 }
 
 void CagingQuery::Impl::build_stretching() {
@@ -647,7 +704,7 @@ void CagingQuery::Impl::build_stretching() {
     // Exact: the projection is strictly inside iff the nearest feature is the interior.
     return exact_branch(static_cast<int>(q), u, w) == 2;
   };
-  std::vector<Event> ev;
+  BigVector<Event> ev;
   ev.reserve(N + N / 2);
   for (std::size_t j = 0; j < nv; ++j)
     for (std::size_t i = 0; i <= j; ++i) ev.push_back({dist2_pp(D[i], D[j]), pair_index(i, j)});
@@ -661,7 +718,6 @@ void CagingQuery::Impl::build_stretching() {
   stats.stretching_nodes = N;
   stats.stretching_events = ev.size();
   Sweep sw(N);
-  std::vector<std::uint8_t> active(N, 0);
   const auto& vedges = vd.vertex_edges();
   for (const Event& e : ev) {
     const std::uint32_t lev = static_cast<std::uint32_t>(st_levels.size());
@@ -675,28 +731,32 @@ void CagingQuery::Impl::build_stretching() {
     } else {
       const std::uint32_t node = static_cast<std::uint32_t>(e.ref);
       const auto [i, j] = pair_of(e.ref);
-      active[node] = 1;
+      sw.node[node].active = 1;
       if (V[i].on_box || V[j].on_box) {
         sw.make_target(node, lev);
         used = true;
       }
       // Flat edges to already active neighbours: first finger moves along an edge at i, or
-      // the second along an edge at j.
+      // the second along an edge at j. A neighbour whose double key is more than 2 err below
+      // this one's comes later in the sorted order (keys that far apart are in exact order,
+      // sort_events), so it is not active: skipped without touching its record (a cache
+      // miss at large n).
       for (int side = 0; side < 2; ++side) {
         const std::uint32_t moving = side == 0 ? i : j, fixed = side == 0 ? j : i;
         for (int ed : vedges[moving]) {
           const std::uint32_t other = static_cast<std::uint32_t>(edges[ed].u == static_cast<int>(moving) ? edges[ed].v : edges[ed].u);
+          if (dist2_pp(D[std::min(other, fixed)], D[std::max(other, fixed)]) < e.w - 2 * err) continue;
           const std::uint32_t nb = static_cast<std::uint32_t>(pair_index(other, fixed));
-          if (!active[nb] || dip(fixed, static_cast<std::size_t>(ed))) continue;
+          if (!sw.node[nb].active || dip(fixed, static_cast<std::size_t>(ed))) continue;
           used |= sw.unite(node, nb, lev);
         }
       }
     }
     if (used) st_levels.push_back(e);
   }
+  st_level = sw.levels();
   for (std::size_t k = 0; k < N; ++k)
-    if (sw.level[k] == Sweep::kNoLevel) throw std::logic_error("stretching sweep: a node never joined");
-  st_level = std::move(sw.level);
+    if (st_level[k] == Sweep::kNoLevel) throw std::logic_error("stretching sweep: a node never joined");
 }
 
 // Ascend from (a, b) in cells (ca, cb) along non-decreasing finger distance to a vertex pair:
