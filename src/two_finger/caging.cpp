@@ -254,6 +254,19 @@ struct CagingQuery::Impl {
   // dip edges (ref = kDip | edge * V + q).
   static constexpr std::uint64_t kDip = 1ull << 63;
   std::vector<std::uint32_t> st_level;
+  // Stretching node of the vertex pair {p, q}: pair_index of their ranks in a Hilbert order
+  // of the vertices, so that a vertex pair and its neighbours along edges of the complex (one
+  // finger moves to an adjacent vertex) are mostly close in memory; st_pair inverts it
+  // (vertex ids, smaller first).
+  std::vector<std::uint32_t> st_rank, st_vertex;
+  std::size_t st_node(int p, int q) const {
+    return pair_index(st_rank[static_cast<std::size_t>(p)], st_rank[static_cast<std::size_t>(q)]);
+  }
+  std::pair<int, int> st_pair(std::uint64_t node) const {
+    const auto [i, j] = pair_of(node);
+    const int p = static_cast<int>(st_vertex[i]), q = static_cast<int>(st_vertex[j]);
+    return {std::min(p, q), std::max(p, q)};
+  }
   std::vector<Event> st_levels;
 
   Impl(const Polygon& p) : polygon(p) {}
@@ -510,8 +523,8 @@ struct CagingQuery::Impl {
       const VdEdge& e = vd.edges()[r / V];
       m.wit = {static_cast<int>(r % V), e.u, e.v};
     } else {
-      const auto [i, j] = pair_of(ref);
-      m.wit = {static_cast<int>(i), static_cast<int>(j), static_cast<int>(j)};
+      const auto [i, j] = st_pair(ref);
+      m.wit = {i, j, j};
     }
     m.w = dist2_ps(D[m.wit.p], D[m.wit.a], D[m.wit.b]);
     return m;
@@ -704,10 +717,39 @@ void CagingQuery::Impl::build_stretching() {
     // Exact: the projection is strictly inside iff the nearest feature is the interior.
     return exact_branch(static_cast<int>(q), u, w) == 2;
   };
+  {
+    // Hilbert order of the vertices on a 2^16 grid over the box (any order is correct; this
+    // one keeps neighbours in the complex close, see st_node).
+    auto hilbert = [](std::uint32_t x, std::uint32_t y) {
+      std::uint64_t d = 0;
+      for (std::uint32_t s = 1u << 15; s > 0; s >>= 1) {
+        const std::uint32_t rx = (x & s) ? 1 : 0, ry = (y & s) ? 1 : 0;
+        d += static_cast<std::uint64_t>(s) * s * ((3 * rx) ^ ry);
+        if (ry == 0) {
+          if (rx == 1) x = 0xffffu - x, y = 0xffffu - y;
+          std::swap(x, y);
+        }
+      }
+      return d;
+    };
+    auto grid = [](double v, double lo, double hi) {
+      const double t = (v - lo) / (hi - lo) * 65535.0;
+      return static_cast<std::uint32_t>(std::clamp(t, 0.0, 65535.0));
+    };
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> key(nv);
+    for (std::size_t v = 0; v < nv; ++v)
+      key[v] = {hilbert(grid(D[v].x, box.xmin, box.xmax), grid(D[v].y, box.ymin, box.ymax)), static_cast<std::uint32_t>(v)};
+    std::sort(key.begin(), key.end());
+    st_rank.assign(nv, 0);
+    st_vertex.assign(nv, 0);
+    for (std::size_t r = 0; r < nv; ++r) st_vertex[r] = key[r].second, st_rank[key[r].second] = static_cast<std::uint32_t>(r);
+  }
   BigVector<Event> ev;
   ev.reserve(N + N / 2);
+  // Node keys: dist2_pp is exactly symmetric in its arguments, so these are the doubles
+  // st_wdist and the neighbour test below compute for the same pair.
   for (std::size_t j = 0; j < nv; ++j)
-    for (std::size_t i = 0; i <= j; ++i) ev.push_back({dist2_pp(D[i], D[j]), pair_index(i, j)});
+    for (std::size_t i = 0; i <= j; ++i) ev.push_back({dist2_pp(D[st_vertex[i]], D[st_vertex[j]]), pair_index(i, j)});
   for (std::size_t e = 0; e < edges.size(); ++e)
     for (std::size_t q = 0; q < nv; ++q)
       if (dip(q, e)) {
@@ -726,11 +768,12 @@ void CagingQuery::Impl::build_stretching() {
       const std::uint64_t r = e.ref & ~kDip;
       const VdEdge& g = edges[r / nv];
       const std::uint32_t q = static_cast<std::uint32_t>(r % nv);
-      used = sw.unite(static_cast<std::uint32_t>(pair_index(g.u, q)),
-                      static_cast<std::uint32_t>(pair_index(g.v, q)), lev);
+      used = sw.unite(static_cast<std::uint32_t>(st_node(g.u, static_cast<int>(q))),
+                      static_cast<std::uint32_t>(st_node(g.v, static_cast<int>(q))), lev);
     } else {
       const std::uint32_t node = static_cast<std::uint32_t>(e.ref);
-      const auto [i, j] = pair_of(e.ref);
+      const auto [vi, vj] = st_pair(e.ref);
+      const std::uint32_t i = static_cast<std::uint32_t>(vi), j = static_cast<std::uint32_t>(vj);
       sw.node[node].active = 1;
       if (V[i].on_box || V[j].on_box) {
         sw.make_target(node, lev);
@@ -746,7 +789,7 @@ void CagingQuery::Impl::build_stretching() {
         for (int ed : vedges[moving]) {
           const std::uint32_t other = static_cast<std::uint32_t>(edges[ed].u == static_cast<int>(moving) ? edges[ed].v : edges[ed].u);
           if (dist2_pp(D[std::min(other, fixed)], D[std::max(other, fixed)]) < e.w - 2 * err) continue;
-          const std::uint32_t nb = static_cast<std::uint32_t>(pair_index(other, fixed));
+          const std::uint32_t nb = static_cast<std::uint32_t>(st_node(static_cast<int>(other), static_cast<int>(fixed)));
           if (!sw.node[nb].active || dip(fixed, static_cast<std::size_t>(ed))) continue;
           used |= sw.unite(node, nb, lev);
         }
@@ -1087,7 +1130,7 @@ QueryResult CagingQuery::query(const Point2& a, const Point2& b, const QueryOpti
     } else {
       std::tie(p, q) = m.ascend(a, b, ta, tb);
     }
-    const std::uint32_t lev = m.st_level[pair_index(p, q)];
+    const std::uint32_t lev = m.st_level[m.st_node(p, q)];
     const double w = m.st_levels[lev].w;
     auto witness = [&] { return filters ? m.witness_compare(m.st_wdist(m.st_levels[lev].ref).wit, a, b) : 2; };
     const int c = m.compare_level(w, [&] { return m.st_exact(lev); }, d2, d2a, d2e, witness);
@@ -1138,7 +1181,7 @@ std::vector<ReportedNode> CagingQuery::stretching_report() const {
   const std::size_t nv = m.vd.vertices().size();
   for (std::size_t j = 0; j < nv; ++j)
     for (std::size_t i = 0; i <= j; ++i) {
-      const std::size_t node = pair_index(i, j);
+      const std::size_t node = m.st_node(static_cast<int>(i), static_cast<int>(j));
       const std::uint32_t lev = m.st_level[node];
       const Event& e = m.st_levels[lev];
       if (e.ref == node) continue;  // joined the target at its own distance
