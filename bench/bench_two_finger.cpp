@@ -4,7 +4,8 @@
 // time per placement, `query` against `check` (the certifier) on the same placements, and the
 // chapter 4 scan against the sweeps it skips. Medians of repeated runs (the machine is shared:
 // CPU times of this process, not wall times).
-// Run: build/bench/bench_two_finger [--quick] [--only=builds|queries|degenerate|chapter4|check|big]
+// Run: build/bench/bench_two_finger [--quick] [--only=builds|queries|degenerate|chapter4|output|check|big]
+//      [--profile=vertex|edge|wall|tie|mixed]
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -93,7 +94,7 @@ void bench_builds(bool big, bool quick, bool big_only = false) {
   std::vector<double> cn, ct;
   for (const Case& c : cases) {
     const Polygon p = test::load_shape(c.sub, c.file);
-    const int reps = quick ? 1 : p.size() <= 250 ? 7 : p.size() <= 1100 ? 5 : 1;
+    const int reps = quick ? 1 : p.size() <= 250 ? 7 : p.size() <= 1100 ? 5 : 3;
     std::vector<double> cpu, wall;
     two_finger::BuildStats st;
     for (int r = 0; r < reps; ++r) {
@@ -326,6 +327,28 @@ void bench_query_vs_check(bool quick) {
   }
 }
 
+// Output size against the quadratic structure (the quantity an output-sensitive algorithm,
+// thesis section 4.4, would be charged for): reported caging cell pairs / vertex pairs
+// (the thesis's c, as nodes of this structure) against all nodes, and the chapter 4 scan.
+void bench_output_size() {
+  std::printf("\n== output size: reported caging nodes vs all nodes ==\n");
+  std::printf("%-36s %5s %10s %10s %8s %10s %10s %8s\n", "shape", "n", "sq_nodes", "sq_caging", "sq_%", "st_nodes",
+              "st_caging", "st_%");
+  std::vector<Case> cases = {{"countries", "italy_ITA_n200.json"},   {"countries", "japan_JPN_n200.json"},
+                             {"countries", "norway_NOR_n197.json"},  {"glyphs", "dejavusans-bold_u0047_G_n494.json"},
+                             {"glyphs", "dejavusans_u0055_U_n114.json"}, {"countries", "italy_ITA_n972.json"},
+                             {"countries", "japan_JPN_n1012.json"},  {"countries", "norway_NOR_n989.json"}};
+  for (const Case& c : cases) {
+    const Polygon p = test::load_shape(c.sub, c.file);
+    const auto s = two_finger::caging_set(p);
+    auto pct = [](std::size_t a, std::size_t b) { return b ? 100.0 * static_cast<double>(a) / static_cast<double>(b) : 0.0; };
+    std::printf("%-36s %5zu %10zu %10zu %8.3f %10zu %10zu %8.3f\n", c.file, p.size(), s.stats.squeezing_nodes,
+                s.squeezing_nodes, pct(s.squeezing_nodes, s.stats.squeezing_nodes), s.stats.stretching_nodes,
+                s.stretching_nodes, pct(s.stretching_nodes, s.stats.stretching_nodes));
+    std::fflush(stdout);
+  }
+}
+
 // Chapter 4: the minimum/maximum grasp scan against the sweeps it lets the build skip.
 void bench_chapter4(bool quick) {
   std::printf("\n== chapter 4 scan: build with the scan vs the full structure, median CPU seconds ==\n");
@@ -379,7 +402,7 @@ void bench_chapter4(bool quick) {
 
 int main(int argc, char** argv) {
   bool quick = false;
-  std::string only, profile;  // --only=builds|queries|degenerate|chapter4|check|big
+  std::string only, profile;  // --only=builds|queries|degenerate|chapter4|output|check|big
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--quick") quick = true;
@@ -396,6 +419,7 @@ int main(int argc, char** argv) {
   if (only.empty() || only == "queries") bench_queries(quick);
   if (only.empty() || only == "degenerate") bench_degenerate(quick);
   if (only.empty() || only == "chapter4") bench_chapter4(quick);
+  if (only.empty() || only == "output") bench_output_size();
   if (only.empty() || only == "check") bench_query_vs_check(quick);
   return 0;
 }
