@@ -13,6 +13,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <unordered_map>
 #include <numeric>
 #include <string>
 #include <tuple>
@@ -242,6 +243,7 @@ struct CagingQuery::Impl {
   bool fast_path = false;
   bool sq_skip = false, st_skip = false;  // sweeps proven empty by the chapter 4 scan
   bool filtered_ties = true;
+  bool st_explore = true;  // output-sensitive stretching sweep (TwoFingerOptions::stretching_exploration)
   BuildStats stats;
   double err = 0;  // absolute error bound of every double squared distance below (see docs)
 
@@ -254,6 +256,9 @@ struct CagingQuery::Impl {
   // dip edges (ref = kDip | edge * V + q).
   static constexpr std::uint64_t kDip = 1ull << 63;
   std::vector<std::uint32_t> st_level;
+  // Level of a node never reached by the exploration: its component contains a target at its
+  // own weight (critical minimum distance >= |pq|: not stretching caging at any query).
+  static constexpr std::uint32_t kOwnLevel = 0xfffffffeu;
   // Stretching node of the vertex pair {p, q}: pair_index of their ranks in a Hilbert order
   // of the vertices, so that a vertex pair and its neighbours along edges of the complex (one
   // finger moves to an adjacent vertex) are mostly close in memory; st_pair inverts it
@@ -546,6 +551,7 @@ struct CagingQuery::Impl {
 
   void build_squeezing();
   void build_stretching();
+  int st_event_cmp(const Event& a, const Event& b) const;
   void sort_events(BigVector<Event>& ev, bool decreasing, bool squeezing);
   std::pair<int, int> ascend(const Point2& a, const Point2& b, int ca, int cb) const;
   int ascend_corner(const P2<double>& start, const P2<double>& other, int other_vertex, int cell) const;
@@ -692,6 +698,25 @@ void CagingQuery::Impl::build_squeezing() {
     if (sq_level[k] == Sweep::kNoLevel) throw std::logic_error("squeezing sweep: a node never joined");
 }
 
+// Exact order of stretching events (sign of value(a) - value(b)), ties of exact values broken
+// by ref: the order sort_events produces, up to the order among exactly equal values (which
+// changes no level value). Doubles decide when the keys are more than 2 err apart; otherwise
+// error-free keys or exact values of the witnesses.
+int CagingQuery::Impl::st_event_cmp(const Event& a, const Event& b) const {
+  if (a.w - b.w > 2 * err) return 1;
+  if (b.w - a.w > 2 * err) return -1;
+  if (a.ref == b.ref) return 0;
+  const Witness wa = st_wdist(a.ref).wit, wb = st_wdist(b.ref).wit;
+  int c = 0;
+  if (!(wa == wb)) {
+    std::pair<double, double> ka, kb;
+    if (filtered_ties && diff_key(wa, ka) && diff_key(wb, kb)) c = ka < kb ? -1 : kb < ka ? 1 : 0;
+    else c = sgn(exact_ps(wa) - exact_ps(wb));
+  }
+  if (c != 0) return c;
+  return a.ref < b.ref ? 1 : -1;
+}
+
 void CagingQuery::Impl::build_stretching() {
   // Nodes: unordered vertex pairs {p, q} of the complex (the 1-skeleton of the product complex
   // carries the components of every superlevel set, docs/two-finger.md). Weight |pq|. Targets:
@@ -744,6 +769,126 @@ void CagingQuery::Impl::build_stretching() {
     st_vertex.assign(nv, 0);
     for (std::size_t r = 0; r < nv; ++r) st_vertex[r] = key[r].second, st_rank[key[r].second] = static_cast<std::uint32_t>(r);
   }
+  const auto& vedges = vd.vertex_edges();
+  if (st_explore) {
+    // Output-sensitive variant (docs/two-finger.md, "Stretching by local exploration"): the
+    // same events in the same exact order, but only those of components that are born
+    // without a target, each explored from its birth node until it first touches a target or
+    // a node it has not reached (whose component then contains a target).
+    auto node_w = [&](std::uint32_t p, std::uint32_t q) { return dist2_pp(D[std::min(p, q)], D[std::max(p, q)]); };
+    // Possible births: non-target nodes without a flat edge to a neighbour whose key is more
+    // than 2 err larger (such a neighbour certainly comes first and is active at activation).
+    // A superset of the births is enough: a non-birth seed just joins what it touches.
+    struct Item {
+      Event e;
+      std::uint32_t origin;  // explored node that pushed it (kNone: a seed)
+    };
+    constexpr std::uint32_t kNone = 0xffffffffu;
+    std::vector<Item> heap;
+    for (std::uint32_t j = 0; j < nv; ++j)
+      for (std::uint32_t i = 0; i <= j; ++i) {
+        const std::uint32_t p = st_vertex[i], q = st_vertex[j];
+        if (V[p].on_box || V[q].on_box) continue;
+        const double w = node_w(p, q);
+        bool seed = true;
+        for (int side = 0; side < 2 && seed; ++side) {
+          const std::uint32_t moving = side == 0 ? p : q, fixed = side == 0 ? q : p;
+          for (int ed : vedges[moving]) {
+            const std::uint32_t other = static_cast<std::uint32_t>(edges[ed].u == static_cast<int>(moving) ? edges[ed].v : edges[ed].u);
+            if (node_w(other, fixed) > w + 2 * err && !dip(fixed, static_cast<std::size_t>(ed))) {
+              seed = false;
+              break;
+            }
+          }
+        }
+        if (seed) heap.push_back({{w, pair_index(i, j)}, kNone});
+      }
+    auto heap_less = [this](const Item& a, const Item& b) { return st_event_cmp(a.e, b.e) < 0; };
+    std::make_heap(heap.begin(), heap.end(), heap_less);
+    std::unordered_map<std::uint32_t, std::uint32_t> local;  // explored node -> union-find id
+    std::vector<std::uint32_t> node_of;                       // union-find id -> node
+    Sweep sw(0);
+    auto id_of = [&](std::uint32_t node) {
+      const auto it = local.find(node);
+      return it == local.end() ? kNone : it->second;
+    };
+    std::size_t processed = 0;
+    while (!heap.empty()) {
+      std::pop_heap(heap.begin(), heap.end(), heap_less);
+      const Item it = heap.back();
+      heap.pop_back();
+      const Event& e = it.e;
+      // Events of components that already contain a target change no level: skipped (an
+      // event that also concerns a non-target explored component was pushed by it too).
+      const std::uint32_t oid = it.origin == kNone ? kNone : id_of(it.origin);
+      if (oid != kNone && sw.node[sw.find(oid)].target) continue;
+      const std::uint32_t lev = static_cast<std::uint32_t>(st_levels.size());
+      bool used = false;
+      ++processed;
+      if (e.ref & kDip) {
+        const std::uint64_t r = e.ref & ~kDip;
+        const VdEdge& g = edges[r / nv];
+        const int q = static_cast<int>(r % nv);
+        const std::uint32_t n1 = static_cast<std::uint32_t>(st_node(g.u, q)), n2 = static_cast<std::uint32_t>(st_node(g.v, q));
+        const std::uint32_t other = n1 == it.origin ? n2 : n1;
+        // The other end is active (a dip weight is below both end weights): explored, or in
+        // a component with a target.
+        const std::uint32_t yid = id_of(other);
+        if (yid != kNone) used = sw.unite(oid, yid, lev);
+        else sw.make_target(oid, lev), used = true;
+      } else {
+        const std::uint32_t node = static_cast<std::uint32_t>(e.ref);
+        if (id_of(node) != kNone) continue;  // already activated (pushed more than once)
+        const std::uint32_t uid = static_cast<std::uint32_t>(sw.node.size());
+        sw.node.push_back({uid, uid, Sweep::kNoLevel, 0, 0, 0, 0});
+        local.emplace(node, uid);
+        node_of.push_back(node);
+        const auto [vi, vj] = st_pair(e.ref);
+        const std::uint32_t i = static_cast<std::uint32_t>(vi), j = static_cast<std::uint32_t>(vj);
+        if (V[i].on_box || V[j].on_box) {
+          sw.make_target(uid, lev);
+          used = true;
+        }
+        for (int side = 0; side < 2; ++side) {
+          const std::uint32_t moving = side == 0 ? i : j, fixed = side == 0 ? j : i;
+          for (int ed : vedges[moving]) {
+            const std::uint32_t other = static_cast<std::uint32_t>(edges[ed].u == static_cast<int>(moving) ? edges[ed].v : edges[ed].u);
+            const std::uint32_t nb = static_cast<std::uint32_t>(st_node(static_cast<int>(other), static_cast<int>(fixed)));
+            if (dip(fixed, static_cast<std::size_t>(ed))) {
+              const std::uint64_t ref = kDip | (static_cast<std::uint64_t>(ed) * nv + fixed);
+              heap.push_back({{st_wdist(ref).w, ref}, node});
+              std::push_heap(heap.begin(), heap.end(), heap_less);
+              continue;
+            }
+            const std::uint32_t nid = id_of(nb);
+            const Event ne{node_w(other, fixed), nb};
+            if (nid != kNone) {
+              used |= sw.unite(uid, nid, lev);
+            } else if (st_event_cmp(ne, e) > 0) {
+              // Active (it comes first in the exact order) but not reached: its component
+              // contains a target.
+              sw.make_target(uid, lev);
+              used = true;
+            } else {
+              heap.push_back({ne, node});
+              std::push_heap(heap.begin(), heap.end(), heap_less);
+            }
+          }
+        }
+      }
+      if (used) st_levels.push_back(e);
+    }
+    stats.stretching_nodes = N;
+    stats.stretching_events = processed;
+    stats.stretching_explored = node_of.size();
+    st_level.assign(N, kOwnLevel);
+    for (std::size_t k = 0; k < node_of.size(); ++k) {
+      const std::uint32_t lv = sw.node[k].level;
+      if (lv == Sweep::kNoLevel) throw std::logic_error("stretching exploration: a node never joined");
+      st_level[node_of[k]] = lv;
+    }
+    return;
+  }
   BigVector<Event> ev;
   ev.reserve(N + N / 2);
   // Node keys: dist2_pp is exactly symmetric in its arguments, so these are the doubles
@@ -760,7 +905,6 @@ void CagingQuery::Impl::build_stretching() {
   stats.stretching_nodes = N;
   stats.stretching_events = ev.size();
   Sweep sw(N);
-  const auto& vedges = vd.vertex_edges();
   for (const Event& e : ev) {
     const std::uint32_t lev = static_cast<std::uint32_t>(st_levels.size());
     bool used = false;
@@ -981,6 +1125,7 @@ CagingQuery CagingQuery::build(const Polygon& polygon, const TwoFingerOptions& o
     return CagingQuery(std::move(impl));
   }
   m.filtered_ties = options.filtered_ties;
+  m.st_explore = options.stretching_exploration;
   if (options.extremal_fast_path) {
     // Chapter 4: a squeezing (stretching) cage needs a minimum (maximum) grasp; without a
     // candidate the corresponding sweep would report nothing (proof: extremal_grasps.hpp).
@@ -1131,11 +1276,14 @@ QueryResult CagingQuery::query(const Point2& a, const Point2& b, const QueryOpti
       std::tie(p, q) = m.ascend(a, b, ta, tb);
     }
     const std::uint32_t lev = m.st_level[m.st_node(p, q)];
-    const double w = m.st_levels[lev].w;
-    auto witness = [&] { return filters ? m.witness_compare(m.st_wdist(m.st_levels[lev].ref).wit, a, b) : 2; };
-    const int c = m.compare_level(w, [&] { return m.st_exact(lev); }, d2, d2a, d2e, witness);
-    stretching = c < 0;
+    if (lev != Impl::kOwnLevel) {
+      const double w = m.st_levels[lev].w;
+      auto witness = [&] { return filters ? m.witness_compare(m.st_wdist(m.st_levels[lev].ref).wit, a, b) : 2; };
+      const int c = m.compare_level(w, [&] { return m.st_exact(lev); }, d2, d2a, d2e, witness);
+      stretching = c < 0;
+    }
     if (stretching) {
+      const double w = m.st_levels[lev].w;
       r.critical_min_distance.value = std::sqrt(w);
       if (qo.exact_values) r.critical_min_distance.squared = m.st_exact(lev).get_str();
     }
@@ -1183,6 +1331,7 @@ std::vector<ReportedNode> CagingQuery::stretching_report() const {
     for (std::size_t i = 0; i <= j; ++i) {
       const std::size_t node = m.st_node(static_cast<int>(i), static_cast<int>(j));
       const std::uint32_t lev = m.st_level[node];
+      if (lev == Impl::kOwnLevel) continue;  // never reached by the exploration: not caging
       const Event& e = m.st_levels[lev];
       if (e.ref == node) continue;  // joined the target at its own distance
       const WDist own = m.st_wdist(node);

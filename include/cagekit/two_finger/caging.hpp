@@ -31,6 +31,9 @@ struct TwoFingerOptions {
   /// Near ties of sort keys ordered by exact ordinate ranks and error-free double keys where
   /// they apply (false: rational arithmetic for every near tie; for testing the shortcut).
   bool filtered_ties = true;
+  /// Stretching levels by local exploration of the components born without a target
+  /// (output-sensitive; false: the sweep over all O(n^2) events). Same answers and reports.
+  bool stretching_exploration = true;
 };
 
 /// Which structure CagingQuery::build made (BuildStats::path).
@@ -91,6 +94,7 @@ struct BuildStats {
   BuildPath path = BuildPath::full;
   double seconds_extremal_scan = 0;    // the chapter 4 minimum/maximum grasp scan
   std::string minimum_witness, maximum_witness;  // first candidates found by the scan
+  std::size_t stretching_explored = 0;  // vertex pairs reached by the stretching exploration
 };
 
 /// The preprocessed query structure (Theorem 3.3.4): O(n^2) space, O(log n) query.
