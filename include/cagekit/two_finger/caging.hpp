@@ -85,7 +85,7 @@ struct ReportedNode {
 struct BuildStats {
   std::size_t vertices = 0, cells = 0, edges = 0;      // of the decomposition complex
   std::size_t squeezing_nodes = 0, squeezing_events = 0;
-  std::size_t stretching_nodes = 0, stretching_events = 0;
+  std::size_t stretching_nodes = 0, stretching_events = 0;  // events: processed (exploration) or all
   std::size_t exact_resolutions = 0;   // sort keys decided exactly in rationals (near ties)
   std::size_t keyed_resolutions = 0;   // near ties ordered exactly by error-free double keys
   double seconds_decomposition = 0, seconds_squeezing = 0, seconds_stretching = 0;
