@@ -1026,8 +1026,9 @@ int CagingQuery::Impl::ascend_corner(const P2<double>& start, const P2<double>& 
   // |error| < 40 eps M^2 (used: 256 eps M^2): all points lie in the box, so coordinates are
   // at most M and differences at most 2M in magnitude; the rounded ordinates of corners and of
   // `other` are within eps M of the exact ones, each computed difference within 3 eps M of the
-  // exact one, each product within 16 eps M^2, plus the rounding of the sum.
-  if (bval > 256 * kEps * M * M) return c.corner[best];
+  // exact one, each product within 16 eps M^2, plus the rounding of the sum. Underflow (tiny
+  // polygons) adds at most 2^-1075 per operation: the 2^-1066 term.
+  if (bval > 256 * kEps * M * M + 0x1p-1066) return c.corner[best];
   // Near zero: start on a side with `other` straight behind it. Exact signs, by expansions
   // when all coordinates are doubles, else in rationals.
   using expansion::exact_range;

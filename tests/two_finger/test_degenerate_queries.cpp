@@ -146,3 +146,27 @@ TEST(TwoFingerDegenerate, ExpansionSignsAreExact) {
   }
   EXPECT_GT(zero, 2000);  // exact zeros are really tested
 }
+
+// Power-of-two scalings are exact and never change a verdict; at 2^-600 the squared distances
+// underflow and every double filter must give way to exact arithmetic (expansions outside
+// their range fall back to GMP).
+TEST(TwoFingerDegenerate, ExtremeScalesKeepTheVerdictsOfDegeneratePlacements) {
+  std::mt19937_64 rng(test::test_seed(47));
+  std::vector<Point2> hv = {{0, 0}, {3, 0}, {3, 4}, {7, 4}, {7, 0}, {10, 0}, {10, 10}, {7, 10}, {7, 6}, {3, 6}, {3, 10}, {0, 10}};
+  const Polygon p = poly(hv);
+  const auto q = CagingQuery::build(p);
+  const auto pl = degenerate_placements(p, q, rng, 25);
+  std::size_t caging = 0;
+  for (int e : {-600, -200, 150}) {
+    std::vector<Point2> sv;
+    for (const auto& v : hv) sv.push_back({std::ldexp(v.x, e), std::ldexp(v.y, e)});
+    const auto qs = CagingQuery::build(poly(sv));
+    for (const auto& [a, b] : pl) {
+      const Point2 as{std::ldexp(a.x, e), std::ldexp(a.y, e)}, bs{std::ldexp(b.x, e), std::ldexp(b.y, e)};
+      const auto r = q.query(a, b), s = qs.query(as, bs);
+      ASSERT_EQ(r.kind, s.kind) << "scale 2^" << e << " (" << a.x << "," << a.y << ") (" << b.x << "," << b.y << ")";
+      caging += r.caging;
+    }
+  }
+  EXPECT_GT(caging, 10u);
+}
