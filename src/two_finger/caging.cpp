@@ -13,7 +13,6 @@
 #include <cmath>
 #include <limits>
 #include <map>
-#include <unordered_map>
 #include <numeric>
 #include <string>
 #include <tuple>
@@ -805,13 +804,12 @@ void CagingQuery::Impl::build_stretching() {
       }
     auto heap_less = [this](const Item& a, const Item& b) { return st_event_cmp(a.e, b.e) < 0; };
     std::make_heap(heap.begin(), heap.end(), heap_less);
-    std::unordered_map<std::uint32_t, std::uint32_t> local;  // explored node -> union-find id
-    std::vector<std::uint32_t> node_of;                       // union-find id -> node
+    // st_level doubles as the map explored node -> union-find id (kOwnLevel: not reached);
+    // the levels replace the ids at the end.
+    st_level.assign(N, kOwnLevel);
+    std::vector<std::uint32_t> node_of;  // union-find id -> node
     Sweep sw(0);
-    auto id_of = [&](std::uint32_t node) {
-      const auto it = local.find(node);
-      return it == local.end() ? kNone : it->second;
-    };
+    auto id_of = [&](std::uint32_t node) { return st_level[node] == kOwnLevel ? kNone : st_level[node]; };
     std::size_t processed = 0;
     while (!heap.empty()) {
       std::pop_heap(heap.begin(), heap.end(), heap_less);
@@ -841,7 +839,7 @@ void CagingQuery::Impl::build_stretching() {
         if (id_of(node) != kNone) continue;  // already activated (pushed more than once)
         const std::uint32_t uid = static_cast<std::uint32_t>(sw.node.size());
         sw.node.push_back({uid, uid, Sweep::kNoLevel, 0, 0, 0, 0});
-        local.emplace(node, uid);
+        st_level[node] = uid;
         node_of.push_back(node);
         const auto [vi, vj] = st_pair(e.ref);
         const std::uint32_t i = static_cast<std::uint32_t>(vi), j = static_cast<std::uint32_t>(vj);
@@ -881,7 +879,6 @@ void CagingQuery::Impl::build_stretching() {
     stats.stretching_nodes = N;
     stats.stretching_events = processed;
     stats.stretching_explored = node_of.size();
-    st_level.assign(N, kOwnLevel);
     for (std::size_t k = 0; k < node_of.size(); ++k) {
       const std::uint32_t lv = sw.node[k].level;
       if (lv == Sweep::kNoLevel) throw std::logic_error("stretching exploration: a node never joined");
