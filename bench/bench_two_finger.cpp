@@ -4,7 +4,8 @@
 // time per placement, `query` against `check` (the certifier) on the same placements, and the
 // chapter 4 scan against the sweeps it skips. Medians of repeated runs (the machine is shared:
 // CPU times of this process, not wall times).
-// Run: build/bench/bench_two_finger [--quick] [--only=builds|queries|chapter4|check|big]
+// Run: build/bench/bench_two_finger [--quick] [--only=builds|queries|degenerate|chapter4|output|check|big]
+//      [--profile=vertex|edge|wall|tie|mixed]
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -93,7 +94,7 @@ void bench_builds(bool big, bool quick, bool big_only = false) {
   std::vector<double> cn, ct;
   for (const Case& c : cases) {
     const Polygon p = test::load_shape(c.sub, c.file);
-    const int reps = quick ? 1 : p.size() <= 250 ? 7 : p.size() <= 1100 ? 5 : 1;
+    const int reps = quick ? 1 : p.size() <= 250 ? 7 : p.size() <= 1100 ? 5 : 3;
     std::vector<double> cpu, wall;
     two_finger::BuildStats st;
     for (int r = 0; r < reps; ++r) {
@@ -138,6 +139,128 @@ void bench_queries(bool quick) {
     }
     std::printf("%-24s n=%5zu  %.3f us/placement  (caging fraction %.3f)\n", c.file, p.size(), 1e6 * median(per),
                 static_cast<double>(caging) / static_cast<double>(total));
+  }
+}
+
+// Degenerate placements at n ~ 1000 (and the U glyph): the cases that leave the generic
+// floating-point path of the query. Sets of 1024 placements each:
+//   vertex  both fingers exactly on polygon vertices (ties with the vertex pairs' own levels);
+//   edge    both fingers exactly on polygon edges (points a + t (b - a), t = k/8, kept when
+//           exactly on the boundary);
+//   wall    a on the vertical line through a polygon vertex, b on the same vertical line
+//           (vertically aligned, on slab boundaries);
+//   tie     a on a polygon vertex, b at the same ordinate on the vertical line of another
+//           vertex: |ab| is a horizontal gap between two abscissae, exactly the kind of
+//           value the squeezing levels take;
+//   mixed   a on a vertex, b on an edge.
+// Median over 7 passes of the per-placement mean CPU time; the exact path (exact_only) is
+// timed on the same placements for comparison, and every answer is checked against it.
+struct DegenerateSets {
+  std::vector<std::pair<std::string, std::vector<std::pair<Point2, Point2>>>> sets;
+};
+DegenerateSets degenerate_sets(const Polygon& p, std::mt19937_64& rng, std::size_t count) {
+  const std::size_t n = p.size();
+  std::uniform_int_distribution<std::size_t> uv(0, n - 1);
+  const auto& bb = p.bbox();
+  std::uniform_real_distribution<double> uy(bb.ymin, bb.ymax), u01(0, 1);
+  auto on_edge = [&]() {
+    for (;;) {
+      const std::size_t i = uv(rng);
+      const Point2 a = p.vertex(i), b = p.vertex(i + 1);
+      const double t = static_cast<double>(1 + rng() % 7) / 8.0;
+      const Point2 x{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)};
+      if (p.locate(x) == 0) return x;
+    }
+  };
+  auto on_wall = [&](double x) {
+    for (;;) {
+      const Point2 q{x, uy(rng)};
+      if (p.locate(q) >= 0) return q;
+    }
+  };
+  DegenerateSets d;
+  std::vector<std::pair<Point2, Point2>> s;
+  for (std::size_t k = 0; k < count; ++k) s.push_back({p.vertex(uv(rng)), p.vertex(uv(rng))});
+  d.sets.push_back({"vertex", s});
+  s.clear();
+  for (std::size_t k = 0; k < count; ++k) s.push_back({on_edge(), on_edge()});
+  d.sets.push_back({"edge", s});
+  s.clear();
+  for (std::size_t k = 0; k < count; ++k) {
+    const double x = p.vertex(uv(rng)).x;
+    s.push_back({on_wall(x), on_wall(x)});
+  }
+  d.sets.push_back({"wall", s});
+  s.clear();
+  while (s.size() < count) {
+    const Point2 a = p.vertex(uv(rng));
+    const Point2 b{p.vertex(uv(rng)).x, a.y};
+    if (p.locate(b) >= 0) s.push_back({a, b});
+  }
+  d.sets.push_back({"tie", s});
+  s.clear();
+  for (std::size_t k = 0; k < count; ++k) s.push_back({p.vertex(uv(rng)), on_edge()});
+  d.sets.push_back({"mixed", s});
+  return d;
+}
+
+// --profile=SET: only the default query on one degenerate set of Italy n = 972, ~50 passes
+// (for perf record).
+void profile_degenerate(const std::string& set) {
+  const Polygon p = test::load_shape("countries", "italy_ITA_n972.json");
+  const auto q = two_finger::CagingQuery::build(p);
+  std::mt19937_64 rng(5);
+  const DegenerateSets d = degenerate_sets(p, rng, 1024);
+  for (const auto& [name, pl] : d.sets) {
+    if (name != set) continue;
+    const double c0 = cpu_now();
+    std::size_t caging = 0;
+    for (int pass = 0; pass < 50; ++pass)
+      for (const auto& [a, b] : pl) caging += q.query(a, b).caging;
+    std::printf("%s: %.3f us/placement (%zu caging)\n", name.c_str(), 1e6 * (cpu_now() - c0) / (50.0 * pl.size()), caging);
+  }
+}
+
+void bench_degenerate(bool quick) {
+  std::printf("\n== degenerate placements: query time per placement, median of 7 passes (CPU) ==\n");
+  std::printf("%-24s %5s %-7s %12s %12s %8s %9s %s\n", "shape", "n", "set", "default_us", "exact_us", "ratio",
+              "caging", "agree");
+  for (const Case& c : {Case{"countries", "italy_ITA_n972.json"}, Case{"countries", "japan_JPN_n1012.json"},
+                        Case{"countries", "norway_NOR_n989.json"}, Case{"glyphs", "dejavusans_u0055_U_n114.json"}}) {
+    const Polygon p = test::load_shape(c.sub, c.file);
+    const auto q = two_finger::CagingQuery::build(p);
+    std::mt19937_64 rng(5);
+    const DegenerateSets d = degenerate_sets(p, rng, quick ? 256 : 1024);
+    two_finger::QueryOptions exact;
+    exact.exact_only = true;
+    for (const auto& [name, pl] : d.sets) {
+      auto time = [&](const two_finger::QueryOptions& o) {
+        std::vector<double> per;
+        for (int pass = 0; pass < (quick ? 1 : 7); ++pass) {
+          const double c0 = cpu_now();
+          std::size_t sink = 0;
+          for (const auto& [a, b] : pl) sink += q.query(a, b, o).caging;
+          per.push_back((cpu_now() - c0) / static_cast<double>(pl.size()));
+          if (sink == 0xffffffff) std::printf(" ");
+        }
+        return median(per);
+      };
+      const double td = time({}), te = time(exact);
+      std::size_t caging = 0, agree = 0;
+      two_finger::QueryOptions ev;
+      ev.exact_values = true;
+      two_finger::QueryOptions eev = exact;
+      eev.exact_values = true;
+      for (const auto& [a, b] : pl) {
+        const auto r1 = q.query(a, b, ev), r2 = q.query(a, b, eev);
+        caging += r1.caging;
+        agree += r1.kind == r2.kind && r1.critical_max_distance.squared == r2.critical_max_distance.squared &&
+                 r1.critical_min_distance.squared == r2.critical_min_distance.squared;
+      }
+      std::printf("%-24s %5zu %-7s %12.3f %12.3f %8.1f %9zu %zu/%zu\n", c.file, p.size(), name.c_str(), 1e6 * td,
+                  1e6 * te, te / td, caging, agree, pl.size());
+      std::fflush(stdout);
+    }
   }
 }
 
@@ -204,6 +327,28 @@ void bench_query_vs_check(bool quick) {
   }
 }
 
+// Output size against the quadratic structure (the quantity an output-sensitive algorithm,
+// thesis section 4.4, would be charged for): reported caging cell pairs / vertex pairs
+// (the thesis's c, as nodes of this structure) against all nodes, and the chapter 4 scan.
+void bench_output_size() {
+  std::printf("\n== output size: reported caging nodes vs all nodes ==\n");
+  std::printf("%-36s %5s %10s %10s %8s %10s %10s %8s\n", "shape", "n", "sq_nodes", "sq_caging", "sq_%", "st_nodes",
+              "st_caging", "st_%");
+  std::vector<Case> cases = {{"countries", "italy_ITA_n200.json"},   {"countries", "japan_JPN_n200.json"},
+                             {"countries", "norway_NOR_n197.json"},  {"glyphs", "dejavusans-bold_u0047_G_n494.json"},
+                             {"glyphs", "dejavusans_u0055_U_n114.json"}, {"countries", "italy_ITA_n972.json"},
+                             {"countries", "japan_JPN_n1012.json"},  {"countries", "norway_NOR_n989.json"}};
+  for (const Case& c : cases) {
+    const Polygon p = test::load_shape(c.sub, c.file);
+    const auto s = two_finger::caging_set(p);
+    auto pct = [](std::size_t a, std::size_t b) { return b ? 100.0 * static_cast<double>(a) / static_cast<double>(b) : 0.0; };
+    std::printf("%-36s %5zu %10zu %10zu %8.3f %10zu %10zu %8.3f\n", c.file, p.size(), s.stats.squeezing_nodes,
+                s.squeezing_nodes, pct(s.squeezing_nodes, s.stats.squeezing_nodes), s.stats.stretching_nodes,
+                s.stretching_nodes, pct(s.stretching_nodes, s.stats.stretching_nodes));
+    std::fflush(stdout);
+  }
+}
+
 // Chapter 4: the minimum/maximum grasp scan against the sweeps it lets the build skip.
 void bench_chapter4(bool quick) {
   std::printf("\n== chapter 4 scan: build with the scan vs the full structure, median CPU seconds ==\n");
@@ -257,17 +402,24 @@ void bench_chapter4(bool quick) {
 
 int main(int argc, char** argv) {
   bool quick = false;
-  std::string only;  // --only=builds|queries|chapter4|check|big
+  std::string only, profile;  // --only=builds|queries|degenerate|chapter4|output|check|big
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--quick") quick = true;
     if (a.rfind("--only=", 0) == 0) only = a.substr(7);
+    if (a.rfind("--profile=", 0) == 0) profile = a.substr(10);
+  }
+  if (!profile.empty()) {
+    profile_degenerate(profile);
+    return 0;
   }
   const char* big = std::getenv("CAGEKIT_BENCH_BIG");
   if (only.empty() || only == "builds") bench_builds(big && std::string(big) == "1", quick);
   if (only == "big") bench_builds(true, quick, true);  // only the n ~ 5000 cases (about 3 GB)
   if (only.empty() || only == "queries") bench_queries(quick);
+  if (only.empty() || only == "degenerate") bench_degenerate(quick);
   if (only.empty() || only == "chapter4") bench_chapter4(quick);
+  if (only.empty() || only == "output") bench_output_size();
   if (only.empty() || only == "check") bench_query_vs_check(quick);
   return 0;
 }

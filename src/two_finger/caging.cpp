@@ -17,11 +17,17 @@
 #include <string>
 #include <tuple>
 #include <stdexcept>
+#include <cstdlib>
+#include <memory>
+#ifdef __linux__
+#include <sys/mman.h>
+#endif
 
 #include "cagekit/geometry/errors.hpp"
 #include "cagekit/geometry/predicates.hpp"
 #include "cagekit/geometry/vertical_decomposition.hpp"
 #include "cagekit/two_finger/extremal_grasps.hpp"
+#include "../geometry/expansion.hpp"
 
 namespace cagekit::two_finger {
 
@@ -92,55 +98,107 @@ struct WDist {
   bool sure = true;
 };
 
+/// Allocator for the O(n^2) arrays of the build: blocks of 64 MB and more are aligned to 2 MB
+/// and marked for transparent huge pages (Linux; the sweeps access them at random, and with
+/// 4 KB pages nearly every access also misses the TLB at n ~ 5000). Smaller blocks and other
+/// systems: the default allocator.
+template <class T>
+struct BigAllocator {
+  using value_type = T;
+  static constexpr std::size_t kBig = std::size_t{64} << 20, kAlign = std::size_t{2} << 20;
+  BigAllocator() = default;
+  template <class U>
+  BigAllocator(const BigAllocator<U>&) {}
+  T* allocate(std::size_t n) {
+    const std::size_t bytes = n * sizeof(T);
+#ifdef __linux__
+    if (bytes >= kBig) {
+      void* p = std::aligned_alloc(kAlign, (bytes + kAlign - 1) / kAlign * kAlign);
+      if (!p) throw std::bad_alloc();
+      madvise(p, bytes, MADV_HUGEPAGE);  // advisory: ignored where not available
+      return static_cast<T*>(p);
+    }
+#endif
+    return std::allocator<T>().allocate(n);
+  }
+  void deallocate(T* p, std::size_t n) {
+#ifdef __linux__
+    if (n * sizeof(T) >= kBig) {
+      std::free(p);
+      return;
+    }
+#endif
+    std::allocator<T>().deallocate(p, n);
+  }
+  template <class U>
+  bool operator==(const BigAllocator<U>&) const { return true; }
+  template <class U>
+  bool operator!=(const BigAllocator<U>&) const { return false; }
+};
+template <class T>
+using BigVector = std::vector<T, BigAllocator<T>>;
+
 /// Union-find over nodes with circular member lists and a "target" flag per root (Kruskal
 /// sweep; the "maximal report" of section 3.3 assigns a level to all members of a component
-/// when it first joins the target).
+/// when it first joins the target). All per-node fields in one 16-byte record: the sweeps
+/// touch nodes in the (random) order of their weights, and one cache line per node visit
+/// instead of one per field is what the n ~ 5000 build needs (docs/performance.md). Union by
+/// rank (which root survives does not change any level: a component's levels are assigned to
+/// all its members at once).
 struct Sweep {
-  std::vector<std::uint32_t> parent, next, size;
-  std::vector<std::uint8_t> target;
-  std::vector<std::uint32_t> level;  // per node; kNoLevel until it joins the target
+  struct Node {
+    std::uint32_t parent, next, level;
+    std::uint8_t rank, target, active, pad;
+  };
+  BigVector<Node> node;
   static constexpr std::uint32_t kNoLevel = 0xffffffffu;
 
-  explicit Sweep(std::size_t n) : parent(n), next(n), size(n, 1), target(n, 0), level(n, kNoLevel) {
-    std::iota(parent.begin(), parent.end(), 0u);
-    std::iota(next.begin(), next.end(), 0u);
+  explicit Sweep(std::size_t n) : node(n) {
+    for (std::size_t k = 0; k < n; ++k)
+      node[k] = {static_cast<std::uint32_t>(k), static_cast<std::uint32_t>(k), kNoLevel, 0, 0, 0, 0};
   }
   std::uint32_t find(std::uint32_t x) {
-    while (parent[x] != x) {
-      parent[x] = parent[parent[x]];
-      x = parent[x];
+    while (node[x].parent != x) {
+      node[x].parent = node[node[x].parent].parent;
+      x = node[x].parent;
     }
     return x;
   }
   void assign(std::uint32_t root, std::uint32_t lev) {
     std::uint32_t x = root;
     do {
-      level[x] = lev;
-      x = next[x];
+      node[x].level = lev;
+      x = node[x].next;
     } while (x != root);
   }
   /// Make the component of u a target at level lev (assigning it to the members).
   void make_target(std::uint32_t u, std::uint32_t lev) {
     const std::uint32_t r = find(u);
-    if (target[r]) return;
+    if (node[r].target) return;
     assign(r, lev);
-    target[r] = 1;
+    node[r].target = 1;
   }
   /// Join u and v at level lev. Returns true when a non-target component joined the target.
   bool unite(std::uint32_t u, std::uint32_t v, std::uint32_t lev) {
     std::uint32_t ru = find(u), rv = find(v);
     if (ru == rv) return false;
     bool reported = false;
-    if (target[ru] != target[rv]) {
-      assign(target[ru] ? rv : ru, lev);
+    if (node[ru].target != node[rv].target) {
+      assign(node[ru].target ? rv : ru, lev);
       reported = true;
     }
-    if (size[ru] < size[rv]) std::swap(ru, rv);
-    parent[rv] = ru;
-    size[ru] += size[rv];
-    std::swap(next[ru], next[rv]);
-    target[ru] = target[ru] | target[rv];
+    if (node[ru].rank < node[rv].rank) std::swap(ru, rv);
+    node[rv].parent = ru;
+    if (node[ru].rank == node[rv].rank) ++node[ru].rank;
+    std::swap(node[ru].next, node[rv].next);
+    node[ru].target = node[ru].target | node[rv].target;
     return reported;
+  }
+  /// The levels, node by node (the kept part of the structure).
+  std::vector<std::uint32_t> levels() const {
+    std::vector<std::uint32_t> out(node.size());
+    for (std::size_t k = 0; k < node.size(); ++k) out[k] = node[k].level;
+    return out;
   }
 };
 
@@ -184,6 +242,7 @@ struct CagingQuery::Impl {
   bool fast_path = false;
   bool sq_skip = false, st_skip = false;  // sweeps proven empty by the chapter 4 scan
   bool filtered_ties = true;
+  bool st_explore = true;  // output-sensitive stretching sweep (TwoFingerOptions::stretching_exploration)
   BuildStats stats;
   double err = 0;  // absolute error bound of every double squared distance below (see docs)
 
@@ -196,6 +255,22 @@ struct CagingQuery::Impl {
   // dip edges (ref = kDip | edge * V + q).
   static constexpr std::uint64_t kDip = 1ull << 63;
   std::vector<std::uint32_t> st_level;
+  // Level of a node never reached by the exploration: its component contains a target at its
+  // own weight (critical minimum distance >= |pq|: not stretching caging at any query).
+  static constexpr std::uint32_t kOwnLevel = 0xfffffffeu;
+  // Stretching node of the vertex pair {p, q}: pair_index of their ranks in a Hilbert order
+  // of the vertices, so that a vertex pair and its neighbours along edges of the complex (one
+  // finger moves to an adjacent vertex) are mostly close in memory; st_pair inverts it
+  // (vertex ids, smaller first).
+  std::vector<std::uint32_t> st_rank, st_vertex;
+  std::size_t st_node(int p, int q) const {
+    return pair_index(st_rank[static_cast<std::size_t>(p)], st_rank[static_cast<std::size_t>(q)]);
+  }
+  std::pair<int, int> st_pair(std::uint64_t node) const {
+    const auto [i, j] = pair_of(node);
+    const int p = static_cast<int>(st_vertex[i]), q = static_cast<int>(st_vertex[j]);
+    return {std::min(p, q), std::max(p, q)};
+  }
   std::vector<Event> st_levels;
 
   Impl(const Polygon& p) : polygon(p) {}
@@ -452,8 +527,8 @@ struct CagingQuery::Impl {
       const VdEdge& e = vd.edges()[r / V];
       m.wit = {static_cast<int>(r % V), e.u, e.v};
     } else {
-      const auto [i, j] = pair_of(ref);
-      m.wit = {static_cast<int>(i), static_cast<int>(j), static_cast<int>(j)};
+      const auto [i, j] = st_pair(ref);
+      m.wit = {i, j, j};
     }
     m.w = dist2_ps(D[m.wit.p], D[m.wit.a], D[m.wit.b]);
     return m;
@@ -463,24 +538,27 @@ struct CagingQuery::Impl {
   Exact st_exact(std::uint32_t lev) const { return st_exact_ref(st_levels[lev].ref); }
 
   /// sign(level - d2) where level's double is w with |w - exact| <= err.
-  template <class F, class G>
-  int compare_level(double w, const F& exact, const G& d2, double d2_approx, double d2_err) const {
+  template <class F, class G, class H>
+  int compare_level(double w, const F& exact, const G& d2, double d2_approx, double d2_err, const H& witness) const {
     const double slack = err + d2_err;
     if (w - d2_approx > slack) return 1;
     if (d2_approx - w > slack) return -1;
+    const int c = witness();  // exact without GMP for the common witnesses, 2 otherwise
+    if (c != 2) return c;
     return sgn(exact() - d2());
   }
 
   void build_squeezing();
   void build_stretching();
-  void sort_events(std::vector<Event>& ev, bool decreasing, bool squeezing);
+  int st_event_cmp(const Event& a, const Event& b) const;
+  void sort_events(BigVector<Event>& ev, bool decreasing, bool squeezing);
   std::pair<int, int> ascend(const Point2& a, const Point2& b, int ca, int cb) const;
-  int ascend_fast(const P2<double>& start, const P2<double>& other, int cell) const;
-  std::vector<std::array<int, 4>> corner_pos;  // per cell: index of each corner in its boundary
+  int ascend_corner(const P2<double>& start, const P2<double>& other, int other_vertex, int cell) const;
+  int witness_compare(const Witness& w, const Point2& a, const Point2& b) const;
   double M = 0;                                 // coordinate scale (box)
 };
 
-void CagingQuery::Impl::sort_events(std::vector<Event>& ev, bool decreasing, bool squeezing) {
+void CagingQuery::Impl::sort_events(BigVector<Event>& ev, bool decreasing, bool squeezing) {
   // Sort by the double key, then order exactly every run of keys within 2*err of their
   // neighbours (keys further apart are ordered correctly by their doubles). Inside a run,
   // events with the same witness have the same exact value; exact arithmetic runs once per
@@ -592,7 +670,7 @@ void CagingQuery::Impl::build_squeezing() {
   // An event whose wall meets t (t contains an endpoint of the wall: cells and edges of the
   // complex meet in common faces) joins two target nodes: skip it.
   std::vector<std::uint8_t> touches(C, 0);
-  std::vector<Event> ev;
+  BigVector<Event> ev;
   ev.reserve(interior_edges.size() * C);
   for (std::size_t k = 0; k < interior_edges.size(); ++k) {
     const VdEdge& w = edges[interior_edges[k]];
@@ -614,9 +692,28 @@ void CagingQuery::Impl::build_squeezing() {
     const std::uint32_t lev = static_cast<std::uint32_t>(sq_levels.size());
     if (sw.unite(u, v, lev)) sq_levels.push_back(e);
   }
+  sq_level = sw.levels();
   for (std::size_t k = 0; k < N; ++k)
-    if (sw.level[k] == Sweep::kNoLevel) throw std::logic_error("squeezing sweep: a node never joined");
-  sq_level = std::move(sw.level);
+    if (sq_level[k] == Sweep::kNoLevel) throw std::logic_error("squeezing sweep: a node never joined");
+}
+
+// Exact order of stretching events (sign of value(a) - value(b)), ties of exact values broken
+// by ref: the order sort_events produces, up to the order among exactly equal values (which
+// changes no level value). Doubles decide when the keys are more than 2 err apart; otherwise
+// error-free keys or exact values of the witnesses.
+int CagingQuery::Impl::st_event_cmp(const Event& a, const Event& b) const {
+  if (a.w - b.w > 2 * err) return 1;
+  if (b.w - a.w > 2 * err) return -1;
+  if (a.ref == b.ref) return 0;
+  const Witness wa = st_wdist(a.ref).wit, wb = st_wdist(b.ref).wit;
+  int c = 0;
+  if (!(wa == wb)) {
+    std::pair<double, double> ka, kb;
+    if (filtered_ties && diff_key(wa, ka) && diff_key(wb, kb)) c = ka < kb ? -1 : kb < ka ? 1 : 0;
+    else c = sgn(exact_ps(wa) - exact_ps(wb));
+  }
+  if (c != 0) return c;
+  return a.ref < b.ref ? 1 : -1;
 }
 
 void CagingQuery::Impl::build_stretching() {
@@ -644,10 +741,157 @@ void CagingQuery::Impl::build_stretching() {
     // Exact: the projection is strictly inside iff the nearest feature is the interior.
     return exact_branch(static_cast<int>(q), u, w) == 2;
   };
-  std::vector<Event> ev;
+  {
+    // Hilbert order of the vertices on a 2^16 grid over the box (any order is correct; this
+    // one keeps neighbours in the complex close, see st_node).
+    auto hilbert = [](std::uint32_t x, std::uint32_t y) {
+      std::uint64_t d = 0;
+      for (std::uint32_t s = 1u << 15; s > 0; s >>= 1) {
+        const std::uint32_t rx = (x & s) ? 1 : 0, ry = (y & s) ? 1 : 0;
+        d += static_cast<std::uint64_t>(s) * s * ((3 * rx) ^ ry);
+        if (ry == 0) {
+          if (rx == 1) x = 0xffffu - x, y = 0xffffu - y;
+          std::swap(x, y);
+        }
+      }
+      return d;
+    };
+    auto grid = [](double v, double lo, double hi) {
+      const double t = (v - lo) / (hi - lo) * 65535.0;
+      return static_cast<std::uint32_t>(std::clamp(t, 0.0, 65535.0));
+    };
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> key(nv);
+    for (std::size_t v = 0; v < nv; ++v)
+      key[v] = {hilbert(grid(D[v].x, box.xmin, box.xmax), grid(D[v].y, box.ymin, box.ymax)), static_cast<std::uint32_t>(v)};
+    std::sort(key.begin(), key.end());
+    st_rank.assign(nv, 0);
+    st_vertex.assign(nv, 0);
+    for (std::size_t r = 0; r < nv; ++r) st_vertex[r] = key[r].second, st_rank[key[r].second] = static_cast<std::uint32_t>(r);
+  }
+  const auto& vedges = vd.vertex_edges();
+  if (st_explore) {
+    // Output-sensitive variant (docs/two-finger.md, "Stretching by local exploration"): the
+    // same events in the same exact order, but only those of components that are born
+    // without a target, each explored from its birth node until it first touches a target or
+    // a node it has not reached (whose component then contains a target).
+    auto node_w = [&](std::uint32_t p, std::uint32_t q) { return dist2_pp(D[std::min(p, q)], D[std::max(p, q)]); };
+    // Possible births: non-target nodes without a flat edge to a neighbour whose key is more
+    // than 2 err larger (such a neighbour certainly comes first and is active at activation).
+    // A superset of the births is enough: a non-birth seed just joins what it touches.
+    struct Item {
+      Event e;
+      std::uint32_t origin;  // explored node that pushed it (kNone: a seed)
+    };
+    constexpr std::uint32_t kNone = 0xffffffffu;
+    std::vector<Item> heap;
+    for (std::uint32_t j = 0; j < nv; ++j)
+      for (std::uint32_t i = 0; i <= j; ++i) {
+        const std::uint32_t p = st_vertex[i], q = st_vertex[j];
+        if (V[p].on_box || V[q].on_box) continue;
+        const double w = node_w(p, q);
+        bool seed = true;
+        for (int side = 0; side < 2 && seed; ++side) {
+          const std::uint32_t moving = side == 0 ? p : q, fixed = side == 0 ? q : p;
+          for (int ed : vedges[moving]) {
+            const std::uint32_t other = static_cast<std::uint32_t>(edges[ed].u == static_cast<int>(moving) ? edges[ed].v : edges[ed].u);
+            if (node_w(other, fixed) > w + 2 * err && !dip(fixed, static_cast<std::size_t>(ed))) {
+              seed = false;
+              break;
+            }
+          }
+        }
+        if (seed) heap.push_back({{w, pair_index(i, j)}, kNone});
+      }
+    auto heap_less = [this](const Item& a, const Item& b) { return st_event_cmp(a.e, b.e) < 0; };
+    std::make_heap(heap.begin(), heap.end(), heap_less);
+    // st_level doubles as the map explored node -> union-find id (kOwnLevel: not reached);
+    // the levels replace the ids at the end.
+    st_level.assign(N, kOwnLevel);
+    std::vector<std::uint32_t> node_of;  // union-find id -> node
+    Sweep sw(0);
+    auto id_of = [&](std::uint32_t node) { return st_level[node] == kOwnLevel ? kNone : st_level[node]; };
+    std::size_t processed = 0;
+    while (!heap.empty()) {
+      std::pop_heap(heap.begin(), heap.end(), heap_less);
+      const Item it = heap.back();
+      heap.pop_back();
+      const Event& e = it.e;
+      // Events of components that already contain a target change no level: skipped (an
+      // event that also concerns a non-target explored component was pushed by it too).
+      const std::uint32_t oid = it.origin == kNone ? kNone : id_of(it.origin);
+      if (oid != kNone && sw.node[sw.find(oid)].target) continue;
+      const std::uint32_t lev = static_cast<std::uint32_t>(st_levels.size());
+      bool used = false;
+      ++processed;
+      if (e.ref & kDip) {
+        const std::uint64_t r = e.ref & ~kDip;
+        const VdEdge& g = edges[r / nv];
+        const int q = static_cast<int>(r % nv);
+        const std::uint32_t n1 = static_cast<std::uint32_t>(st_node(g.u, q)), n2 = static_cast<std::uint32_t>(st_node(g.v, q));
+        const std::uint32_t other = n1 == it.origin ? n2 : n1;
+        // The other end is active (a dip weight is below both end weights): explored, or in
+        // a component with a target.
+        const std::uint32_t yid = id_of(other);
+        if (yid != kNone) used = sw.unite(oid, yid, lev);
+        else sw.make_target(oid, lev), used = true;
+      } else {
+        const std::uint32_t node = static_cast<std::uint32_t>(e.ref);
+        if (id_of(node) != kNone) continue;  // already activated (pushed more than once)
+        const std::uint32_t uid = static_cast<std::uint32_t>(sw.node.size());
+        sw.node.push_back({uid, uid, Sweep::kNoLevel, 0, 0, 0, 0});
+        st_level[node] = uid;
+        node_of.push_back(node);
+        const auto [vi, vj] = st_pair(e.ref);
+        const std::uint32_t i = static_cast<std::uint32_t>(vi), j = static_cast<std::uint32_t>(vj);
+        if (V[i].on_box || V[j].on_box) {
+          sw.make_target(uid, lev);
+          used = true;
+        }
+        for (int side = 0; side < 2; ++side) {
+          const std::uint32_t moving = side == 0 ? i : j, fixed = side == 0 ? j : i;
+          for (int ed : vedges[moving]) {
+            const std::uint32_t other = static_cast<std::uint32_t>(edges[ed].u == static_cast<int>(moving) ? edges[ed].v : edges[ed].u);
+            const std::uint32_t nb = static_cast<std::uint32_t>(st_node(static_cast<int>(other), static_cast<int>(fixed)));
+            if (dip(fixed, static_cast<std::size_t>(ed))) {
+              const std::uint64_t ref = kDip | (static_cast<std::uint64_t>(ed) * nv + fixed);
+              heap.push_back({{st_wdist(ref).w, ref}, node});
+              std::push_heap(heap.begin(), heap.end(), heap_less);
+              continue;
+            }
+            const std::uint32_t nid = id_of(nb);
+            const Event ne{node_w(other, fixed), nb};
+            if (nid != kNone) {
+              used |= sw.unite(uid, nid, lev);
+            } else if (st_event_cmp(ne, e) > 0) {
+              // Active (it comes first in the exact order) but not reached: its component
+              // contains a target.
+              sw.make_target(uid, lev);
+              used = true;
+            } else {
+              heap.push_back({ne, node});
+              std::push_heap(heap.begin(), heap.end(), heap_less);
+            }
+          }
+        }
+      }
+      if (used) st_levels.push_back(e);
+    }
+    stats.stretching_nodes = N;
+    stats.stretching_events = processed;
+    stats.stretching_explored = node_of.size();
+    for (std::size_t k = 0; k < node_of.size(); ++k) {
+      const std::uint32_t lv = sw.node[k].level;
+      if (lv == Sweep::kNoLevel) throw std::logic_error("stretching exploration: a node never joined");
+      st_level[node_of[k]] = lv;
+    }
+    return;
+  }
+  BigVector<Event> ev;
   ev.reserve(N + N / 2);
+  // Node keys: dist2_pp is exactly symmetric in its arguments, so these are the doubles
+  // st_wdist and the neighbour test below compute for the same pair.
   for (std::size_t j = 0; j < nv; ++j)
-    for (std::size_t i = 0; i <= j; ++i) ev.push_back({dist2_pp(D[i], D[j]), pair_index(i, j)});
+    for (std::size_t i = 0; i <= j; ++i) ev.push_back({dist2_pp(D[st_vertex[i]], D[st_vertex[j]]), pair_index(i, j)});
   for (std::size_t e = 0; e < edges.size(); ++e)
     for (std::size_t q = 0; q < nv; ++q)
       if (dip(q, e)) {
@@ -658,8 +902,6 @@ void CagingQuery::Impl::build_stretching() {
   stats.stretching_nodes = N;
   stats.stretching_events = ev.size();
   Sweep sw(N);
-  std::vector<std::uint8_t> active(N, 0);
-  const auto& vedges = vd.vertex_edges();
   for (const Event& e : ev) {
     const std::uint32_t lev = static_cast<std::uint32_t>(st_levels.size());
     bool used = false;
@@ -667,33 +909,38 @@ void CagingQuery::Impl::build_stretching() {
       const std::uint64_t r = e.ref & ~kDip;
       const VdEdge& g = edges[r / nv];
       const std::uint32_t q = static_cast<std::uint32_t>(r % nv);
-      used = sw.unite(static_cast<std::uint32_t>(pair_index(g.u, q)),
-                      static_cast<std::uint32_t>(pair_index(g.v, q)), lev);
+      used = sw.unite(static_cast<std::uint32_t>(st_node(g.u, static_cast<int>(q))),
+                      static_cast<std::uint32_t>(st_node(g.v, static_cast<int>(q))), lev);
     } else {
       const std::uint32_t node = static_cast<std::uint32_t>(e.ref);
-      const auto [i, j] = pair_of(e.ref);
-      active[node] = 1;
+      const auto [vi, vj] = st_pair(e.ref);
+      const std::uint32_t i = static_cast<std::uint32_t>(vi), j = static_cast<std::uint32_t>(vj);
+      sw.node[node].active = 1;
       if (V[i].on_box || V[j].on_box) {
         sw.make_target(node, lev);
         used = true;
       }
       // Flat edges to already active neighbours: first finger moves along an edge at i, or
-      // the second along an edge at j.
+      // the second along an edge at j. A neighbour whose double key is more than 2 err below
+      // this one's comes later in the sorted order (keys that far apart are in exact order,
+      // sort_events), so it is not active: skipped without touching its record (a cache
+      // miss at large n).
       for (int side = 0; side < 2; ++side) {
         const std::uint32_t moving = side == 0 ? i : j, fixed = side == 0 ? j : i;
         for (int ed : vedges[moving]) {
           const std::uint32_t other = static_cast<std::uint32_t>(edges[ed].u == static_cast<int>(moving) ? edges[ed].v : edges[ed].u);
-          const std::uint32_t nb = static_cast<std::uint32_t>(pair_index(other, fixed));
-          if (!active[nb] || dip(fixed, static_cast<std::size_t>(ed))) continue;
+          if (dist2_pp(D[std::min(other, fixed)], D[std::max(other, fixed)]) < e.w - 2 * err) continue;
+          const std::uint32_t nb = static_cast<std::uint32_t>(st_node(static_cast<int>(other), static_cast<int>(fixed)));
+          if (!sw.node[nb].active || dip(fixed, static_cast<std::size_t>(ed))) continue;
           used |= sw.unite(node, nb, lev);
         }
       }
     }
     if (used) st_levels.push_back(e);
   }
+  st_level = sw.levels();
   for (std::size_t k = 0; k < N; ++k)
-    if (sw.level[k] == Sweep::kNoLevel) throw std::logic_error("stretching sweep: a node never joined");
-  st_level = std::move(sw.level);
+    if (st_level[k] == Sweep::kNoLevel) throw std::logic_error("stretching sweep: a node never joined");
 }
 
 // Ascend from (a, b) in cells (ca, cb) along non-decreasing finger distance to a vertex pair:
@@ -746,66 +993,85 @@ std::pair<int, int> CagingQuery::Impl::ascend(const Point2& a, const Point2& b, 
   return {p, q};
 }
 
-// The same ascent in doubles for one finger: returns the vertex reached, or -1 when a decision
-// (exit side, slide direction, position among the boundary vertices of the side) is within a
-// generous error margin, in which case the exact ascent runs. With clear margins the double
-// decisions equal the exact ones, so both give the same vertex.
-int CagingQuery::Impl::ascend_fast(const P2<double>& start, const P2<double>& other, int cell) const {
+// Filtered ascent of one finger (docs/two-finger.md, "Query", step 5): a corner v of the
+// cell with (v - start).(start - other) >= 0. The segment from start to v lies in the convex
+// cell, and the squared distance to `other` along it is convex with slope
+// 2 (v - start).(start - other) >= 0 at start, so it never decreases: the fingers reach
+// (v, other) inside F x F with distance >= |start other|. Such a corner exists (start is a
+// convex combination of the corners). Any vertex reached this way gives the answer of the
+// exact ascent (all vertex pairs of g's component of F_{>=|ab|} have the same critical
+// minimum distance below |ab|). The corner with the largest double value is taken when that
+// value exceeds its error bound; otherwise (start on the boundary with `other` straight
+// behind it, or at a corner: value 0) the sign is decided exactly by expansions on double
+// coordinates, else in rationals (a few products, not the whole exact ascent).
+// other_vertex: -1 when `other` is exactly the given doubles (finger b), else the vertex it
+// approximates (finger a at the vertex p).
+int CagingQuery::Impl::ascend_corner(const P2<double>& start, const P2<double>& other, int other_vertex,
+                                     int cell) const {
   const VdCell& c = vd.cells()[cell];
-  const double dx = start.x - other.x, dy = start.y - other.y;
-  const double tol = 1e-9 * M;  // positions: far above the rounding error (~1e-15 M)
-  const double dn = std::fabs(dx) + std::fabs(dy);
-  if (!(dn > 0)) return -1;
-  double best = std::numeric_limits<double>::infinity(), second = best;
-  int side = -1;
+  // start on a vertex of the complex: the empty path.
+  for (int v : c.boundary)
+    if (D[v].x == start.x && D[v].y == start.y && y_is_double[v]) return v;
+  const double gx = start.x - other.x, gy = start.y - other.y;
+  int best = -1;
+  double bval = 0;
   for (int i = 0; i < 4; ++i) {
-    const int u = c.corner[i], w = c.corner[(i + 1) % 4];
-    if (u == w) continue;
-    const P2<double>& U = D[u];
-    const P2<double>& W = D[w];
-    const double ex = W.x - U.x, ey = W.y - U.y;
-    if (ex == 0 && dx == 0) continue;  // vertical side, vertical ray: exactly parallel
-    const double en = std::fabs(ex) + std::fabs(ey);
-    const double c1 = ex * dy - ey * dx;
-    if (std::fabs(c1) <= 1e-9 * en * dn) return -1;  // nearly parallel
-    if (c1 > 0) continue;
-    double c0 = ex * (start.y - U.y) - ey * (start.x - U.x);
-    if (c0 < -tol * en) return -1;  // start not clearly inside (should not happen)
-    if (c0 < 0) c0 = 0;
-    const double sv = c0 / (-c1);
-    if (sv < best) {
-      second = best;
-      best = sv;
-      side = i;
-    } else if (sv < second) {
-      second = sv;
+    const P2<double>& V = D[c.corner[i]];
+    const double val = (V.x - start.x) * gx + (V.y - start.y) * gy;
+    if (best < 0 || val > bval) best = i, bval = val;
+  }
+  // |error| < 40 eps M^2 (used: 256 eps M^2): all points lie in the box, so coordinates are
+  // at most M and differences at most 2M in magnitude; the rounded ordinates of corners and of
+  // `other` are within eps M of the exact ones, each computed difference within 3 eps M of the
+  // exact one, each product within 16 eps M^2, plus the rounding of the sum. Underflow (tiny
+  // polygons) adds at most 2^-1075 per operation: the 2^-1066 term.
+  if (bval > 256 * kEps * M * M + 0x1p-1066) return c.corner[best];
+  // Near zero: start on a side with `other` straight behind it. Exact signs, by expansions
+  // when all coordinates are doubles, else in rationals.
+  using expansion::exact_range;
+  const bool other_double = other_vertex < 0 || y_is_double[other_vertex];
+  const bool range = exact_range(start.x) && exact_range(start.y) && exact_range(other.x) && exact_range(other.y);
+  for (int i = 0; i < 4; ++i) {
+    const int v = c.corner[i];
+    if (other_double && range && y_is_double[v] && exact_range(D[v].x) && exact_range(D[v].y)) {
+      expansion::Sum s;
+      s.add_diff_product(D[v].x, start.x, start.x, other.x);
+      s.add_diff_product(D[v].y, start.y, start.y, other.y);
+      if (s.sign() >= 0) return v;
+    } else {
+      const Exact sx(start.x), sy(start.y);
+      const Exact ox = other_vertex < 0 ? Exact(other.x) : X[other_vertex].x;
+      const Exact oy = other_vertex < 0 ? Exact(other.y) : X[other_vertex].y;
+      if (sgn((X[v].x - sx) * (sx - ox) + (X[v].y - sy) * (sy - oy)) >= 0) return v;
     }
   }
-  if (side < 0 || (second - best) * dn <= tol) return -1;
-  const P2<double> hit{start.x + best * dx, start.y + best * dy};
-  const int u = c.corner[side], w = c.corner[(side + 1) % 4];
-  const double ex = D[w].x - D[u].x, ey = D[w].y - D[u].y;
-  const double en = std::fabs(ex) + std::fabs(ey);
-  const double g = ex * (hit.x - other.x) + ey * (hit.y - other.y);
-  if (std::fabs(g) <= tol * en) return -1;
-  // Boundary vertices of the side, from u to w: the first one beyond hit in the slide direction.
-  const auto& bd = c.boundary;
-  const std::size_t k = bd.size();
-  const std::size_t i0 = static_cast<std::size_t>(corner_pos[cell][side]);
-  const std::size_t i1 = static_cast<std::size_t>(corner_pos[cell][(side + 1) % 4]);
-  const double len2 = ex * ex + ey * ey;
-  auto lam = [&](const P2<double>& v) { return (ex * (v.x - D[u].x) + ey * (v.y - D[u].y)) / len2; };
-  const double lh = lam(hit);
-  const double ltol = tol / std::sqrt(len2);
-  int result = -1;
-  for (std::size_t i = i0;; i = (i + 1) % k) {
-    const double lv = lam(D[bd[i]]);
-    if (std::fabs(lv - lh) <= ltol) return -1;  // hit (nearly) at a boundary vertex
-    if (g > 0 && lv > lh && result < 0) result = bd[i];
-    if (g < 0 && lv < lh) result = bd[i];  // the last one before hit
-    if (i == i1) break;
+  throw std::logic_error("two-finger query: no ascending corner");  // impossible: start is in the cell
+}
+
+// sign(value(w) - |ab|^2) exactly without GMP when the witness's value is a square of a
+// difference of two doubles (horizontal gap) or a squared distance between two vertices with
+// double coordinates; 2 when it is neither (the caller then compares in rationals).
+int CagingQuery::Impl::witness_compare(const Witness& w, const Point2& a, const Point2& b) const {
+  using expansion::exact_range;
+  for (double v : {a.x, a.y, b.x, b.y})
+    if (!exact_range(v)) return 2;
+  expansion::Sum s;
+  if (w.p == -2) {
+    const double u = D[w.a].x, v = D[w.b].x;
+    if (!exact_range(u) || !exact_range(v)) return 2;
+    s.add_diff_product(u, v, u, v);
+  } else if (w.a == w.b && y_is_double[w.p] && y_is_double[w.a]) {
+    const P2<double>& P = D[w.p];
+    const P2<double>& Q = D[w.a];
+    if (!exact_range(P.x) || !exact_range(P.y) || !exact_range(Q.x) || !exact_range(Q.y)) return 2;
+    s.add_diff_product(P.x, Q.x, P.x, Q.x);
+    s.add_diff_product(P.y, Q.y, P.y, Q.y);
+  } else {
+    return 2;
   }
-  return result;
+  s.add_diff_product(a.x, b.x, b.x, a.x);  // - (ax - bx)^2
+  s.add_diff_product(a.y, b.y, b.y, a.y);
+  return s.sign();
 }
 
 CagingQuery::CagingQuery(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -857,6 +1123,7 @@ CagingQuery CagingQuery::build(const Polygon& polygon, const TwoFingerOptions& o
     return CagingQuery(std::move(impl));
   }
   m.filtered_ties = options.filtered_ties;
+  m.st_explore = options.stretching_exploration;
   if (options.extremal_fast_path) {
     // Chapter 4: a squeezing (stretching) cage needs a minimum (maximum) grasp; without a
     // candidate the corresponding sweep would report nothing (proof: extremal_grasps.hpp).
@@ -879,12 +1146,6 @@ CagingQuery CagingQuery::build(const Polygon& polygon, const TwoFingerOptions& o
   m.vd = VerticalDecomposition::build(polygon, m.box);
   m.dot_err = 64 * kEps * M * M;
   m.M = M;
-  for (const auto& cell : m.vd.cells()) {
-    std::array<int, 4> pos{};
-    for (int i = 0; i < 4; ++i)
-      pos[i] = static_cast<int>(std::find(cell.boundary.begin(), cell.boundary.end(), cell.corner[i]) - cell.boundary.begin());
-    m.corner_pos.push_back(pos);
-  }
   {
     std::map<Coord, int> first;
     for (std::size_t v = 0; v < m.vd.vertices().size(); ++v) {
@@ -938,13 +1199,25 @@ QueryResult CagingQuery::query(const Point2& a, const Point2& b, const QueryOpti
   for (const Point2* f : {&a, &b})
     if (std::fabs(f->x) > 1e60 || std::fabs(f->y) > 1e60)
       throw InputError(InputErrorCode::unsupported, "the two-finger structure supports finger coordinates up to 1e60 in magnitude");
-  auto admissible = [&](const Point2& p) {
-    if (m.fast_path) return m.polygon.locate(p) >= 0;
-    const bool in_box = p.x >= m.box.xmin && p.x <= m.box.xmax && p.y >= m.box.ymin && p.y <= m.box.ymax;
-    return !in_box || m.vd.locate(p) >= 0;  // exact: -1 only in int P
+  // Point location once per finger (exact orientation tests): a finger inside the box and
+  // not located is in int P; outside the box it is admissible, and its box projection is
+  // located instead (squeezing at the projection, docs step 6).
+  auto clampp = [&](const Point2& p) {
+    return Point2{std::clamp(p.x, m.box.xmin, m.box.xmax), std::clamp(p.y, m.box.ymin, m.box.ymax)};
   };
-  if (!admissible(a)) throw InputError(InputErrorCode::bad_finger, "finger a penetrates the polygon");
-  if (!admissible(b)) throw InputError(InputErrorCode::bad_finger, "finger b penetrates the polygon");
+  auto cell_of = [&](const Point2& p, const char* message) {
+    if (m.fast_path) {
+      if (m.polygon.locate(p) < 0) throw InputError(InputErrorCode::bad_finger, message);
+      return -1;
+    }
+    const bool in_box = p.x >= m.box.xmin && p.x <= m.box.xmax && p.y >= m.box.ymin && p.y <= m.box.ymax;
+    const int c = m.vd.locate(in_box ? p : clampp(p));
+    if (c < 0 && in_box) throw InputError(InputErrorCode::bad_finger, message);
+    if (c < 0) throw std::logic_error("two-finger query: point location failed");
+    return c;
+  };
+  const int ta = cell_of(a, "finger a penetrates the polygon");
+  const int tb = cell_of(b, "finger b penetrates the polygon");
   Exact d2_store;
   bool d2_known = false;
   auto d2 = [&]() -> const Exact& {
@@ -964,19 +1237,20 @@ QueryResult CagingQuery::query(const Point2& a, const Point2& b, const QueryOpti
   if (qo.exact_values) r.critical_max_distance.squared = r.critical_min_distance.squared = d2().get_str();
   if (m.fast_path) return r;  // convex: critical max = critical min = |ab| (not caging either way)
 
-  // Squeezing at the box projection (docs: projection onto the convex box Q is 1-Lipschitz
-  // and maps F_0 into F_0, so it preserves the answer at the same delta).
-  auto clampp = [&](const Point2& p) {
-    return Point2{std::clamp(p.x, m.box.xmin, m.box.xmax), std::clamp(p.y, m.box.ymin, m.box.ymax)};
-  };
-  const Point2 pa = clampp(a), pb = clampp(b);
-  const int ta = m.vd.locate(pa), tb = m.vd.locate(pb);
-  if (ta < 0 || tb < 0) throw std::logic_error("two-finger query: point location failed");
+  const bool filters = !qo.exact_only;
   bool squeezing = false, stretching = false;
   if (!m.sq_skip) {
+    // Squeezing at the box projection (docs: projection onto the convex box Q is 1-Lipschitz
+    // and maps F_0 into F_0, so it preserves the answer at the same delta).
     const std::uint32_t lev = m.sq_level[pair_index(ta, tb)];
     const double w = m.sq_levels[lev].w;
-    const int c = m.compare_level(w, [&] { return m.sq_exact(lev); }, d2, d2a, d2e);
+    auto witness = [&] {
+      if (!filters) return 2;
+      if (lev == 0) return a == b ? 0 : -1;  // level 0 against |ab|^2 (exact comparison of doubles)
+      const WDist wd = m.sq_wdist(m.sq_levels[lev].ref);
+      return wd.sure ? m.witness_compare(wd.wit, a, b) : 2;
+    };
+    const int c = m.compare_level(w, [&] { return m.sq_exact(lev); }, d2, d2a, d2e, witness);
     squeezing = c > 0;
     if (squeezing) {
       r.critical_max_distance.value = std::sqrt(w);
@@ -988,14 +1262,26 @@ QueryResult CagingQuery::query(const Point2& a, const Point2& b, const QueryOpti
     return p.x > m.box.xmin && p.x < m.box.xmax && p.y > m.box.ymin && p.y < m.box.ymax;
   };
   if (!m.st_skip && inside_box(a) && inside_box(b) && !(a == b)) {
-    int p = qo.exact_only ? -1 : m.ascend_fast({a.x, a.y}, {b.x, b.y}, ta);
-    int q = p >= 0 ? m.ascend_fast({b.x, b.y}, m.D[p], tb) : -1;
-    if (p < 0 || q < 0) std::tie(p, q) = m.ascend(a, b, ta, tb);
-    const std::uint32_t lev = m.st_level[pair_index(p, q)];
-    const double w = m.st_levels[lev].w;
-    const int c = m.compare_level(w, [&] { return m.st_exact(lev); }, d2, d2a, d2e);
-    stretching = c < 0;
+    // Finger a first (b fixed), then b with a at the vertex p reached: the corner ascent
+    // (doubles with an error bound; expansions or rationals on degenerate placements), or,
+    // with exact_only, the exact rational push-and-slide ascent (an independent method: both
+    // reach vertex pairs of g's component, with the same answer).
+    int p = -1, q = -1;
+    if (filters) {
+      p = m.ascend_corner({a.x, a.y}, {b.x, b.y}, -1, ta);
+      q = m.ascend_corner({b.x, b.y}, m.D[p], p, tb);
+    } else {
+      std::tie(p, q) = m.ascend(a, b, ta, tb);
+    }
+    const std::uint32_t lev = m.st_level[m.st_node(p, q)];
+    if (lev != Impl::kOwnLevel) {
+      const double w = m.st_levels[lev].w;
+      auto witness = [&] { return filters ? m.witness_compare(m.st_wdist(m.st_levels[lev].ref).wit, a, b) : 2; };
+      const int c = m.compare_level(w, [&] { return m.st_exact(lev); }, d2, d2a, d2e, witness);
+      stretching = c < 0;
+    }
     if (stretching) {
+      const double w = m.st_levels[lev].w;
       r.critical_min_distance.value = std::sqrt(w);
       if (qo.exact_values) r.critical_min_distance.squared = m.st_exact(lev).get_str();
     }
@@ -1041,8 +1327,9 @@ std::vector<ReportedNode> CagingQuery::stretching_report() const {
   const std::size_t nv = m.vd.vertices().size();
   for (std::size_t j = 0; j < nv; ++j)
     for (std::size_t i = 0; i <= j; ++i) {
-      const std::size_t node = pair_index(i, j);
+      const std::size_t node = m.st_node(static_cast<int>(i), static_cast<int>(j));
       const std::uint32_t lev = m.st_level[node];
+      if (lev == Impl::kOwnLevel) continue;  // never reached by the exploration: not caging
       const Event& e = m.st_levels[lev];
       if (e.ref == node) continue;  // joined the target at its own distance
       const WDist own = m.st_wdist(node);

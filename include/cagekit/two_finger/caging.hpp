@@ -31,6 +31,9 @@ struct TwoFingerOptions {
   /// Near ties of sort keys ordered by exact ordinate ranks and error-free double keys where
   /// they apply (false: rational arithmetic for every near tie; for testing the shortcut).
   bool filtered_ties = true;
+  /// Stretching levels by local exploration of the components born without a target
+  /// (output-sensitive; false: the sweep over all O(n^2) events). Same answers and reports.
+  bool stretching_exploration = true;
 };
 
 /// Which structure CagingQuery::build made (BuildStats::path).
@@ -82,7 +85,7 @@ struct ReportedNode {
 struct BuildStats {
   std::size_t vertices = 0, cells = 0, edges = 0;      // of the decomposition complex
   std::size_t squeezing_nodes = 0, squeezing_events = 0;
-  std::size_t stretching_nodes = 0, stretching_events = 0;
+  std::size_t stretching_nodes = 0, stretching_events = 0;  // events: processed (exploration) or all
   std::size_t exact_resolutions = 0;   // sort keys decided exactly in rationals (near ties)
   std::size_t keyed_resolutions = 0;   // near ties ordered exactly by error-free double keys
   double seconds_decomposition = 0, seconds_squeezing = 0, seconds_stretching = 0;
@@ -91,6 +94,7 @@ struct BuildStats {
   BuildPath path = BuildPath::full;
   double seconds_extremal_scan = 0;    // the chapter 4 minimum/maximum grasp scan
   std::string minimum_witness, maximum_witness;  // first candidates found by the scan
+  std::size_t stretching_explored = 0;  // vertex pairs reached by the stretching exploration
 };
 
 /// The preprocessed query structure (Theorem 3.3.4): O(n^2) space, O(log n) query.
