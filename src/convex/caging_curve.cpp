@@ -6,7 +6,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -458,6 +460,154 @@ double alpha_of_t(double t) { return std::isfinite(t) ? 2.0 * std::atan(t) : M_P
 }  // namespace
 
 // ---------------------------------------------------------------------------------------
+
+namespace {
+
+// ---------------------------------------------------------------------------------------
+// Exact curve of K(α): interval enclosures, Z[s] polynomial arithmetic and resultants.
+
+struct IV {
+  Exact lo, hi;
+};
+IV imul(const IV& a, const IV& b) {
+  const Exact p1 = a.lo * b.lo, p2 = a.lo * b.hi, p3 = a.hi * b.lo, p4 = a.hi * b.hi;
+  return {std::min({p1, p2, p3, p4}), std::max({p1, p2, p3, p4})};
+}
+// An exact enclosure of p over [a, b] (Horner in interval arithmetic).
+IV ieval(const ZPoly& p, const Exact& a, const Exact& b) {
+  if (p.empty()) return {Exact(0), Exact(0)};
+  IV v{Exact(p.back()), Exact(p.back())};
+  const IV t{a, b};
+  for (std::size_t i = p.size() - 1; i-- > 0;) {
+    v = imul(v, t);
+    v.lo += p[i];
+    v.hi += p[i];
+  }
+  return v;
+}
+
+ZPoly zadd(const ZPoly& a, const ZPoly& b) {
+  ZPoly r(std::max(a.size(), b.size()));
+  for (std::size_t i = 0; i < a.size(); ++i) r[i] += a[i];
+  for (std::size_t i = 0; i < b.size(); ++i) r[i] += b[i];
+  ztrim(r);
+  return r;
+}
+ZPoly zneg(ZPoly a) {
+  for (auto& c : a) c = -c;
+  return a;
+}
+ZPoly zsub(const ZPoly& a, const ZPoly& b) { return zadd(a, zneg(b)); }
+ZPoly zmul(const ZPoly& a, const ZPoly& b) {
+  if (a.empty() || b.empty()) return {};
+  ZPoly r(a.size() + b.size() - 1);
+  for (std::size_t i = 0; i < a.size(); ++i)
+    for (std::size_t j = 0; j < b.size(); ++j) r[i + j] += a[i] * b[j];
+  ztrim(r);
+  return r;
+}
+ZPoly zscale(ZPoly a, const mpz_class& k) {
+  for (auto& c : a) c *= k;
+  ztrim(a);
+  return a;
+}
+// a / b, exact over Z (Bareiss guarantees divisibility).
+ZPoly zdivexact(ZPoly a, const ZPoly& b) {
+  const int db = zdeg(b);
+  if (a.empty()) return {};
+  ZPoly q(static_cast<std::size_t>(std::max(0, zdeg(a) - db + 1)));
+  while (!a.empty() && zdeg(a) >= db) {
+    const int shift = zdeg(a) - db;
+    mpz_class k;
+    mpz_divexact(k.get_mpz_t(), a.back().get_mpz_t(), b.back().get_mpz_t());
+    q[shift] = k;
+    for (int i = 0; i <= db; ++i) a[i + shift] -= k * b[i];
+    ztrim(a);
+  }
+  if (!a.empty()) throw std::logic_error("caging curve: inexact polynomial division");
+  ztrim(q);
+  return q;
+}
+std::vector<std::string> zstrings(const ZPoly& p) {
+  std::vector<std::string> s;
+  for (const auto& c : p) s.push_back(c.get_str());
+  return s;
+}
+
+// A polynomial in τ whose coefficients are polynomials in s: F = Σ F[i](s) τ^i.
+using BPoly = std::vector<ZPoly>;
+void btrim(BPoly& p) {
+  while (!p.empty() && p.back().empty()) p.pop_back();
+}
+
+BPoly bmul(const BPoly& a, const BPoly& b) {
+  if (a.empty() || b.empty()) return {};
+  BPoly r(a.size() + b.size() - 1);
+  for (std::size_t i = 0; i < a.size(); ++i)
+    for (std::size_t j = 0; j < b.size(); ++j) r[i + j] = zadd(r[i + j], zmul(a[i], b[j]));
+  btrim(r);
+  return r;
+}
+BPoly bscale(BPoly a, const mpz_class& k) {
+  for (auto& c : a) c = zscale(c, k);
+  btrim(a);
+  return a;
+}
+BPoly bsub(const BPoly& a, const BPoly& b) {
+  BPoly r(std::max(a.size(), b.size()));
+  for (std::size_t i = 0; i < a.size(); ++i) r[i] = a[i];
+  for (std::size_t i = 0; i < b.size(); ++i) r[i] = zsub(r[i], b[i]);
+  btrim(r);
+  return r;
+}
+
+// Res_τ(F, G) ∈ Z[s]: the Sylvester determinant by fraction-free (Bareiss) elimination.
+ZPoly resultant(BPoly F, BPoly G) {
+  btrim(F), btrim(G);
+  const int m = static_cast<int>(F.size()) - 1, k = static_cast<int>(G.size()) - 1;
+  if (m < 0 || k < 0) return {};
+  if (m == 0 && k == 0) return ZPoly{mpz_class(1)};
+  const int N = m + k;
+  std::vector<std::vector<ZPoly>> M(N, std::vector<ZPoly>(N));
+  // rows 0..k-1: F shifted; rows k..N-1: G shifted (coefficients from the top degree)
+  for (int r = 0; r < k; ++r)
+    for (int i = 0; i <= m; ++i) M[r][r + i] = F[m - i];
+  for (int r = 0; r < m; ++r)
+    for (int i = 0; i <= k; ++i) M[k + r][r + i] = G[k - i];
+  ZPoly prev{mpz_class(1)};
+  int sign = 1;
+  for (int c = 0; c < N - 1; ++c) {
+    if (M[c][c].empty()) {
+      int p = -1;
+      for (int r = c + 1; r < N; ++r)
+        if (!M[r][c].empty()) {
+          p = r;
+          break;
+        }
+      if (p < 0) return {};
+      std::swap(M[c], M[p]);
+      sign = -sign;
+    }
+    for (int r = c + 1; r < N; ++r) {
+      for (int j = c + 1; j < N; ++j)
+        M[r][j] = zdivexact(zsub(zmul(M[c][c], M[r][j]), zmul(M[r][c], M[c][j])), prev);
+      M[r][c].clear();
+    }
+    prev = M[c][c];
+  }
+  ZPoly det = M[N - 1][N - 1];
+  if (sign < 0) det = zneg(det);
+  return det;
+}
+
+// A real root of a squarefree integer polynomial, all roots in (lo, hi).
+std::vector<Root> all_roots(const ZPoly& p) {
+  if (zdeg(p) < 1) return {};
+  const Exact B = cauchy_bound(p) + 1;
+  return isolate_z(p, -B, B);
+}
+
+}  // namespace
 
 struct CagingSolver::Impl {
   CanonicalSpace space;
@@ -1057,6 +1207,913 @@ struct CagingSolver::Impl {
     out.reason = "increasing: " + up.witness + "; decreasing: " + dn.witness;
     return out;
   }
+
+  // =======================================================================================
+  // Exact caging curve K(α) (docs/convex.md, "Exact caging curve").
+  //
+  // Column formula. Fix x. Along the θ-line of (x, y) only the sign of y - U(x, θ) matters for
+  // blocking (U: the upper chain of P[θ] over x), while every wall except the two-finger
+  // equilibrium walls depends on x alone (a vertex of P[θ] passing x, P[θ] ceasing to exist).
+  // With M(θ) = max of U(x, ·) over [α, θ] (the walk is blocked before θ iff y < M(θ)) and the
+  // walls met in one direction at θ_i with heights h_i (h_i = y_e of an equilibrium wall valid
+  // at θ_i, -∞ for an x-only wall), (x, y) is blocked before every wall it sees iff
+  // y < min_i max(h_i, M(θ_i)) (M is nondecreasing, so the first visible wall decides). Hence
+  //   K(x) = min over both directions of min_i max(h_i, M(θ_i)),
+  // and M(θ_i) is attained at α (∂P[α]: the column is empty), at an interior critical point of
+  // U(x, ·) (the envelope of an upper edge's line: a three-finger equilibrium, Lemma 7.4.1), at
+  // a vertex of P[θ] passing x, or at an event / critical angle (the upper chain of P[θ_ev]).
+  // Every candidate is y = Y(t*) / W(t*) at an isolated root t* of a polynomial with rational
+  // coefficients; they are compared by exact interval refinement.
+
+  struct PCurve {
+    ZPoly X, Y, W;  // x = X/W, y = Y/W in t (a parametric candidate curve)
+  };
+  struct LineT {
+    ZPoly a, b, c;  // a(t) x + b(t) y + c(t) = 0: the line of an upper edge of P[t]
+  };
+  mutable std::mutex curve_mutex;
+  mutable std::map<std::size_t, PolyWorld> pw_cache;
+  mutable std::map<std::pair<std::size_t, std::size_t>, PCurve> v_cache, e_cache;
+  mutable std::map<std::pair<std::size_t, std::size_t>, LineT> l_cache;
+
+  const PolyWorld& world_of(std::size_t iv) const {
+    auto it = pw_cache.find(iv);
+    if (it != pw_cache.end()) return it->second;
+    const auto& I = space.intervals()[iv];
+    return pw_cache.emplace(iv, poly_world(E, I.e1, I.e2, d)).first->second;
+  }
+  static Poly w2_poly() { return Poly{Exact(1), Exact(0), Exact(2), Exact(0), Exact(1)}; }
+  PCurve vertex_curve(std::size_t iv, std::size_t v) const {
+    std::lock_guard<std::mutex> lock(curve_mutex);
+    auto key = std::make_pair(iv, v);
+    auto it = v_cache.find(key);
+    if (it != v_cache.end()) return it->second;
+    const PolyWorld& pw = world_of(iv);
+    auto z = common_z({pw.x[v], pw.y[v], w2_poly()});
+    return v_cache.emplace(key, PCurve{z[0], z[1], z[2]}).first->second;
+  }
+  LineT line_locked(std::size_t iv, std::size_t j) const {
+    auto key = std::make_pair(iv, j);
+    auto it = l_cache.find(key);
+    if (it != l_cache.end()) return it->second;
+    const PolyWorld& pw = world_of(iv);
+    const Poly w2 = w2_poly();
+    auto z = common_z({pscale(pmul(pw.uy[j], w2), Exact(-1)), pmul(pw.ux[j], w2),
+                       psub(pmul(pw.uy[j], pw.x[j]), pmul(pw.ux[j], pw.y[j]))});
+    return l_cache.emplace(key, LineT{z[0], z[1], z[2]}).first->second;
+  }
+  LineT edge_line(std::size_t iv, std::size_t j) const {
+    std::lock_guard<std::mutex> lock(curve_mutex);
+    return line_locked(iv, j);
+  }
+  // The envelope of the line of edge j while P[θ] slides on b1, b2 (interval iv): the points
+  // where U(x, ·) is critical, i.e. three-finger equilibria with the third finger on edge j.
+  PCurve envelope_curve(std::size_t iv, std::size_t j) const {
+    std::lock_guard<std::mutex> lock(curve_mutex);
+    auto key = std::make_pair(iv, j);
+    auto it = e_cache.find(key);
+    if (it != e_cache.end()) return it->second;
+    const LineT L = line_locked(iv, j);
+    const ZPoly da = zderiv(L.a), db = zderiv(L.b), dc = zderiv(L.c);
+    PCurve pc;
+    pc.X = zsub(zmul(L.b, dc), zmul(db, L.c));
+    pc.Y = zsub(zmul(da, L.c), zmul(L.a, dc));
+    pc.W = zsub(zmul(L.a, db), zmul(da, L.b));
+    ZPoly g = zgcd(zgcd(pc.X, pc.Y), pc.W);
+    if (zdeg(g) >= 1) {
+      pc.X = zdivexact(zscale(pc.X, mpz_class(abs(g.back()))), g);
+      pc.Y = zdivexact(zscale(pc.Y, mpz_class(abs(g.back()))), g);
+      pc.W = zdivexact(zscale(pc.W, mpz_class(abs(g.back()))), g);
+    }
+    return e_cache.emplace(key, pc).first->second;
+  }
+  PCurve circle_curve(std::size_t ci) const {
+    const auto& cv = curves[ci];
+    const Exact wx = cv.third_point.x - cv.base_point.x, wy = cv.third_point.y - cv.base_point.y;
+    const Exact bx = cv.base_finger == 1 ? Exact(0) : d;
+    auto z = common_z({Poly{Exact(bx + wx), Exact(-2 * wy), Exact(bx - wx)},
+                       Poly{wy, Exact(2 * wx), Exact(-wy)}, Poly{Exact(1), Exact(0), Exact(1)}});
+    return {z[0], z[1], z[2]};
+  }
+
+  // One candidate height at the current column: y = yn(t)/yd(t).
+  struct Val {
+    Root t;
+    ZPoly yn, yd;
+    std::string key, kind, features;
+    int type = 0;              // 0: parametric (pc), 1: edge line at an event / at α (lt, tau_poly)
+    PCurve pc;
+    LineT lt;
+    ZPoly tau_poly;            // type 1: the polynomial whose root is t (event quadratic or t - t0)
+    std::size_t iv = 0;        // interval (V, E, C, F kinds)
+    std::size_t ev = 0;        // event index (C kind)
+    std::size_t idx = 0;       // vertex / edge / curve index
+    bool has_iv = false;
+  };
+
+  static bool enclose(Val& v, IV& out) {
+    for (int it = 0; it < 2000; ++it) {
+      const IV den = ieval(v.yd, v.t.lo, v.t.hi);
+      if (sgn(den.lo) > 0 || sgn(den.hi) < 0) {
+        const IV num = ieval(v.yn, v.t.lo, v.t.hi);
+        out = imul(num, IV{Exact(1 / den.hi), Exact(1 / den.lo)});
+        if (out.lo > out.hi) std::swap(out.lo, out.hi);
+        return true;
+      }
+      if (v.t.exact) return false;
+      v.t.refine();
+    }
+    return false;
+  }
+  static void refine_val(Val& v) { v.t.refine(); }
+  // Exact comparison of two candidate heights (refines both). Equal values: 0 only when both
+  // parameters are exact rationals; otherwise an unresolved tie is `unsupported`.
+  static int cmp_vals(Val& a, Val& b) {
+    for (int it = 0; it < 400; ++it) {
+      IV A, B;
+      if (!enclose(a, A) || !enclose(b, B))
+        throw InputError(InputErrorCode::unsupported, "exact caging curve: a candidate's denominator vanishes");
+      if (A.hi < B.lo) return -1;
+      if (B.hi < A.lo) return 1;
+      if (a.t.exact && b.t.exact) return 0;
+      if (!a.t.exact && (b.t.exact || a.t.hi - a.t.lo >= b.t.hi - b.t.lo)) a.t.refine();
+      else b.t.refine();
+    }
+    throw InputError(InputErrorCode::unsupported,
+                     "exact caging curve: two candidate heights coincide at a column (" + a.key +
+                         " vs " + b.key + "): a critical column, not resolved");
+  }
+
+  std::string iv_features(std::size_t iv) const {
+    const auto& I = space.intervals()[iv];
+    return "interval " + std::to_string(iv) + " (e1 = " + std::to_string(I.e1) +
+           ", e2 = " + std::to_string(I.e2) + ")";
+  }
+  Val vertex_val(std::size_t iv, std::size_t v, const Root& t) const {
+    Val r;
+    r.t = t;
+    r.pc = vertex_curve(iv, v);
+    r.yn = r.pc.Y, r.yd = r.pc.W;
+    r.type = 0, r.iv = iv, r.idx = v, r.has_iv = true;
+    r.kind = "vertex_trajectory";
+    r.key = "V " + std::to_string(iv) + " " + std::to_string(v);
+    r.features = "vertex " + std::to_string(v) + ", " + iv_features(iv);
+    return r;
+  }
+  Val envelope_val(std::size_t iv, std::size_t j, const Root& t) const {
+    Val r;
+    r.t = t;
+    r.pc = envelope_curve(iv, j);
+    r.yn = r.pc.Y, r.yd = r.pc.W;
+    r.type = 0, r.iv = iv, r.idx = j, r.has_iv = true;
+    r.kind = "three_finger_equilibrium";
+    r.key = "E " + std::to_string(iv) + " " + std::to_string(j);
+    r.features = "third finger on edge " + std::to_string(j) + ", " + iv_features(iv);
+    return r;
+  }
+  Val circle_val(std::size_t ci, const Root& t) const {
+    Val r;
+    r.t = t;
+    r.pc = circle_curve(ci);
+    r.yn = r.pc.Y, r.yd = r.pc.W;
+    r.type = 0, r.idx = ci;
+    r.kind = "two_finger_equilibrium";
+    r.key = "W " + std::to_string(ci);
+    r.features = wall_name(curves[ci]).substr(std::string("two-finger equilibrium wall ").size());
+    return r;
+  }
+  // The height of the line of edge j of interval iv at column x = X/Dx, at parameter t.
+  Val line_val(std::size_t iv, std::size_t j, const Root& t, const ZPoly& tau, const mpz_class& X,
+               const mpz_class& Dx) const {
+    Val r;
+    r.t = t;
+    r.lt = edge_line(iv, j);
+    r.tau_poly = tau;
+    r.yn = zneg(zadd(zscale(r.lt.c, Dx), zscale(r.lt.a, X)));
+    r.yd = zscale(r.lt.b, Dx);
+    r.type = 1, r.iv = iv, r.idx = j, r.has_iv = true;
+    return r;
+  }
+
+  // M := max(M, v)
+  static void raise(std::optional<Val>& M, Val v) {
+    if (!M || cmp_vals(v, *M) > 0) M = std::move(v);
+  }
+
+  // Roots of p strictly between cur and lim (lim nullopt: ±∞), in walk order.
+  std::vector<Root> roots_between(const ZPoly& p, Root& cur, std::optional<Root>& lim, int dir) const {
+    std::vector<Root> out;
+    if (zdeg(p) < 1) return out;
+    Exact L, H;
+    if (dir > 0) {
+      L = cur.low();
+      H = lim ? lim->up() : cauchy_bound(p) + 1;
+      if (!(L < H)) H = L + 1;
+    } else {
+      H = cur.up();
+      L = lim ? lim->low() : -(cauchy_bound(p) + 1);
+      if (!(L < H)) L = H - 1;
+    }
+    auto rs = isolate_z(p, L, H);
+    if (dir < 0) std::reverse(rs.begin(), rs.end());
+    for (auto& r : rs) {
+      const int a = compare_roots(r, cur);
+      if ((dir > 0 && a <= 0) || (dir < 0 && a >= 0)) continue;
+      if (lim) {
+        const int b = compare_roots(r, *lim);
+        if ((dir > 0 && b >= 0) || (dir < 0 && b <= 0)) continue;
+      }
+      out.push_back(r);
+    }
+    return out;
+  }
+
+  struct Term {
+    Val v;
+    std::string wall;
+  };
+
+  // One direction of the column formula at x = X/Dx. M starts at the floor (∂P[α] over x).
+  std::optional<Term> column_walk(int dir, std::size_t s0, const std::optional<Root>& t0, bool t0_is_inf_after,
+                                  const Exact& x, std::size_t span0, std::vector<EqRoot>& eq,
+                                  const Val& floor, std::vector<std::size_t>* vis_iv = nullptr,
+                                  std::vector<std::size_t>* vis_ev = nullptr) const {
+    const mpz_class X = x.get_num(), Dx = x.get_den();
+    const std::size_t m = segs.size();
+    std::size_t span = span0;
+    std::size_t s = s0;
+    if (t0_is_inf_after && dir > 0) s = (s0 + 1) % m;
+    bool first = true;
+    std::optional<Val> M = floor;
+    std::optional<Term> K;
+    const ExactPoint2 cbig{x, Exact(0)};
+    const std::string side = dir > 0 ? "increasing theta: " : "decreasing theta: ";
+    auto term = [&](const Val& v, const std::string& wall) {
+      Val w = v;
+      if (!K || cmp_vals(w, K->v) < 0) K = Term{w, side + wall};
+    };
+    auto pruned = [&]() { return K && cmp_vals(*M, K->v) >= 0; };
+    for (std::size_t laps = 0; laps <= 2 * m + 2; ++laps) {
+      const Seg& sg = segs[s];
+      const std::size_t iv = sg.interval;
+      if (vis_iv) vis_iv->push_back(iv);
+      std::optional<Root> lo = sg.lo, hi = sg.hi;
+      bool last = false;
+      if (!t0_is_inf_after) {
+        if (first) (dir > 0 ? lo : hi) = t0;
+        else if (s == s0) (dir > 0 ? hi : lo) = t0, last = true;
+      } else if (!first && ((dir > 0 && s == s0) || (dir < 0 && s == (s0 + 1) % m))) {
+        last = true;
+      }
+      std::optional<Root> end = dir > 0 ? hi : lo;
+      std::optional<Root> start = dir > 0 ? lo : hi;
+      const LinePolys lp = line_polys(iv, cbig);
+      Root cur;
+      if (start) cur = *start;
+      else {
+        Exact bnd = 1;
+        for (const auto* p : {&lp.f(span), &lp.f((span + 1) % n)})
+          if (zdeg(*p) >= 1) bnd = std::max(bnd, cauchy_bound(*p));
+        for (auto& e : eq) bnd = std::max(bnd, Exact(abs(e.r.lo) + abs(e.r.hi) + 1));
+        const PCurve ec = envelope_curve(iv, span);
+        bnd = std::max(bnd, cauchy_bound(zsub(zscale(ec.X, Dx), zscale(ec.W, X))));
+        cur = exact_root(dir > 0 ? Exact(-bnd - 1) : Exact(bnd + 1));
+      }
+      for (;;) {
+        const std::size_t jl = (span + 1) % n;
+        std::optional<Root> rl = nearest_root(lp.f(jl), cur, end, dir);
+        std::optional<Root> rr = nearest_root(lp.f(span), cur, end, dir);
+        std::optional<Root> best;
+        int kind = -1;
+        if (rl && rr) {
+          const int c = compare_roots(*rl, *rr);
+          if (c == 0) throw InputError(InputErrorCode::unsupported, "exact caging curve: two vertices pass the column at once");
+          const bool lfirst = (dir > 0) ? c < 0 : c > 0;
+          best = lfirst ? rl : rr;
+          kind = lfirst ? 1 : 2;
+        } else if (rl) best = rl, kind = 1;
+        else if (rr) best = rr, kind = 2;
+        std::optional<Root> lim = best ? best : end;
+        // interior critical points of U(x, ·) on this edge and equilibrium walls, in order
+        struct Ev {
+          Root r;
+          int type;  // 0: critical point of U, 1: equilibrium wall
+          std::size_t i;
+        };
+        std::vector<Ev> evs;
+        {
+          const PCurve ec = envelope_curve(iv, span);
+          for (auto& r : roots_between(zsub(zscale(ec.X, Dx), zscale(ec.W, X)), cur, lim, dir))
+            evs.push_back({r, 0, 0});
+        }
+        for (std::size_t i = 0; i < eq.size(); ++i) {
+          auto& e = eq[i];
+          const int a = compare_roots(e.r, cur);
+          if ((dir > 0 && a <= 0) || (dir < 0 && a >= 0)) continue;
+          if (lim) {
+            const int k = compare_roots(e.r, *lim);
+            if ((dir > 0 && k > 0) || (dir < 0 && k < 0)) continue;
+            if (k == 0) {
+              if (best) throw InputError(InputErrorCode::unsupported, "exact caging curve: an equilibrium wall at a vertex passing");
+              continue;  // at an event: measure zero (as in the membership walk)
+            }
+          }
+          evs.push_back({e.r, 1, i});
+        }
+        for (std::size_t i = 1; i < evs.size(); ++i)
+          for (std::size_t j = i; j > 0; --j) {
+            const int k = compare_roots(evs[j].r, evs[j - 1].r);
+            if (k == 0) throw InputError(InputErrorCode::unsupported, "exact caging curve: simultaneous events on a column");
+            if ((dir > 0 && k < 0) || (dir < 0 && k > 0)) std::swap(evs[j], evs[j - 1]);
+            else break;
+          }
+        const CanonicalInterval& I = space.intervals()[iv];
+        for (auto& ev : evs) {
+          if (ev.type == 0) {
+            raise(M, envelope_val(iv, span, ev.r));
+            if (pruned()) return K;
+          } else {
+            const auto& cv = curves[eq[ev.i].curve];
+            const ExactPoint2 probe{x, Exact(cv.radius_squared + 1)};
+            if (wall_at(cv, eq[ev.i].orr, I, static_cast<long>(span), probe) == 1) {
+              Val w = circle_val(eq[ev.i].curve, ev.r);
+              if (cmp_vals(w, *M) < 0) w = *M;
+              term(w, wall_name(cv));
+            }
+          }
+        }
+        if (!best) break;
+        const ZPoly& fp = kind == 1 ? lp.f(jl) : lp.f(span);
+        const std::size_t vtx = kind == 1 ? jl : span;
+        raise(M, vertex_val(iv, vtx, *best));
+        if (pruned()) return K;
+        if (mult_parity_sign_change(fp, *best)) {
+          const std::size_t nj = kind == 1 ? jl : (span + n - 1) % n;
+          if (!leftward(iv, nj)) {
+            term(*M, "c leaves the x-range of P[theta] (vertex " + std::to_string(vtx) + ")");
+            return K;
+          }
+          if (!triangular_in(iv, nj)) {
+            term(*M, "triangular border: vertex " + std::to_string(vtx));
+            return K;
+          }
+          span = nj;
+        }
+        cur = *best;
+      }
+      if (last) return K;
+      first = false;
+      const std::size_t ns = dir > 0 ? (s + 1) % m : (s + m - 1) % m;
+      const Seg& jseg = dir > 0 ? sg : segs[ns];
+      if (jseg.next == Junction::infinity) {
+        for (const auto* p : {&lp.f(span), &lp.f((span + 1) % n)}) {
+          if (!(p->size() > 4 && sgn((*p)[4]) != 0))
+            throw InputError(InputErrorCode::unsupported, "exact caging curve: an event exactly at alpha = pi");
+        }
+        for (const auto& cv : curves) {
+          const Exact wx = cv.third_point.x - cv.base_point.x;
+          const Exact bx = cv.base_finger == 1 ? Exact(0) : d;
+          if (bx - wx == x) throw InputError(InputErrorCode::unsupported, "exact caging curve: an equilibrium wall exactly at alpha = pi");
+        }
+      } else {
+        const std::size_t evi = dir > 0 ? space.intervals()[iv].to_event : space.intervals()[iv].from_event;
+        if (vis_ev) vis_ev->push_back(evi);
+        const auto& ev = space.events()[evi];
+        if (ev.angle.infinite)
+          throw InputError(InputErrorCode::unsupported, "exact caging curve: an event at alpha = pi");
+        const std::size_t niv = segs[ns].interval;
+        Val cval = line_val(iv, span, to_root(ev.angle), to_z(Poly{ev.angle.c, ev.angle.b, ev.angle.a}), X, Dx);
+        cval.ev = evi;
+        cval.kind = "event_polygon_edge";
+        cval.key = "C " + std::to_string(evi) + " " + std::to_string(span);
+        cval.features = "edge " + std::to_string(span) + " of P at event " + std::to_string(evi) +
+                        " (alpha = " + std::to_string(ev.angle.alpha()) + ")";
+        raise(M, cval);
+        if (pruned()) return K;
+        if (!space.intervals()[niv].defined) {
+          term(*M, "critical angle (P[theta] stops existing)");
+          return K;
+        }
+        if (!leftward(niv, span))
+          throw InputError(InputErrorCode::unsupported, "exact caging curve: the edge below the column turns vertical at an event");
+        if (!triangular_in(niv, span)) {
+          term(*M, "triangular border at event " + std::to_string(evi));
+          return K;
+        }
+      }
+      s = ns;
+    }
+    return K;
+  }
+
+  struct ColumnEval {
+    bool empty = false;
+    Val v;
+    std::string wall;
+    std::vector<std::size_t> ivs, evs;  // intervals and events the two walks visited
+  };
+  struct Located {
+    std::size_t k = 0, s0 = 0;
+    std::optional<Root> t0;
+    bool inf_after = false;
+  };
+  Located locate(const Orientation& o) const {
+    if (!skipped.empty())
+      throw InputError(InputErrorCode::unsupported,
+                       "caging set: the polygon has degenerate two-finger equilibrium families "
+                       "(antiparallel edges or a perpendicular foot on a vertex) whose walls are "
+                       "not modelled: " + skipped.front());
+    if (o.infinite)
+      throw InputError(InputErrorCode::unsupported, "exact caging curve at alpha = pi");
+    const auto k = space.interval_of(o);
+    if (!k) throw InputError(InputErrorCode::unsupported, "caging set at an event orientation of the canonical space");
+    if (!space.intervals()[*k].defined)
+      throw InputError(InputErrorCode::bad_parameter, "P[alpha] does not exist at this orientation (base diameter < d)");
+    Located L;
+    L.k = *k;
+    L.t0 = exact_root(o.t);
+    bool found = false;
+    for (std::size_t s = 0; s < segs.size() && !found; ++s) {
+      if (segs[s].interval != *k) continue;
+      Root tr = *L.t0;
+      std::optional<Root> lo = segs[s].lo, hi = segs[s].hi;
+      if (lo && compare_roots(*lo, tr) >= 0) continue;
+      if (hi && compare_roots(tr, *hi) >= 0) continue;
+      L.s0 = s, found = true;
+    }
+    if (!found) throw std::logic_error("caging set: orientation not located in the segments");
+    return L;
+  }
+
+  // K at the column x (rational, strictly inside P[α]'s x-range).
+  ColumnEval column(const Orientation& o, const Located& L, const Exact& x) const {
+    const Exact cs = o.cos(), sn = o.sin();
+    // a point far above P[α] over x: its status gives the upper edge over x
+    Exact big = 1;
+    for (const auto& e : E) big += abs(e.ax) + abs(e.ay);
+    big = big * 4 + abs(d) + abs(x);
+    const Status st = status_exact(L.k, cs, sn, ExactPoint2{x, big});
+    ColumnEval out;
+    if (st.span < 0) throw InputError(InputErrorCode::bad_parameter, "exact caging curve: column outside P[alpha]");
+    const ZPoly tau = to_z(Poly{Exact(-o.t), Exact(1)});
+    Val floor = line_val(L.k, static_cast<std::size_t>(st.span), *L.t0, tau, x.get_num(), x.get_den());
+    floor.kind = "empty";
+    floor.key = "F";
+    floor.features = "boundary of P[alpha] (the column of C(alpha) is empty)";
+    if (st.kind != Kind::enclosing) {
+      out.empty = true, out.v = floor, out.wall = "not enclosing at alpha (Lemma 6.3.1)";
+      return out;
+    }
+    // equilibrium walls at this column: c_x(t) = x
+    std::vector<EqRoot> eq = equilibrium_roots(ExactPoint2{x, Exact(0)});
+    for (auto& e : eq) {
+      Root t0 = *L.t0;
+      if (compare_roots(e.r, t0) == 0)
+        throw InputError(InputErrorCode::unsupported, "exact caging curve: an equilibrium wall exactly at alpha");
+    }
+    const std::size_t span = static_cast<std::size_t>(st.span);
+    auto up = column_walk(+1, L.s0, L.t0, L.inf_after, x, span, eq, floor, &out.ivs, &out.evs);
+    auto dn = column_walk(-1, L.s0, L.t0, L.inf_after, x, span, eq, floor, &out.ivs, &out.evs);
+    for (auto* v : {&out.ivs, &out.evs}) {
+      std::sort(v->begin(), v->end());
+      v->erase(std::unique(v->begin(), v->end()), v->end());
+    }
+    if (!up && !dn) throw InputError(InputErrorCode::unsupported, "exact caging curve: no wall in either direction");
+    Term K = up ? *up : *dn;
+    if (up && dn && cmp_vals(dn->v, K.v) < 0) K = *dn;
+    out.v = K.v;
+    out.wall = K.wall;
+    out.empty = K.v.key == "F";
+    return out;
+  }
+  // ---- break points ----
+  // x-map of a candidate: x = xn(u)/xd(u) with u a root of `poly`.
+  struct XCand {
+    Root u;
+    ZPoly xn, xd;
+    std::string how, tag;
+  };
+  // Is the x of a candidate inside (xl, xr)? 1 inside, 0 outside, -1 undecided.
+  static int x_inside(XCand& c, const Exact& xl, const Exact& xr) {
+    Val v;
+    v.t = c.u, v.yn = c.xn, v.yd = c.xd;
+    for (int it = 0; it < 300; ++it) {
+      IV e;
+      if (!enclose(v, e)) return -1;
+      if (e.hi <= xl || e.lo >= xr) return 0;
+      if (e.lo > xl && e.hi < xr) {
+        c.u = v.t;
+        return 1;
+      }
+      if (v.t.exact) return -1;
+      v.t.refine();
+    }
+    return -1;
+  }
+  static BPoly as_b(const ZPoly& p) {
+    BPoly b;
+    for (const auto& c : p) b.push_back(c == 0 ? ZPoly{} : ZPoly{c});
+    return b;
+  }
+  // Crossing of a parametric candidate A (parameter s) with B: the roots s of a resultant.
+  std::vector<XCand> crossings(const Val& A, const Val& B) const {
+    std::vector<XCand> out;
+    ZPoly res;
+    if (B.type == 0) {
+      BPoly F, G;
+      const std::size_t k = std::max(B.pc.X.size(), std::max(B.pc.Y.size(), B.pc.W.size()));
+      for (std::size_t i = 0; i < k; ++i) {
+        const ZPoly xb = i < B.pc.X.size() ? ZPoly{B.pc.X[i]} : ZPoly{};
+        const ZPoly yb = i < B.pc.Y.size() ? ZPoly{B.pc.Y[i]} : ZPoly{};
+        const ZPoly wb = i < B.pc.W.size() ? ZPoly{B.pc.W[i]} : ZPoly{};
+        auto tz = [](ZPoly p) { ztrim(p); return p; };
+        F.push_back(zsub(zmul(tz(xb), A.pc.W), zmul(tz(wb), A.pc.X)));
+        G.push_back(zsub(zmul(tz(yb), A.pc.W), zmul(tz(wb), A.pc.Y)));
+      }
+      res = resultant(F, G);
+    } else {
+      BPoly G;
+      const std::size_t k = std::max(B.lt.a.size(), std::max(B.lt.b.size(), B.lt.c.size()));
+      for (std::size_t i = 0; i < k; ++i) {
+        auto co = [&](const ZPoly& p) { return i < p.size() ? p[i] : mpz_class(0); };
+        G.push_back(zadd(zadd(zscale(A.pc.X, co(B.lt.a)), zscale(A.pc.Y, co(B.lt.b))), zscale(A.pc.W, co(B.lt.c))));
+      }
+      res = resultant(as_b(B.tau_poly), G);
+    }
+    if (res.empty()) return out;  // a common component: not a transversal crossing
+    zprimitive(res);
+    for (auto& r : all_roots(res)) out.push_back({r, A.pc.X, A.pc.W, "crossing of the two pieces", ""});
+    return out;
+  }
+  // Crossing of two edge lines at algebraic parameters τ1 (A), τ2 (B): x = N/D with
+  // D = a1 b2 - a2 b1, N = b1 c2 - b2 c1; the polynomial of x is Res_τ1(Q1, Res_τ2(Q2, D x - N))
+  // (the inner resultant by reduction modulo the linear or quadratic Q2).
+  std::vector<XCand> line_crossings(const Val& A, const Val& B) const {
+    std::vector<XCand> out;
+    const ZPoly& Q2 = B.tau_poly;
+    const int dq = zdeg(Q2);
+    if (dq < 1 || dq > 2) return out;
+    const std::size_t k2 = std::max(B.lt.a.size(), std::max(B.lt.b.size(), B.lt.c.size()));
+    std::vector<BPoly> G(k2);
+    for (std::size_t i = 0; i < k2; ++i) {
+      auto co = [&](const ZPoly& p) { return i < p.size() ? p[i] : mpz_class(0); };
+      const ZPoly Di = zsub(zscale(A.lt.a, co(B.lt.b)), zscale(A.lt.b, co(B.lt.a)));
+      const ZPoly Ni = zsub(zscale(A.lt.b, co(B.lt.c)), zscale(A.lt.c, co(B.lt.b)));
+      const std::size_t k1 = std::max(Di.size(), Ni.size());
+      BPoly g(k1);
+      for (std::size_t j = 0; j < k1; ++j) {
+        ZPoly z{j < Ni.size() ? mpz_class(-Ni[j]) : mpz_class(0), j < Di.size() ? Di[j] : mpz_class(0)};
+        ztrim(z);
+        g[j] = z;
+      }
+      btrim(g);
+      G[i] = g;
+    }
+    while (!G.empty() && G.back().empty()) G.pop_back();
+    while (static_cast<int>(G.size()) - 1 >= dq) {
+      const std::size_t k = G.size() - 1;
+      const BPoly top = G.back();
+      for (auto& g : G) g = bscale(g, Q2.back());
+      for (int j = 0; j <= dq; ++j)
+        G[k - dq + j] = bsub(G[k - dq + j], bscale(top, Q2[j]));
+      while (!G.empty() && G.back().empty()) G.pop_back();
+    }
+    BPoly R;
+    const BPoly a0 = G.size() > 0 ? G[0] : BPoly{}, b0 = G.size() > 1 ? G[1] : BPoly{};
+    if (dq == 1) R = a0;
+    else
+      R = bsub(bsub(bscale(bmul(a0, a0), Q2[2]), bscale(bmul(a0, b0), Q2[1])), bscale(bmul(b0, b0), mpz_class(-Q2[0])));
+    if (R.empty()) return out;
+    ZPoly res = resultant(as_b(A.tau_poly), R);
+    if (res.empty()) return out;
+    zprimitive(res);
+    for (auto& r : all_roots(res)) out.push_back({r, ZPoly{mpz_class(0), mpz_class(1)}, ZPoly{mpz_class(1)}, "crossing of the two pieces", ""});
+    return out;
+  }
+  mutable std::map<std::pair<std::size_t, std::size_t>, std::vector<Root>> vt_cache;
+  std::vector<Root> vertical_tangents(std::size_t iv, std::size_t v) const {
+    {
+      std::lock_guard<std::mutex> lock(curve_mutex);
+      auto it = vt_cache.find({iv, v});
+      if (it != vt_cache.end()) return it->second;
+    }
+    const PCurve pc = vertex_curve(iv, v);
+    auto rs = all_roots(zsub(zmul(zderiv(pc.X), pc.W), zmul(pc.X, zderiv(pc.W))));
+    std::lock_guard<std::mutex> lock(curve_mutex);
+    return vt_cache.emplace(std::make_pair(iv, v), rs).first->second;
+  }
+  // Structural causes of a jump of K on the columns' walks: a vertex of P[θ] passing the column
+  // at an event angle or at a vertical tangent of its trajectory, a vertex of P[α], an
+  // equilibrium circle's extreme x (docs/convex.md, "Exact caging curve").
+  void walk_candidates(const std::vector<std::size_t>& ivs, const std::vector<std::size_t>& evs,
+                       const std::vector<ExactPoint2>& poly_alpha, std::vector<XCand>& out) const {
+    for (std::size_t iv : ivs)
+      for (std::size_t v = 0; v < n; ++v) {
+        const PCurve pc = vertex_curve(iv, v);
+        for (const auto& r : vertical_tangents(iv, v))
+          out.push_back({r, pc.X, pc.W, "vertical tangent of vertex " + std::to_string(v) + " (" + iv_features(iv) + ")", ""});
+      }
+    for (std::size_t evi : evs) {
+      const auto& ev = space.events()[evi];
+      if (ev.angle.infinite) continue;
+      for (std::size_t iv = 0; iv < space.intervals().size(); ++iv) {
+        const auto& I = space.intervals()[iv];
+        if (!I.defined || (I.from_event != evi && I.to_event != evi)) continue;
+        for (std::size_t v = 0; v < n; ++v) {
+          const PCurve pc = vertex_curve(iv, v);
+          out.push_back({to_root(ev.angle), pc.X, pc.W, "vertex " + std::to_string(v) + " at event " + std::to_string(evi),
+                         "ev" + std::to_string(evi) + ":v" + std::to_string(v)});
+        }
+      }
+    }
+    for (std::size_t v = 0; v < poly_alpha.size(); ++v) {
+      const Exact& x = poly_alpha[v].x;
+      out.push_back({exact_root(x), ZPoly{mpz_class(0), mpz_class(1)}, ZPoly{mpz_class(1)},
+                     "vertex " + std::to_string(v) + " of P[alpha]", "alpha:" + x.get_str()});
+    }
+    for (std::size_t ci = 0; ci < curves.size(); ++ci) {
+      const auto& cv = curves[ci];
+      const Exact bx = cv.base_finger == 1 ? Exact(0) : d;
+      // (u - bx)^2 - r^2
+      const ZPoly q = to_z(Poly{Exact(bx * bx - cv.radius_squared), Exact(-2 * bx), Exact(1)});
+      for (auto& r : all_roots(q))
+        out.push_back({r, ZPoly{mpz_class(0), mpz_class(1)}, ZPoly{mpz_class(1)},
+                       "extreme x of " + wall_name(cv), "circle" + std::to_string(ci) + ":" + r.lo.get_str()});
+    }
+  }
+  // Structural x-candidates for a jump of K next to piece A (docs/convex.md).
+  void jump_candidates(const Val& A, std::vector<XCand>& out) const {
+    if (A.type == 0) {
+      // vertical tangents
+      const ZPoly vt = zsub(zmul(zderiv(A.pc.X), A.pc.W), zmul(A.pc.X, zderiv(A.pc.W)));
+      for (auto& r : all_roots(vt)) out.push_back({r, A.pc.X, A.pc.W, "vertical tangent of " + A.key, ""});
+    }
+    if (A.kind == "two_finger_equilibrium") {
+      const auto& cv = curves[A.idx];
+      for (std::size_t p = 0; p < cv.pieces.size(); ++p)
+        for (const auto* r : {&cv.pieces[p].from, &cv.pieces[p].to})
+          if (!r->infinite)
+            out.push_back({to_root(*r), A.pc.X, A.pc.W, "end of a piece of " + A.key,
+                           "W" + std::to_string(A.idx) + ":" + r->describe()});
+      // the equilibrium point crossing the upper chain of P[θ] (the wall switches on/off)
+      for (std::size_t iv = 0; iv < space.intervals().size(); ++iv) {
+        const auto& I = space.intervals()[iv];
+        if (!I.defined) continue;
+        for (std::size_t j : I.upper_edges) {
+          const LineT L = edge_line(iv, j);
+          // a X/W + b Y/W + c = 0 with the circle (X, Y, W) (W = 1 + t^2 up to scale)
+          const ZPoly g = zadd(zadd(zmul(L.a, A.pc.X), zmul(L.b, A.pc.Y)), zmul(L.c, A.pc.W));
+          for (auto& r : all_roots(g))
+            out.push_back({r, A.pc.X, A.pc.W, "equilibrium point meets edge " + std::to_string(j) + " of P[theta]", ""});
+        }
+      }
+    }
+    if (A.has_iv) {
+      const auto& I = space.intervals()[A.iv];
+      for (std::size_t evi : {I.from_event, I.to_event}) {
+        const auto& ev = space.events()[evi];
+        if (ev.angle.infinite) continue;
+        for (std::size_t v = 0; v < n; ++v) {
+          const PCurve pc = vertex_curve(A.iv, v);
+          out.push_back({to_root(ev.angle), pc.X, pc.W,
+                         "vertex " + std::to_string(v) + " at event " + std::to_string(evi),
+                         "ev" + std::to_string(evi) + ":v" + std::to_string(v)});
+        }
+        if (A.kind == "three_finger_equilibrium")
+          out.push_back({to_root(ev.angle), A.pc.X, A.pc.W, "end of the parameter range of " + A.key + " (event " + std::to_string(evi) + ")", ""});
+      }
+    }
+  }
+  static AlgebraicX to_algebraic(XCand& c) {
+    AlgebraicX a;
+    a.poly = zstrings(*c.u.p);
+    a.u_lo = c.u.lo, a.u_hi = c.u.hi, a.u_exact = c.u.exact;
+    a.xn = zstrings(c.xn), a.xd = zstrings(c.xd);
+    Val v;
+    v.t = c.u, v.yn = c.xn, v.yd = c.xd;
+    IV e;
+    for (int it = 0; it < 60 && enclose(v, e); ++it) {
+      if (v.t.exact || e.hi - e.lo < Exact(1, 1000000) * Exact(1, 1000000) * (1 + abs(e.lo))) break;
+      v.t.refine();
+    }
+    a.u_lo = v.t.lo, a.u_hi = v.t.hi;
+    a.lo = e.lo, a.hi = e.hi;
+    a.approx = Exact((e.lo + e.hi) / 2).get_d();
+    return a;
+  }
+  static AlgebraicX rational_x(const Exact& x) {
+    AlgebraicX a;
+    a.poly = zstrings(to_z(Poly{Exact(-x), Exact(1)}));
+    a.u_lo = a.u_hi = x, a.u_exact = true;
+    a.xn = {"0", "1"}, a.xd = {"1"};
+    a.lo = a.hi = x, a.approx = x.get_d();
+    return a;
+  }
+  // The unique break in (xl, xr) between the identified pieces A (left) and B (right), if the
+  // candidates decide it.
+  std::optional<ExactBreak> try_break(const Val& A, const Val& B, const Exact& xl, const Exact& xr,
+                                      const std::vector<std::size_t>& ivs, const std::vector<std::size_t>& evs,
+                                      const std::vector<ExactPoint2>& poly_alpha) const {
+    auto unique_in = [&](std::vector<XCand>& cs, ExactBreak& br) -> int {
+      std::vector<XCand*> in;
+      for (auto& c : cs) {
+        const int k = x_inside(c, xl, xr);
+        if (k < 0) return -1;
+        if (k == 0) continue;
+        bool dup = false;
+        for (auto* o : in)
+          if (!c.tag.empty() && o->tag == c.tag) dup = true;
+        if (!dup) in.push_back(&c);
+      }
+      if (in.size() != 1) return static_cast<int>(in.size());
+      br.exact = true;
+      br.how = in[0]->how;
+      br.x = to_algebraic(*in[0]);
+      return 1;
+    };
+    ExactBreak br;
+    br.bracket_lo = xl, br.bracket_hi = xr;
+    // crossing (K continuous there)
+    std::vector<XCand> cr;
+    if (A.type == 0) cr = crossings(A, B);
+    else if (B.type == 0) cr = crossings(B, A);
+    else cr = line_crossings(A, B);
+    if (!cr.empty()) {
+      const int k = unique_in(cr, br);
+      if (k == 1) return br;
+      if (k != 0) return std::nullopt;
+    }
+    // a jump of K
+    std::vector<XCand> jc;
+    jump_candidates(A, jc);
+    jump_candidates(B, jc);
+    walk_candidates(ivs, evs, poly_alpha, jc);
+    const int k = unique_in(jc, br);
+    if (k == 1) return br;
+    return std::nullopt;
+  }
+  // ---- assembly: samples, bisection, breaks, pieces ----
+  struct Sample {
+    Exact x;
+    ColumnEval c;
+  };
+  ExactCagingCurve exact_curve(const Orientation& o, const ExactCurveOptions& opt) const {
+    const auto cp = canonical_placement(space.polygon(), d, o);
+    if (!cp) throw InputError(InputErrorCode::bad_parameter, "P[alpha] does not exist at this orientation (base diameter < d)");
+    const Located L = locate(o);
+    ExactCagingCurve out;
+    for (const auto& v : cp->vertices) out.polygon.push_back({to_double(v.x), to_double(v.y)});
+    Exact xmin = cp->vertices[0].x, xmax = xmin;
+    for (const auto& v : cp->vertices) xmin = std::min(xmin, v.x), xmax = std::max(xmax, v.x);
+    const std::size_t N = std::max<std::size_t>(opt.samples, 2);
+    std::vector<Sample> smp;
+    auto eval = [&](const Exact& x) {
+      ++out.column_walks;
+      return column(o, L, x);
+    };
+    for (std::size_t i = 0; i < N; ++i) {
+      const Exact x = xmin + (xmax - xmin) * Exact(2 * static_cast<long>(i) + 1, 2 * static_cast<long>(N));
+      smp.push_back({x, eval(x)});
+    }
+    // pieces: (representative sample, x-range by breaks)
+    struct PieceRec {
+      Sample rep;
+      std::vector<Sample> pts;
+    };
+    std::vector<PieceRec> pcs;
+    std::vector<ExactBreak> brk;
+    ExactBreak first;
+    first.exact = true, first.how = "x-range end", first.x = rational_x(xmin);
+    first.bracket_lo = first.bracket_hi = xmin;
+    brk.push_back(first);
+    pcs.push_back({smp[0], {smp[0]}});
+    // resolve the piece sequence between two differently identified samples
+    std::function<void(const Sample&, const Sample&, int)> resolve = [&](const Sample& l, const Sample& r, int depth) {
+      std::vector<std::size_t> ivs = l.c.ivs, evs = l.c.evs;
+      ivs.insert(ivs.end(), r.c.ivs.begin(), r.c.ivs.end());
+      evs.insert(evs.end(), r.c.evs.begin(), r.c.evs.end());
+      for (auto* v : {&ivs, &evs}) {
+        std::sort(v->begin(), v->end());
+        v->erase(std::unique(v->begin(), v->end()), v->end());
+      }
+      if (auto b = try_break(l.c.v, r.c.v, l.x, r.x, ivs, evs, cp->vertices)) {
+        brk.push_back(*b);
+        pcs.push_back({r, {r}});
+        return;
+      }
+      if (depth >= opt.max_depth) {
+        ExactBreak b;
+        b.exact = false;
+        b.how = "unsupported: the break between " + l.c.v.key + " and " + r.c.v.key +
+                " is only bracketed (no unique crossing or structural candidate found)";
+        b.bracket_lo = l.x, b.bracket_hi = r.x;
+        b.x.lo = l.x, b.x.hi = r.x, b.x.approx = Exact((l.x + r.x) / 2).get_d();
+        brk.push_back(b);
+        out.exact = false;
+        pcs.push_back({r, {r}});
+        return;
+      }
+      const Exact xm = (l.x + r.x) / 2;
+      Sample m{xm, eval(xm)};
+      if (m.c.v.key == l.c.v.key) {
+        pcs.back().pts.push_back(m);
+        resolve(m, r, depth + 1);
+      } else if (m.c.v.key == r.c.v.key) {
+        resolve(l, m, depth + 1);
+        pcs.back().pts.push_back(m);
+      } else {
+        resolve(l, m, depth + 1);
+        resolve(m, r, depth + 1);
+      }
+    };
+    for (std::size_t i = 1; i < smp.size(); ++i) {
+      if (smp[i].c.v.key == smp[i - 1].c.v.key) {
+        pcs.back().pts.push_back(smp[i]);
+        continue;
+      }
+      resolve(smp[i - 1], smp[i], 0);
+      if (pcs.back().pts.back().x != smp[i].x) pcs.back().pts.push_back(smp[i]);
+    }
+    ExactBreak last;
+    last.exact = true, last.how = "x-range end", last.x = rational_x(xmax);
+    last.bracket_lo = last.bracket_hi = xmax;
+    brk.push_back(last);
+    out.breaks = brk;
+    // pieces with drawing polylines (doubles)
+    for (std::size_t i = 0; i < pcs.size(); ++i) {
+      auto& pr = pcs[i];
+      std::sort(pr.pts.begin(), pr.pts.end(), [](const Sample& a, const Sample& b) { return a.x < b.x; });
+      ExactPiece p;
+      Val& v = pr.rep.c.v;
+      p.kind = v.kind;
+      p.features = v.features;
+      p.wall = pr.rep.c.wall;
+      if (v.type == 0) p.px = zstrings(v.pc.X), p.py = zstrings(v.pc.Y), p.pw = zstrings(v.pc.W);
+      else if (v.key != "F") {
+        p.px = zstrings(v.lt.a), p.py = zstrings(v.lt.b), p.pw = zstrings(v.lt.c);
+        p.event = space.events()[v.ev].angle.describe();
+      }
+      const double xa = brk[i].x.approx, xb = brk[i + 1].x.approx;
+      // drawing: the curve at evenly spaced x, Newton from the nearest identified sample
+      const std::size_t K = std::max<std::size_t>(opt.polyline_points, 2);
+      for (std::size_t q = 0; q <= K; ++q) {
+        const double x = xa + (xb - xa) * static_cast<double>(q) / static_cast<double>(K);
+        p.polyline.push_back({x, draw_y(pr, x, out.polygon)});
+      }
+      out.pieces.push_back(std::move(p));
+    }
+    // area of C(α) (reports only): trapezoids between ∂P[α] and K
+    for (std::size_t i = 0; i < out.pieces.size(); ++i) {
+      const auto& pl = out.pieces[i].polyline;
+      if (out.pieces[i].kind == "empty") continue;
+      for (std::size_t q = 1; q < pl.size(); ++q) {
+        const double h0 = pl[q - 1].y - upper_double(out.polygon, pl[q - 1].x);
+        const double h1 = pl[q].y - upper_double(out.polygon, pl[q].x);
+        out.area += 0.5 * (std::max(h0, 0.0) + std::max(h1, 0.0)) * (pl[q].x - pl[q - 1].x);
+      }
+    }
+    return out;
+  }
+  static double upper_double(const std::vector<Point2>& w, double x) {
+    double best = -1e300;
+    for (std::size_t j = 0; j < w.size(); ++j) {
+      const auto& a = w[j];
+      const auto& b = w[(j + 1) % w.size()];
+      if (a.x == b.x) continue;
+      if (x < std::min(a.x, b.x) - 1e-12 || x > std::max(a.x, b.x) + 1e-12) continue;
+      best = std::max(best, a.y + (b.y - a.y) * (x - a.x) / (b.x - a.x));
+    }
+    return best;
+  }
+  static double zeval_d(const ZPoly& p, double t) {
+    double v = 0;
+    for (std::size_t i = p.size(); i-- > 0;) v = v * t + p[i].get_d();
+    return v;
+  }
+  template <class PR>
+  double draw_y(PR& pr, double x, const std::vector<Point2>& poly) const {
+    Val& v = pr.rep.c.v;
+    if (v.key == "F") return upper_double(poly, x);
+    if (v.type == 1) {
+      const double t = to_double((v.t.lo + v.t.hi) / 2);
+      return -(zeval_d(v.lt.c, t) + zeval_d(v.lt.a, t) * x) / zeval_d(v.lt.b, t);
+    }
+    // nearest sample's parameter as the Newton seed
+    const Sample* best = &pr.pts[0];
+    for (const auto& s : pr.pts)
+      if (std::fabs(to_double(s.x) - x) < std::fabs(to_double(best->x) - x)) best = &s;
+    double t = to_double((best->c.v.t.lo + best->c.v.t.hi) / 2);
+    const ZPoly dX = zderiv(v.pc.X), dW = zderiv(v.pc.W);
+    for (int it = 0; it < 60; ++it) {
+      const double f = zeval_d(v.pc.X, t) - x * zeval_d(v.pc.W, t);
+      const double fp = zeval_d(dX, t) - x * zeval_d(dW, t);
+      if (fp == 0 || !std::isfinite(fp)) break;
+      const double step = f / fp;
+      t -= step;
+      if (std::fabs(step) < 1e-15 * (1 + std::fabs(t))) break;
+    }
+    return zeval_d(v.pc.Y, t) / zeval_d(v.pc.W, t);
+  }
 };
 
 namespace {
@@ -1105,6 +2162,26 @@ const std::vector<std::string>& CagingSolver::skipped() const { return impl_->sk
 
 CanonicalDecision CagingSolver::decide_canonical(const Orientation& o, const ExactPoint2& c) const {
   return impl_->decide_canonical(o, c);
+}
+
+ExactCagingCurve CagingSolver::exact_caging_curve(const Orientation& o, const ExactCurveOptions& options) const {
+  return impl_->exact_curve(o, options);
+}
+
+CagingSolver::ColumnTop CagingSolver::column_top(const Orientation& o, const Exact& x, const Exact& width) const {
+  const auto L = impl_->locate(o);
+  auto c = impl_->column(o, L, x);
+  ColumnTop t;
+  t.empty = c.empty;
+  t.kind = c.v.kind, t.key = c.v.key, t.features = c.v.features, t.wall = c.wall;
+  IV e;
+  for (int it = 0; it < 4000; ++it) {
+    if (!Impl::enclose(c.v, e)) throw std::logic_error("caging curve: column enclosure failed");
+    if (c.v.t.exact || e.hi - e.lo < width) break;
+    c.v.t.refine();
+  }
+  t.y_lo = e.lo, t.y_hi = e.hi;
+  return t;
 }
 
 namespace {
@@ -1167,6 +2244,19 @@ CanonicalDecision CagingSolver::decide(const ExactPlacement& q_in, const ExactPo
 
 ConvexCagingSet CagingSolver::caging_set(const ExactPlacement& q_in) const {
   return caging_set(q_in, impl_->options);
+}
+
+ExactCagingCurve CagingSolver::exact_caging_curve(const ExactPlacement& q_in, const ExactCurveOptions& options) const {
+  ExactPlacement q = q_in;
+  bool flipped = false;
+  if (!normalize(impl_->space.polygon(), impl_->d, q, flipped))
+    throw InputError(InputErrorCode::unsupported,
+                     "exact caging curve: the base line of P[q] meets the line of the base fingers (C(q) is empty)");
+  if (flipped)
+    throw InputError(InputErrorCode::unsupported,
+                     "exact caging curve: P[q] below the base fingers (rename the fingers first)");
+  // Theorem 6.3.4: C(q) = { c in C(q') : (q, c) vertically encloses P[q] }; K(q') is returned.
+  return impl_->exact_curve(orientation_of(q), options);
 }
 
 ConvexCagingSet CagingSolver::caging_set(const ExactPlacement& q_in, const CagingCurveOptions& opt) const {

@@ -107,6 +107,61 @@ struct CagingCurveOptions {
   EquilibriumOptions equilibria{true};  // skip antiparallel families (listed in `skipped`)
 };
 
+/// An exactly isolated real algebraic number x = xn(u) / xd(u), where u is the unique real root
+/// of `poly` in the open interval (u_lo, u_hi) (or u = u_lo = u_hi exactly when `u_exact`).
+/// [lo, hi] is an exact rational enclosure of x; `approx` is for display only.
+struct AlgebraicX {
+  std::vector<std::string> poly;   // integer coefficients of u^0, u^1, ... (decimal strings)
+  Exact u_lo = 0, u_hi = 0;
+  bool u_exact = false;
+  std::vector<std::string> xn, xd; // integer coefficients, x = xn(u) / xd(u)
+  Exact lo = 0, hi = 0;
+  double approx = 0;
+};
+
+/// A break point of K(α) between two pieces (or an end of P[α]'s x-range).
+struct ExactBreak {
+  bool exact = false;      // false: `unsupported` — only bracketed by exact probes (bracket_*)
+  std::string how;         // "x-range end", "crossing of the two pieces", "end of a parameter
+                           // range", "vertical tangent", "vertex at an event angle", or why not
+  AlgebraicX x;            // when exact
+  Exact bracket_lo = 0, bracket_hi = 0;  // the two exactly identified probe abscissae around it
+};
+
+/// One piece of K(α): a sub-arc of one algebraic curve over [breaks[i], breaks[i+1]].
+/// kind: "empty" (the column of C(α) is empty, K = ∂P[α]), "vertex_trajectory" (a vertex v(θ)
+/// of P[θ], rational of degree 4 in t), "three_finger_equilibrium" (the envelope of the line of
+/// an upper edge while P[θ] slides on b1, b2: the foot of the normal from the rotation centre),
+/// "two_finger_equilibrium" (the circle c_e(θ) of an equilibrium grasp, Lemma 6.3.7),
+/// "event_polygon_edge" (the line of an upper edge of P[θ_ev] at an event or critical angle).
+/// Parametric kinds: x = px(t)/pw(t), y = py(t)/pw(t), t = tan(θ/2) (integer coefficients).
+/// event_polygon_edge: the line a(τ) x + b(τ) y + c(τ) = 0 with τ = t at the event (its
+/// defining quadratic in `event`), coefficients given in px, py, pw as a, b, c.
+struct ExactPiece {
+  std::string kind;
+  std::string features;    // e.g. "vertex 3, interval 5 (e1 = 0, e2 = 2)"
+  std::string wall;        // the non-caging wall whose visibility bounds C(α) here
+  std::vector<std::string> px, py, pw;
+  std::string event;       // event_polygon_edge: the event root (describe())
+  std::vector<Point2> polyline;  // drawing only (doubles)
+};
+
+/// K(α) as an x-monotone sequence of exact pieces (docs/convex.md, "Exact caging curve").
+struct ExactCagingCurve {
+  bool exact = true;                // every break exact (otherwise see ExactBreak::how)
+  std::vector<ExactBreak> breaks;   // increasing; front/back: the ends of P[α]'s x-range
+  std::vector<ExactPiece> pieces;   // pieces[i] lies over [breaks[i], breaks[i+1]]
+  std::vector<Point2> polygon;      // P[α] (doubles, drawing)
+  std::size_t column_walks = 0;     // exact column evaluations used
+  double area = 0;                  // area of C(α) from the polylines (reports only)
+};
+
+struct ExactCurveOptions {
+  std::size_t samples = 32;         // initial exactly identified columns over P[α]'s x-range
+  int max_depth = 48;               // bisection depth in x when locating one break point
+  std::size_t polyline_points = 16; // drawing points per piece (doubles)
+};
+
 /// The reusable structure for (P, d): canonical space + two-finger equilibrium curves.
 class CagingSolver {
  public:
@@ -130,6 +185,27 @@ class CagingSolver {
   /// enclose P[q] (Lemma 6.3.1), then (q, c) cages iff (q', c) does for the canonical q'
   /// (Lemma 6.3.2, Theorems 6.3.3, 6.3.4). Exact. Base fingers inside int P[q]: bad_finger.
   CanonicalDecision decide(const ExactPlacement& q, const ExactPoint2& c) const;
+
+  /// K(α) exactly (docs/convex.md, "Exact caging curve"): pieces = (kind, inducing features,
+  /// algebraic curve), break points exactly isolated. α rational, not an event, P[α] defined.
+  /// C(α) is the region between ∂P[α] and K(α) (columns are intervals, Lemma 6.2.10).
+  /// Throws InputError(unsupported) where a column is at an exact tie (measure zero) or the
+  /// polygon has degenerate equilibrium families; a break point that cannot be isolated is
+  /// returned with exact = false (bracketed).
+  ExactCagingCurve exact_caging_curve(const Orientation& o, const ExactCurveOptions& options = {}) const;
+  /// C(q) for any placement q (section 8.4.2, Theorem 6.3.4, Lemma 6.3.1): K of the canonical
+  /// placement q' of q, i.e. C(q) = { c ∈ C(q') : (q, c) vertically encloses P[q] } — the
+  /// returned curve is K(q') (exact); membership in C(q) adds the enclosure test (`decide`).
+  ExactCagingCurve exact_caging_curve(const ExactPlacement& q, const ExactCurveOptions& options = {}) const;
+  /// The exact column top K(x) at rational x (testing): kind and features of the inducing
+  /// piece, y enclosure [y_lo, y_hi] of width below `width`; empty = true when C(α) has no
+  /// point at x.
+  struct ColumnTop {
+    bool empty = false;
+    std::string kind, key, features, wall;
+    Exact y_lo = 0, y_hi = 0;
+  };
+  ColumnTop column_top(const Orientation& o, const Exact& x, const Exact& width) const;
 
   /// K(q) and C(q), traced by bisection of `decide` (drawing/reports; see file comment).
   ConvexCagingSet caging_set(const ExactPlacement& q) const;
