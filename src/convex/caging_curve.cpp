@@ -1329,6 +1329,8 @@ struct CagingSolver::Impl {
   // Exact comparison of two candidate heights (refines both). Equal values: 0 only when both
   // parameters are exact rationals; otherwise an unresolved tie is `unsupported`.
   static int cmp_vals(Val& a, Val& b) {
+    // the same candidate (same curve, exactly the same parameter): equal, no tie to resolve
+    if (a.key == b.key && compare_roots(a.t, b.t) == 0) return 0;
     for (int it = 0; it < 400; ++it) {
       IV A, B;
       if (!enclose(a, A) || !enclose(b, B))
@@ -1989,6 +1991,10 @@ struct CagingSolver::Impl {
     pcs.push_back({smp[0], {smp[0]}});
     // resolve the piece sequence between two differently identified samples
     std::function<void(const Sample&, const Sample&, int)> resolve = [&](const Sample& l, const Sample& r, int depth) {
+      if (l.c.v.key == r.c.v.key) {
+        pcs.back().pts.push_back(r);
+        return;
+      }
       std::vector<std::size_t> ivs = l.c.ivs, evs = l.c.evs;
       ivs.insert(ivs.end(), r.c.ivs.begin(), r.c.ivs.end());
       evs.insert(evs.end(), r.c.evs.begin(), r.c.evs.end());
@@ -1997,9 +2003,22 @@ struct CagingSolver::Impl {
         v->erase(std::unique(v->begin(), v->end()), v->end());
       }
       if (auto b = try_break(l.c.v, r.c.v, l.x, r.x, ivs, evs, cp->vertices)) {
-        brk.push_back(*b);
-        pcs.push_back({r, {r}});
-        return;
+        // Check: exactly identified columns just left and right of the break must be l's and r's
+        // pieces (otherwise another piece lies in between: split there and continue).
+        const Exact pl = b->x.lo - (b->x.lo - l.x) / 1048576, pr = b->x.hi + (r.x - b->x.hi) / 1048576;
+        Sample sl{pl, eval(pl)}, sr{pr, eval(pr)};
+        if (sl.c.v.key == l.c.v.key && sr.c.v.key == r.c.v.key) {
+          pcs.back().pts.push_back(sl);
+          brk.push_back(*b);
+          pcs.push_back({r, {sr, r}});
+          return;
+        }
+        if (depth < opt.max_depth) {
+          const Sample& m = sl.c.v.key != l.c.v.key ? sl : sr;
+          resolve(l, m, depth + 1);
+          resolve(m, r, depth + 1);
+          return;
+        }
       }
       if (depth >= opt.max_depth) {
         ExactBreak b;
