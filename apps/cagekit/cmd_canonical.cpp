@@ -16,6 +16,7 @@
 #include "cagekit/geometry/polygon_io.hpp"
 #include "cagekit/convex/caging_curve.hpp"
 #include "cagekit/render/svg.hpp"
+#include "caging_set_convex.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
 
@@ -36,6 +37,8 @@ struct CanonicalArgs {
   bool caging_set = false;    // with --at: K(alpha) and C(alpha)
   std::string caging_svg;     // with --at: draw C(alpha) shaded, K bold
   std::size_t columns = 96;   // x samples of the traced K
+  bool exact_curve = false;   // with --at: K(alpha) as exact pieces and break points
+  std::string exact_svg;      // with --at: draw the exact K(alpha)
 };
 
 // P[alpha], C(alpha) shaded, K(alpha) bold, the fingers (thesis frame).
@@ -332,6 +335,10 @@ void add_canonical_command(CLI::App& app) {
                 "exact verdict of that finger");
   sub->add_option("--caging-svg", a->caging_svg, "with --at: draw C(alpha) shaded and K(alpha) bold");
   sub->add_option("--columns", a->columns, "x samples of the traced K(alpha) (default 96)");
+  sub->add_flag("--exact-curve", a->exact_curve,
+                "with --at: K(alpha) exactly: pieces (curve kind, inducing features, polynomials) "
+                "and break points as isolated algebraic numbers (docs/convex.md)");
+  sub->add_option("--exact-svg", a->exact_svg, "with --at: draw the exact K(alpha) and C(alpha)");
   set_example(sub, "cagekit canonical hexagon.json --distance 1.2 --svg canonical.svg --json");
   sub->callback([a] {
     const Polygon P = read_polygon(a->path);
@@ -399,6 +406,8 @@ void add_canonical_command(CLI::App& app) {
       throw InputError(InputErrorCode::bad_parameter, "--third needs --at");
     if ((a->caging_set || !a->caging_svg.empty()) && a->at.empty())
       throw InputError(InputErrorCode::bad_parameter, "--caging-set / --caging-svg need --at");
+    if ((a->exact_curve || !a->exact_svg.empty()) && a->at.empty())
+      throw InputError(InputErrorCode::bad_parameter, "--exact-curve / --exact-svg need --at");
     if (!a->at.empty()) {
       const Orientation o = Orientation::from_alpha(a->at[0]);
       nlohmann::json pj = {{"alpha", o.alpha()}, {"t", q_str(o.t)}};
@@ -460,6 +469,12 @@ void add_canonical_command(CLI::App& app) {
           j["caging_set"] = sj;
           if (!a->caging_svg.empty()) write_text_file(a->caging_svg, draw_caging_set(set, a->third, a->width));
         }
+        if (a->exact_curve || !a->exact_svg.empty()) {
+          const CagingSolver solver(P, a->distance);
+          const ExactCagingCurve k = solver.exact_caging_curve(o);
+          j["exact_caging_curve"] = exact_curve_json(k);
+          if (!a->exact_svg.empty()) write_text_file(a->exact_svg, draw_exact_curve(k, a->distance, a->width));
+        }
       }
       j["placement"] = pj;
     }
@@ -490,6 +505,17 @@ void add_canonical_command(CLI::App& app) {
           std::cout << "  K over x in [" << pc["x_from"].get<double>() << ", " << pc["x_to"].get<double>()
                     << "]: " << pc["witness"].get<std::string>() << "\n";
       }
+      if (j.contains("exact_caging_curve")) {
+        const auto& kj = j["exact_caging_curve"];
+        std::cout << "exact caging curve: " << kj["pieces"].size() << " pieces"
+                  << (kj["exact"].get<bool>() ? " (all break points exact)" : " (some break points only bracketed)")
+                  << ", area " << kj["area"].get<double>() << "\n";
+        for (std::size_t i = 0; i < kj["pieces"].size(); ++i)
+          std::cout << "  x in [" << kj["breaks"][i]["x"].get<double>() << ", " << kj["breaks"][i + 1]["x"].get<double>()
+                    << "]: " << kj["pieces"][i]["kind"].get<std::string>() << " ("
+                    << kj["pieces"][i]["features"].get<std::string>() << ")\n";
+      }
+      if (!a->exact_svg.empty()) std::cout << "wrote " << a->exact_svg << "\n";
       if (!a->caging_svg.empty()) std::cout << "wrote " << a->caging_svg << "\n";
       if (!a->svg.empty()) std::cout << "wrote " << a->svg << "\n";
     }

@@ -2184,7 +2184,10 @@ CanonicalDecision CagingSolver::decide_canonical(const Orientation& o, const Exa
 }
 
 ExactCagingCurve CagingSolver::exact_caging_curve(const Orientation& o, const ExactCurveOptions& options) const {
-  return impl_->exact_curve(o, options);
+  ExactCagingCurve k = impl_->exact_curve(o, options);
+  k.model = "K(alpha) of the canonical placement P[alpha] (thesis frame); C(alpha) lies between "
+            "the boundary of P[alpha] and K (Lemma 6.2.10)";
+  return k;
 }
 
 CagingSolver::ColumnTop CagingSolver::column_top(const Orientation& o, const Exact& x, const Exact& width) const {
@@ -2271,11 +2274,13 @@ ExactCagingCurve CagingSolver::exact_caging_curve(const ExactPlacement& q_in, co
   if (!normalize(impl_->space.polygon(), impl_->d, q, flipped))
     throw InputError(InputErrorCode::unsupported,
                      "exact caging curve: the base line of P[q] meets the line of the base fingers (C(q) is empty)");
-  if (flipped)
-    throw InputError(InputErrorCode::unsupported,
-                     "exact caging curve: P[q] below the base fingers (rename the fingers first)");
   // Theorem 6.3.4: C(q) = { c in C(q') : (q, c) vertically encloses P[q] }; K(q') is returned.
-  return impl_->exact_curve(orientation_of(q), options);
+  ExactCagingCurve k = impl_->exact_curve(orientation_of(q), options);
+  k.swapped = flipped;
+  k.model = "K(q') of the canonical placement q' of q (thesis frame" +
+            std::string(flipped ? ", base fingers renamed" : "") +
+            "); C(q) = { c below K(q') : (q, c) vertically encloses P[q] } (Lemma 6.3.1, Theorem 6.3.4)";
+  return k;
 }
 
 ConvexCagingSet CagingSolver::caging_set(const ExactPlacement& q_in, const CagingCurveOptions& opt) const {
