@@ -6,9 +6,12 @@
 // bisection steps. Fit the growth exponents with scripts in docs/convex.md ("Cost").
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <random>
 
 #include "cagekit/convex/caging_curve.hpp"
+#include "cagekit/geometry/errors.hpp"
+#include "cagekit/three_finger/caging_set.hpp"
 #include "support/test_support.hpp"
 
 using namespace cagekit;
@@ -102,9 +105,85 @@ void BM_CagingSet(benchmark::State& state) {
   state.counters["decisions"] = static_cast<double>(decisions);
 }
 
+
+// The exact caging curve K(alpha) (pieces + exact break points), cold solver each time
+// (building the canonical space is BM_Build; here the per-interval curves are built on first
+// use inside the timing).
+void BM_ExactCurve(benchmark::State& state) {
+  const Setup s = make(static_cast<std::size_t>(state.range(0)));
+  const CagingSolver solver(s.P, s.d);
+  std::size_t pieces = 0, walks = 0, exact = 0;
+  double sc = 0, sb = 0;
+  for (auto _ : state) {
+    const auto k = solver.exact_caging_curve(s.o);
+    pieces = k.pieces.size(), walks = k.column_walks, exact = k.exact;
+    sc = k.seconds_columns, sb = k.seconds_breaks;
+  }
+  state.counters["s_columns"] = sc;
+  state.counters["s_breaks"] = sb;
+  state.counters["n"] = static_cast<double>(state.range(0));
+  state.counters["pieces"] = static_cast<double>(pieces);
+  state.counters["column_walks"] = static_cast<double>(walks);
+  state.counters["all_exact"] = static_cast<double>(exact);
+}
+
+// Convex exact K vs the general caging set of chapter 5 (three_finger::caging_set) on the same
+// scene: base fingers slightly outside P on a horizontal chord (dyadic), so the thesis frame is
+// a translation; the convex side includes building its solver.
+double dyadic(double x) { return std::ldexp(std::floor(std::ldexp(x, 20)), -20); }
+struct ChordScene {
+  Polygon P;
+  Point2 a, b;
+};
+ChordScene chord_scene(std::size_t n) {
+  std::mt19937_64 rng(4000 + n);
+  ChordScene sc{test::random_convex_polygon(rng, n), {}, {}};
+  double ymin = 1e300, ymax = -1e300;
+  for (const auto& v : sc.P.vertices()) ymin = std::min(ymin, v.y), ymax = std::max(ymax, v.y);
+  const double y0 = dyadic(ymin + 0.15 * (ymax - ymin));
+  double xl = 1e300, xr = -1e300;
+  const auto& V = sc.P.vertices();
+  for (std::size_t i = 0; i < V.size(); ++i) {
+    const Point2 s0 = V[i], t0 = V[(i + 1) % V.size()];
+    if ((s0.y - y0) * (t0.y - y0) > 0 || s0.y == t0.y) continue;
+    const double x = s0.x + (y0 - s0.y) / (t0.y - s0.y) * (t0.x - s0.x);
+    xl = std::min(xl, x), xr = std::max(xr, x);
+  }
+  sc.a = {dyadic(xl) - std::ldexp(1.0, -18), y0};
+  sc.b = {dyadic(xr) + std::ldexp(1.0, -18), y0};
+  return sc;
+}
+void BM_ConvexVsGeneral_Convex(benchmark::State& state) {
+  const ChordScene sc = chord_scene(static_cast<std::size_t>(state.range(0)));
+  std::size_t pieces = 0;
+  for (auto _ : state) {
+    const CagingSolver solver(sc.P, sc.b.x - sc.a.x);
+    ExactPlacement q;
+    q.translation = ExactPoint2{Exact(-sc.a.x), Exact(-sc.a.y)};
+    try {
+      pieces = solver.exact_caging_curve(q).pieces.size();
+    } catch (const InputError& e) {
+      state.SkipWithError(e.what());
+      break;
+    }
+  }
+  state.counters["n"] = static_cast<double>(state.range(0));
+  state.counters["pieces"] = static_cast<double>(pieces);
+}
+void BM_ConvexVsGeneral_General(benchmark::State& state) {
+  const ChordScene sc = chord_scene(static_cast<std::size_t>(state.range(0)));
+  std::size_t faces = 0;
+  for (auto _ : state) faces = three_finger::caging_set(sc.P, sc.a, sc.b).faces.size();
+  state.counters["n"] = static_cast<double>(state.range(0));
+  state.counters["faces"] = static_cast<double>(faces);
+}
+
 }  // namespace
 
 BENCHMARK(BM_Build)->RangeMultiplier(2)->Range(8, 256)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_Decide)->RangeMultiplier(2)->Range(8, 256)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_CagingSet)->RangeMultiplier(2)->Range(8, 256)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_ExactCurve)->RangeMultiplier(2)->Range(8, 128)->Arg(100)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_ConvexVsGeneral_Convex)->Arg(8)->Arg(16)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_ConvexVsGeneral_General)->Arg(8)->Arg(16)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK_MAIN();

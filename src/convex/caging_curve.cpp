@@ -5,6 +5,7 @@
 #include "cagekit/convex/caging_curve.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -398,7 +399,8 @@ struct WorldPts {
 
 template <class F>
 WorldPts<F> world_vertices(const std::vector<EdgeData>& E, std::size_t e1, std::size_t e2,
-                           const Exact& d, const F& c, const F& s) {
+                           const Exact& d, const F& c, const F& s,
+                           const std::vector<std::size_t>* only = nullptr) {
   const EdgeData& A = E[e1];
   const EdgeData& B = E[e2];
   const F r1x = c * A.ux - s * A.uy, r1y = s * A.ux + c * A.uy;
@@ -410,6 +412,15 @@ WorldPts<F> world_vertices(const std::vector<EdgeData>& E, std::size_t e1, std::
   const F tx = (r2x * k1 - r1x * k2) / delta;
   const F ty = (r2y * k1 - r1y * k2) / delta;
   WorldPts<F> w;
+  if (only) {  // only these vertices (the others stay default-constructed)
+    w.x.resize(E.size());
+    w.y.resize(E.size());
+    for (std::size_t v : *only) {
+      w.x[v] = c * E[v].ax - s * E[v].ay + tx;
+      w.y[v] = s * E[v].ax + c * E[v].ay + ty;
+    }
+    return w;
+  }
   for (const auto& e : E) {
     w.x.push_back(c * e.ax - s * e.ay + tx);
     w.y.push_back(s * e.ax + c * e.ay + ty);
@@ -473,17 +484,34 @@ IV imul(const IV& a, const IV& b) {
   const Exact p1 = a.lo * b.lo, p2 = a.lo * b.hi, p3 = a.hi * b.lo, p4 = a.hi * b.hi;
   return {std::min({p1, p2, p3, p4}), std::max({p1, p2, p3, p4})};
 }
-// An exact enclosure of p over [a, b] (Horner in interval arithmetic).
+// An exact enclosure of p over [a, b] (Horner in interval arithmetic), computed in integers:
+// with a = A/D, b = B/D, D^n p(s/D) is an integer polynomial in s over [A, B] (no rational
+// canonicalization, i.e. no gcds, until the final division by D^n).
 IV ieval(const ZPoly& p, const Exact& a, const Exact& b) {
   if (p.empty()) return {Exact(0), Exact(0)};
-  IV v{Exact(p.back()), Exact(p.back())};
-  const IV t{a, b};
+  mpz_class D;
+  mpz_lcm(D.get_mpz_t(), a.get_den_mpz_t(), b.get_den_mpz_t());
+  const mpz_class A = a.get_num() * (D / a.get_den()), B = b.get_num() * (D / b.get_den());
+  mpz_class lo = p.back(), hi = p.back(), Dk = 1;
+  const bool point = A == B;
   for (std::size_t i = p.size() - 1; i-- > 0;) {
-    v = imul(v, t);
-    v.lo += p[i];
-    v.hi += p[i];
+    Dk *= D;
+    if (point) {
+      lo = lo * A + p[i] * Dk;
+      hi = lo;
+      continue;
+    }
+    const mpz_class p1 = lo * A, p2 = lo * B, p3 = hi * A, p4 = hi * B;
+    lo = std::min({p1, p2, p3, p4});
+    hi = std::max({p1, p2, p3, p4});
+    const mpz_class c = p[i] * Dk;
+    lo += c;
+    hi += c;
   }
-  return v;
+  Exact l(lo, Dk), h(hi, Dk);
+  l.canonicalize();
+  h.canonicalize();
+  return {l, h};
 }
 
 ZPoly zadd(const ZPoly& a, const ZPoly& b) {
@@ -873,8 +901,9 @@ struct CagingSolver::Impl {
       cs = (QD(Exact(1), Exact(0), r.D) - t2) / den;
       sn = (t * Exact(2)) / den;
     }
-    const WorldPts<QD> w = world_vertices<QD>(E, iv.e1, iv.e2, d, cs, sn);
     const std::size_t j = static_cast<std::size_t>(span), k = (j + 1) % n;
+    const std::vector<std::size_t> only{j, k};
+    const WorldPts<QD> w = world_vertices<QD>(E, iv.e1, iv.e2, d, cs, sn, &only);
     const QD U = w.y[j] + (QD(c.x, Exact(0), r.D) - w.x[j]) * (w.y[k] - w.y[j]) / (w.x[k] - w.x[j]);
     bool above;
     if (U.sign() <= 0) above = true;
@@ -1537,8 +1566,10 @@ struct CagingSolver::Impl {
           } else {
             const auto& cv = curves[eq[ev.i].curve];
             const ExactPoint2 probe{x, Exact(cv.radius_squared + 1)};
+            Val w = circle_val(eq[ev.i].curve, ev.r);
+            // its term max(y_e, M) cannot lower K when y_e >= K already
+            if (K && cmp_vals(w, K->v) >= 0) continue;
             if (wall_at(cv, eq[ev.i].orr, I, static_cast<long>(span), probe) == 1) {
-              Val w = circle_val(eq[ev.i].curve, ev.r);
               if (cmp_vals(w, *M) < 0) w = *M;
               term(w, wall_name(cv));
             }
@@ -1699,6 +1730,9 @@ struct CagingSolver::Impl {
   static int x_inside(XCand& c, const Exact& xl, const Exact& xr) {
     Val v;
     v.t = c.u, v.yn = c.xn, v.yd = c.xd;
+    // plain bisection first (one integer sign each), enclosures only on a narrow interval
+    const Exact narrow = Exact(1, 1 << 24) * (1 + abs(v.t.lo) + abs(v.t.hi));
+    for (int it = 0; it < 80 && !v.t.exact && v.t.hi - v.t.lo > narrow; ++it) v.t.refine();
     for (int it = 0; it < 300; ++it) {
       IV e;
       if (!enclose(v, e)) return -1;
@@ -1971,7 +2005,10 @@ struct CagingSolver::Impl {
     std::vector<Sample> smp;
     auto eval = [&](const Exact& x) {
       ++out.column_walks;
-      return column(o, L, x);
+      const auto t0 = std::chrono::steady_clock::now();
+      auto c = column(o, L, x);
+      out.seconds_columns += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      return c;
     };
     for (std::size_t i = 0; i < N; ++i) {
       const Exact x = xmin + (xmax - xmin) * Exact(2 * static_cast<long>(i) + 1, 2 * static_cast<long>(N));
@@ -2002,7 +2039,10 @@ struct CagingSolver::Impl {
         std::sort(v->begin(), v->end());
         v->erase(std::unique(v->begin(), v->end()), v->end());
       }
-      if (auto b = try_break(l.c.v, r.c.v, l.x, r.x, ivs, evs, cp->vertices)) {
+      const auto tb = std::chrono::steady_clock::now();
+      auto b = try_break(l.c.v, r.c.v, l.x, r.x, ivs, evs, cp->vertices);
+      out.seconds_breaks += std::chrono::duration<double>(std::chrono::steady_clock::now() - tb).count();
+      if (b) {
         // Check: exactly identified columns just left and right of the break must be l's and r's
         // pieces (otherwise another piece lies in between: split there and continue).
         const Exact pl = b->x.lo - (b->x.lo - l.x) / 1048576, pr = b->x.hi + (r.x - b->x.hi) / 1048576;

@@ -153,6 +153,7 @@ struct ExactCagingCurve {
   std::vector<ExactPiece> pieces;   // pieces[i] lies over [breaks[i], breaks[i+1]]
   std::vector<Point2> polygon;      // P[α] (doubles, drawing)
   std::size_t column_walks = 0;     // exact column evaluations used
+  double seconds_columns = 0, seconds_breaks = 0;  // where the time went (reports only)
   bool swapped = false;             // placement q given with P below the base fingers: the
                                     // fingers were renamed (thesis frame p -> (d - p.x, -p.y))
   std::string model;                // what the curve is (K of the canonical placement, ...)
