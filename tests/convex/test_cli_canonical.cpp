@@ -69,3 +69,37 @@ TEST(CliCanonical, PlacementAtOrientation) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("inside"), std::string::npos) << r.err;
 }
+
+TEST(CliCanonical, ExactCurveJsonAndSvg) {
+  const std::string poly = std::string(CAGEKIT_SOURCE_DIR) + "/docs/examples/convex-hexagon.json";
+  const std::string svg = temp_file("", ".svg");
+  const auto r = run_cli({"canonical", poly, "--distance", "1.75", "--at", "0.05", "--exact-curve",
+                          "--exact-svg", svg, "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out)["exact_caging_curve"];
+  EXPECT_TRUE(j["exact"].get<bool>());
+  ASSERT_GE(j["pieces"].size(), 3u);
+  EXPECT_EQ(j["breaks"].size(), j["pieces"].size() + 1);
+  bool nonempty = false;
+  for (const auto& p : j["pieces"]) {
+    EXPECT_TRUE(p.contains("kind"));
+    if (p["kind"] != "empty") {
+      nonempty = true;
+      EXPECT_TRUE(p.contains("curve"));
+    }
+  }
+  EXPECT_TRUE(nonempty);
+  for (std::size_t i = 1; i + 1 < j["breaks"].size(); ++i) {
+    const auto& b = j["breaks"][i];
+    EXPECT_TRUE(b["exact"].get<bool>());
+    EXPECT_TRUE(b.contains("algebraic"));
+    EXPECT_LE(j["breaks"][i - 1]["x"].get<double>(), b["x"].get<double>());
+  }
+  EXPECT_GT(j["area"].get<double>(), 0.0);
+  std::ifstream in(svg);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  EXPECT_NE(ss.str().find("<svg"), std::string::npos);
+  const auto bad = run_cli({"canonical", poly, "--distance", "1.75", "--exact-curve"});
+  EXPECT_EQ(bad.exit_code, 2);
+}
