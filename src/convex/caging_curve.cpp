@@ -1338,6 +1338,8 @@ struct CagingSolver::Impl {
     std::size_t ev = 0;        // event index (C kind)
     std::size_t idx = 0;       // vertex / edge / curve index
     bool has_iv = false;
+    int circle_base = 0;       // two-finger equilibrium circles: centre b_i and radius^2 (all
+    Exact circle_r2 = 0;       // curves of b_i with one radius are one circle, Lemma 6.3.7)
   };
 
   static bool enclose(Val& v, IV& out) {
@@ -1359,7 +1361,25 @@ struct CagingSolver::Impl {
   // parameters are exact rationals; otherwise an unresolved tie is `unsupported`.
   static int cmp_vals(Val& a, Val& b) {
     // the same candidate (same curve, exactly the same parameter): equal, no tie to resolve
-    if (a.key == b.key && compare_roots(a.t, b.t) == 0) return 0;
+    // (also two candidates on one geometric curve: the same y polynomials at the same root)
+    if ((a.key == b.key || (a.yn == b.yn && a.yd == b.yd)) && compare_roots(a.t, b.t) == 0) return 0;
+    // two points of one circle about b_i on the same column: equal iff on the same branch
+    if (a.circle_base != 0 && a.circle_base == b.circle_base && a.circle_r2 == b.circle_r2) {
+      auto sign_of = [](Val& v) {
+        for (int it = 0; it < 400; ++it) {
+          IV e;
+          if (!enclose(v, e)) break;
+          if (sgn(e.lo) > 0) return 1;
+          if (sgn(e.hi) < 0) return -1;
+          if (v.t.exact) return 0;
+          v.t.refine();
+        }
+        throw InputError(InputErrorCode::unsupported, "exact caging curve: an equilibrium point on the base line");
+      };
+      const int sa = sign_of(a), sb = sign_of(b);
+      if (sa == sb) return 0;
+      return sa < sb ? -1 : 1;
+    }
     for (int it = 0; it < 400; ++it) {
       IV A, B;
       if (!enclose(a, A) || !enclose(b, B))
@@ -1409,7 +1429,16 @@ struct CagingSolver::Impl {
     r.yn = r.pc.Y, r.yd = r.pc.W;
     r.type = 0, r.idx = ci;
     r.kind = "two_finger_equilibrium";
-    r.key = "W " + std::to_string(ci);
+    r.circle_base = curves[ci].base_finger;
+    r.circle_r2 = curves[ci].radius_squared;
+    // one piece per geometric circle (the curves of b_i with one radius coincide as point sets)
+    std::size_t first = ci;
+    for (std::size_t k = 0; k < ci; ++k)
+      if (curves[k].base_finger == curves[ci].base_finger && curves[k].radius_squared == curves[ci].radius_squared) {
+        first = k;
+        break;
+      }
+    r.key = "W " + std::to_string(first);
     r.features = wall_name(curves[ci]).substr(std::string("two-finger equilibrium wall ").size());
     return r;
   }
@@ -1827,6 +1856,23 @@ struct CagingSolver::Impl {
     return out;
   }
   mutable std::map<std::pair<std::size_t, std::size_t>, std::vector<Root>> vt_cache;
+  // The roots inside the t-range of interval iv (the curves of an interval exist only there).
+  std::vector<Root> in_interval(std::size_t iv, std::vector<Root> rs) const {
+    std::vector<Root> out;
+    for (auto& r : rs) {
+      bool in = false;
+      for (const auto& sg : segs) {
+        if (sg.interval != iv) continue;
+        std::optional<Root> lo = sg.lo, hi = sg.hi;
+        if (lo && compare_roots(*lo, r) >= 0) continue;
+        if (hi && compare_roots(r, *hi) >= 0) continue;
+        in = true;
+        break;
+      }
+      if (in) out.push_back(r);
+    }
+    return out;
+  }
   std::vector<Root> vertical_tangents(std::size_t iv, std::size_t v) const {
     {
       std::lock_guard<std::mutex> lock(curve_mutex);
@@ -1834,7 +1880,7 @@ struct CagingSolver::Impl {
       if (it != vt_cache.end()) return it->second;
     }
     const PCurve pc = vertex_curve(iv, v);
-    auto rs = all_roots(zsub(zmul(zderiv(pc.X), pc.W), zmul(pc.X, zderiv(pc.W))));
+    auto rs = in_interval(iv, all_roots(zsub(zmul(zderiv(pc.X), pc.W), zmul(pc.X, zderiv(pc.W)))));
     std::lock_guard<std::mutex> lock(curve_mutex);
     return vt_cache.emplace(std::make_pair(iv, v), rs).first->second;
   }
@@ -1878,11 +1924,13 @@ struct CagingSolver::Impl {
     }
   }
   // Structural x-candidates for a jump of K next to piece A (docs/convex.md).
-  void jump_candidates(const Val& A, std::vector<XCand>& out) const {
+  void jump_candidates(const Val& A, const std::vector<std::size_t>& ivs, std::vector<XCand>& out) const {
     if (A.type == 0) {
       // vertical tangents
       const ZPoly vt = zsub(zmul(zderiv(A.pc.X), A.pc.W), zmul(A.pc.X, zderiv(A.pc.W)));
-      for (auto& r : all_roots(vt)) out.push_back({r, A.pc.X, A.pc.W, "vertical tangent of " + A.key, ""});
+      auto rs = all_roots(vt);
+      if (A.has_iv) rs = in_interval(A.iv, std::move(rs));
+      for (auto& r : rs) out.push_back({r, A.pc.X, A.pc.W, "vertical tangent of " + A.key, ""});
     }
     if (A.kind == "two_finger_equilibrium") {
       const auto& cv = curves[A.idx];
@@ -1892,14 +1940,14 @@ struct CagingSolver::Impl {
             out.push_back({to_root(*r), A.pc.X, A.pc.W, "end of a piece of " + A.key,
                            "W" + std::to_string(A.idx) + ":" + r->describe()});
       // the equilibrium point crossing the upper chain of P[θ] (the wall switches on/off)
-      for (std::size_t iv = 0; iv < space.intervals().size(); ++iv) {
+      for (std::size_t iv : ivs) {
         const auto& I = space.intervals()[iv];
         if (!I.defined) continue;
         for (std::size_t j : I.upper_edges) {
           const LineT L = edge_line(iv, j);
           // a X/W + b Y/W + c = 0 with the circle (X, Y, W) (W = 1 + t^2 up to scale)
           const ZPoly g = zadd(zadd(zmul(L.a, A.pc.X), zmul(L.b, A.pc.Y)), zmul(L.c, A.pc.W));
-          for (auto& r : all_roots(g))
+          for (auto& r : in_interval(iv, all_roots(g)))
             out.push_back({r, A.pc.X, A.pc.W, "equilibrium point meets edge " + std::to_string(j) + " of P[theta]", ""});
         }
       }
@@ -1981,8 +2029,8 @@ struct CagingSolver::Impl {
     }
     // a jump of K
     std::vector<XCand> jc;
-    jump_candidates(A, jc);
-    jump_candidates(B, jc);
+    jump_candidates(A, ivs, jc);
+    jump_candidates(B, ivs, jc);
     walk_candidates(ivs, evs, poly_alpha, jc);
     const int k = unique_in(jc, br);
     if (k == 1) return br;

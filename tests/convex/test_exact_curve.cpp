@@ -241,19 +241,3 @@ TEST(ExactCurve, AgreesWithGeneralCagingSet) {
   EXPECT_GE(scenes_done, 1u);
 }
 
-TEST(ExactCurve, DISABLED_Dev) {
-  auto sc = scenes(6);
-  for (std::size_t i = 0; i < sc.size(); ++i) {
-    const CagingSolver s(sc[i].P, sc[i].d);
-    try {
-      auto k = s.exact_caging_curve(sc[i].o);
-      std::cerr << "scene " << i << "\n";
-      dump(k);
-      for (std::size_t p = 0; p < k.pieces.size(); ++p) {
-        const Exact x = inside(k.breaks[p], k.breaks[p + 1]);
-        const auto top = s.column_top(sc[i].o, x, Exact(1e-18));
-        if (top.kind != k.pieces[p].kind) std::cerr << "  MISMATCH piece " << p << " at " << x.get_d() << ": " << top.key << " " << top.y_lo.get_d() << "\n";
-      }
-    } catch (const InputError& e) { std::cerr << e.what() << "\n"; }
-  }
-}
