@@ -29,9 +29,17 @@
 // walk follows the edge of P[θ] below c and isolates only the roots of its three polynomials
 // (the edge and its two end vertices) at a time, plus the O(n) equilibrium circles at c's x. K(α) itself is
 // then traced (drawing/reports only, doubles) by bisection in y of the exact membership at
-// sampled x (Lemma 6.2.10 makes every column of C(α) an interval above P[α]). The exact
-// break points and algebraic pieces of K(α) (Theorem 7.5.9) are NOT computed: the traced
-// curve is a picture whose every probe is an exact decision, not an exact curve.
+// sampled x (Lemma 6.2.10 makes every column of C(α) an interval above P[α]).
+//
+// `exact_caging_curve` computes K(α) as exact pieces instead (docs/convex.md, "Exact caging
+// curve"): the column formula K(x) = min over directions and walls i of max(h_i, M(θ_i)) (M the
+// running maximum of the upper chain of P[θ] over x) evaluated exactly at rational x names the
+// algebraic curve K lies on (vertex trajectory, three-finger equilibrium envelope, two-finger
+// equilibrium circle, edge of P at an event / critical angle, or ∂P[α]: empty column); break
+// points between differently named columns are isolated exactly (resultants for crossings,
+// structural candidates for jumps) and checked by exact columns on both sides. The piece
+// sequence comes from sampled columns + bisection: a piece strictly between two samples naming
+// the same curve is not certified absent.
 #pragma once
 
 #include <cstddef>
