@@ -645,6 +645,7 @@ struct CagingSolver::Impl {
   std::vector<EdgeData> E;
   std::vector<EquilibriumCurve> curves;
   std::vector<std::string> skipped;
+  std::vector<std::size_t> circle_first;  // exact caging curve: canonical circle per curve
 
   enum class Junction { event, infinity };
   struct Seg {
@@ -760,6 +761,16 @@ struct CagingSolver::Impl {
       E.push_back({Exact(a.x), Exact(a.y), Exact(b.x) - Exact(a.x), Exact(b.y) - Exact(a.y)});
     }
     curves = two_finger_equilibrium_curves(space, options.equilibria, &skipped);
+    // the first curve with the same circle (centre b_i, radius^2): one piece key per circle
+    for (std::size_t ci = 0; ci < curves.size(); ++ci) {
+      std::size_t first = ci;
+      for (std::size_t k = 0; k < ci; ++k)
+        if (curves[k].base_finger == curves[ci].base_finger && curves[k].radius_squared == curves[ci].radius_squared) {
+          first = k;
+          break;
+        }
+      circle_first.push_back(first);
+    }
     build_segments();
   }
 
@@ -1432,13 +1443,7 @@ struct CagingSolver::Impl {
     r.circle_base = curves[ci].base_finger;
     r.circle_r2 = curves[ci].radius_squared;
     // one piece per geometric circle (the curves of b_i with one radius coincide as point sets)
-    std::size_t first = ci;
-    for (std::size_t k = 0; k < ci; ++k)
-      if (curves[k].base_finger == curves[ci].base_finger && curves[k].radius_squared == curves[ci].radius_squared) {
-        first = k;
-        break;
-      }
-    r.key = "W " + std::to_string(first);
+    r.key = "W " + std::to_string(circle_first[ci]);
     r.features = wall_name(curves[ci]).substr(std::string("two-finger equilibrium wall ").size());
     return r;
   }
