@@ -73,6 +73,11 @@ void run(benchmark::State& state, const Polygon& P, bool labelled) {
   state.counters["arr_s"] = cs.timings.arrangement;
   state.counters["samples_s"] = cs.timings.samples;
   state.counters["labels_s"] = cs.timings.labels;
+  state.counters["curves_s"] = cs.timings.curves;
+  state.counters["polylines_s"] = cs.timings.polylines;
+  state.counters["total_s"] = cs.timings.total;
+  state.counters["lines"] = static_cast<double>(cs.counts.sample_lines);
+  state.counters["searched"] = static_cast<double>(cs.counts.faces_searched);
   state.counters["caging_faces"] = static_cast<double>(cs.counts.caging_faces);
   state.counters["rss_MB"] = peak_rss_mb();
 }

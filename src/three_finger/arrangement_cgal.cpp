@@ -15,9 +15,11 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <climits>
 #include <map>
+#include <numeric>
 #include <optional>
 #include <sstream>
 #include <unordered_map>
@@ -51,10 +53,16 @@ using Point = Traits::Point_2;
 using Alg = Traits::Algebraic_real_1;
 using Bound = Traits::Bound;
 
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
+// Thread CPU time (the machine is shared: wall time measures the neighbours too).
+struct Clock {
+  using time_point = double;
+  static double now() {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+  }
+};
+double since(double t0) { return Clock::now() - t0; }
 
 [[noreturn]] void unsupported(const std::string& what) {
   throw InputError(InputErrorCode::unsupported, "caging-set arrangement: " + what);
@@ -134,11 +142,10 @@ Point to_point(const QPoint& P) {
   return Point(Alg(gq(x.alpha())), curve_of(to_cgal(hp)), b > 0 ? 1 : 0);
 }
 
-std::string point_string(const Point& p) {
+std::string point_string(const Point& p, const std::pair<double, double>& xd) {
   std::ostringstream os;
   CGAL::IO::set_pretty_mode(os);
   const Alg& x = p.x();
-  const auto xd = p.to_double();
   os << "x = root of " << x.polynomial() << " in [" << x.low() << ", " << x.high() << "]"
      << ", y on arc " << p.arcno() << " of " << p.curve().polynomial_2() << " = 0  (approx "
      << xd.first << ", " << xd.second << ")";
@@ -207,9 +214,14 @@ Shape shape_of(const IntPoly2& p) {
   return s;
 }
 
-Point2 dbl(const Point& p) {
-  const auto d = p.to_double();
-  return {d.first, d.second};
+// Rational bounds lo <= y(p) <= hi from the point's isolating interval, as doubles rounded
+// outwards (nextafter after round-to-nearest). Cheap: no refinement to double precision
+// (Point_2::to_double refines the bitstream tree to 53 bits, which was 70 % of the sample
+// phase). Used for pruning and for proposing y*; every decision is then made exactly.
+std::pair<double, double> y_bounds(const Point& p) {
+  const double lo = CGAL::to_double(p.xy().lower_bound_y());
+  const double hi = CGAL::to_double(p.xy().upper_bound_y());
+  return {std::nextafter(lo, -INFINITY), std::nextafter(hi, INFINITY)};
 }
 
 }  // namespace
@@ -264,6 +276,7 @@ ArrResult build_arrangement(const std::vector<ArrInput>& inputs, const ArrOption
   CGAL::insert(arr, xcurves.begin(), xcurves.end());
   res.seconds_build = since(t0);
   res.vertices = arr.number_of_vertices();
+  const auto tp = Clock::now();  // "polylines": vertex approximations, strings, polylines
 
   // Faces and edges, indexed.
   std::unordered_map<const void*, std::size_t> face_index;
@@ -273,6 +286,48 @@ ArrResult build_arrangement(const std::vector<ArrInput>& inputs, const ArrOption
     F.unbounded = f->is_unbounded();
     res.faces.push_back(F);
   }
+  // A double approximation of an exact point for drawing and for the double filters (x: the
+  // algebraic x to double; y: the isolating interval refined to ~1e-9 relative width, then
+  // Newton on f(x, .) of a curve through the point, kept only if it stays in the interval).
+  // Point_2::to_double refines to full double precision at an algebraic x and dominated the
+  // run time (about 2 ms per vertex on the n = 16 benchmark).
+  auto approx = [&](const Point& p, const DPoly* dp) -> Point2 {
+    const double x = CGAL::to_double(p.x());
+    auto [lo, hi] = y_bounds(p);
+    auto narrow = [&]() { return hi - lo <= 1e-9 * (1 + std::abs(lo) + std::abs(hi)); };
+    for (int it = 0; it < 200 && !narrow(); ++it) {
+      p.xy().refine_y();
+      std::tie(lo, hi) = y_bounds(p);
+    }
+    double y = 0.5 * (lo + hi);
+    if (dp && narrow()) {
+      double t = y;
+      for (int it = 0; it < 8; ++it) {
+        auto [g, dg] = dp->at(x, t);
+        if (!(std::abs(dg) > 0) || !std::isfinite(g)) break;
+        t -= g / dg;
+      }
+      if (std::isfinite(t) && t >= lo && t <= hi) y = t;
+    }
+    return {x, y};
+  };
+  // Vertices: the double approximation and the printed form once per vertex (not per edge
+  // end: to_double on an algebraic point is the expensive part).
+  struct VertexInfo {
+    Point2 d;
+    std::string str;
+  };
+  std::unordered_map<const void*, VertexInfo> vertex_info;
+  vertex_info.reserve(arr.number_of_vertices());
+  for (auto v = arr.vertices_begin(); v != arr.vertices_end(); ++v) {
+    const DPoly* dp = nullptr;
+    if (!v->is_isolated()) {
+      auto it = dpoly_of_curve.find(v->incident_halfedges()->curve().curve().id());
+      if (it != dpoly_of_curve.end()) dp = &it->second;
+    }
+    const Point2 d = approx(v->point(), dp);
+    vertex_info[&*v] = {d, point_string(v->point(), {d.x, d.y})};
+  }
   std::unordered_map<const void*, std::pair<std::size_t, bool>> edge_of_halfedge;
   std::vector<Arr::Halfedge_handle> edge_he;
   for (auto e = arr.edges_begin(); e != arr.edges_end(); ++e) {
@@ -280,12 +335,12 @@ ArrResult build_arrangement(const std::vector<ArrInput>& inputs, const ArrOption
     ArrEdge E;
     E.face_left = face_index.at(&*h->face());
     E.face_right = face_index.at(&*h->twin()->face());
-    const Point& s = h->source()->point();
-    const Point& t = h->target()->point();
-    E.source = point_string(s);
-    E.target = point_string(t);
-    E.source_d = dbl(s);
-    E.target_d = dbl(t);
+    const VertexInfo& s = vertex_info.at(&*h->source());
+    const VertexInfo& t = vertex_info.at(&*h->target());
+    E.source = s.str;
+    E.target = t.str;
+    E.source_d = s.d;
+    E.target_d = t.d;
     auto it = tags_of_curve.find(h->curve().curve().id());
     if (it != tags_of_curve.end()) E.tags = it->second;
     edge_of_halfedge[&*h] = {res.edges.size(), true};
@@ -297,7 +352,6 @@ ArrResult build_arrangement(const std::vector<ArrInput>& inputs, const ArrOption
   // Polylines (double; drawing and areas): one exact point in the middle of the edge, then
   // Newton steps on f(x, .) = 0 in double, continuing from the previous point outwards (so the
   // branch is followed), ending at the exact end points.
-  const auto tp = Clock::now();
   for (std::size_t i = 0; i < res.edges.size(); ++i) {
     ArrEdge& E = res.edges[i];
     const XCurve& xc = edge_he[i]->curve();
@@ -306,7 +360,8 @@ ArrResult build_arrangement(const std::vector<ArrInput>& inputs, const ArrOption
     const double xm = 0.5 * (E.source_d.x + E.target_d.x);
     const Alg Xm(gq(xm));
     if (!xc.is_vertical() && xc.is_in_x_range_interior(Xm)) {
-      const Point2 mid = dbl(traits().construct_point_2_object()(Xm, xc));
+      const Point2 mid = approx(traits().construct_point_2_object()(Xm, xc),
+                                dp != dpoly_of_curve.end() ? &dp->second : nullptr);
       int k = std::max(1, options.polyline_points / 2);
       if (options.polyline_step > 0)
         k = std::max(k, std::min(200, static_cast<int>(std::abs(E.target_d.x - E.source_d.x) /
@@ -419,8 +474,8 @@ ArrResult build_arrangement(const std::vector<ArrInput>& inputs, const ArrOption
     // Pass 2: nearest crossing point above (below) h's, in the order of the edges' conservative
     // bounding boxes (CGAL's Arc_2::bbox: interval bounds and the y-extremal points), so that
     // exact points are constructed only for edges that can be nearer than the best so far.
-    const double yh0 = ph.to_double().second;
-    const double pad = 1e-9 * (1 + std::abs(yh0));
+    const auto [yh_lo, yh_hi] = y_bounds(ph);
+    const double pad = 1e-9 * (1 + std::abs(yh_lo) + std::abs(yh_hi));
     std::vector<std::pair<double, std::size_t>> order;
     for (std::size_t i : crossing) {
       if (!bbox[i]) {
@@ -445,7 +500,9 @@ ArrResult build_arrangement(const std::vector<ArrInput>& inputs, const ArrOption
         }
       }
       const CGAL::Bbox_2& bx = *bbox[i];
-      if (face_above ? bx.ymax() < yh0 - pad : bx.ymin() > yh0 + pad) continue;
+      // Sound pruning: an edge whose box lies entirely below (above) the lower (upper) bound of
+      // h's y at x0 cannot be above (below) h there.
+      if (face_above ? bx.ymax() < yh_lo - pad : bx.ymin() > yh_hi + pad) continue;
       order.emplace_back(face_above ? bx.ymin() : -bx.ymax(), i);
     }
     std::sort(order.begin(), order.end());
@@ -460,21 +517,29 @@ ArrResult build_arrangement(const std::vector<ArrInput>& inputs, const ArrOption
       if (!best || (face_above ? cmp_xy(pc, *best) == CGAL::SMALLER
                                : cmp_xy(pc, *best) == CGAL::LARGER)) {
         best = pc;
-        const double yb = pc.to_double().second;
-        best_key = face_above ? yb : -yb;
+        // best_key bounds the best y from the far side, so the break above never skips an
+        // edge that could be nearer.
+        const auto [yb_lo, yb_hi] = y_bounds(pc);
+        best_key = face_above ? yb_hi : -yb_lo;
       }
     }
     // y* strictly between, certified by the exact isolating intervals of the two y-values
     // (rational bounds, refined until they separate), without constructing a point at y*.
-    const double yh = ph.to_double().second;
-    double ystar;
-    if (best) {
-      ystar = 0.5 * (yh + best->to_double().second);
-    } else {
-      const double off = 1 + std::abs(yh);
-      ystar = face_above ? yh + off : yh - off;
-    }
-    const Bound Y = gq(ystar);
+    // Propose y* from the current isolating intervals (midway between the near bounds), refine
+    // them until a proposal is certified.
+    double ystar = 0;
+    Bound Y;
+    auto propose = [&]() {
+      const auto [hl, hh] = y_bounds(ph);
+      if (!best) {
+        const double off = 1 + std::abs(hl) + std::abs(hh);
+        ystar = face_above ? hh + off : hl - off;
+      } else {
+        const auto [bl, bh] = y_bounds(*best);
+        ystar = face_above ? 0.5 * (hh + bl) : 0.5 * (bh + hl);
+      }
+      Y = gq(ystar);
+    };
     auto strictly_between = [&]() {
       if (face_above) {
         if (!(ph.xy().upper_bound_y() < Y)) return false;
@@ -483,19 +548,159 @@ ArrResult build_arrangement(const std::vector<ArrInput>& inputs, const ArrOption
       if (!(Y < ph.xy().lower_bound_y())) return false;
       return !best || best->xy().upper_bound_y() < Y;
     };
+    propose();
     bool ok = strictly_between();
-    for (int it = 0; !ok && it < 40; ++it) {
+    for (int it = 0; !ok && it < 60; ++it) {
       ph.xy().refine_y();
       if (best) best->xy().refine_y();
+      propose();
       ok = strictly_between();
     }
     if (!ok) return false;
     out = {x0, ystar};
     return true;
   };
+  // Slab pass (shared vertical lines). Between two consecutive vertex x-values the edges
+  // crossing a vertical line x = x0 are totally ordered by y and consecutive ones bound one
+  // face; so ONE exact point per crossing edge at x0 yields a certified sample for every face
+  // that line meets (instead of one nearest-edge search per face, each with its own x0 and so
+  // its own status line of every nearby curve). Every step is exact: the crossing set
+  // (is_in_x_range, a vertex at x0 rejects the line), the order (compare_xy), the face between
+  // two consecutive edges (checked to be the same from both sides) and y* (certified strictly
+  // between by the isolating intervals). Doubles only choose which lines to use: per face, the
+  // slab at the middle (first sample) and at 0.3 (second sample) of its vertex x-range; a line
+  // is cut only while some face on it still lacks that sample. Faces the pass misses (x0
+  // rejected, no certificate) fall through to the per-face search below.
+  std::vector<double> vx;
+  vx.reserve(vertex_info.size());
+  for (const auto& [k, vi] : vertex_info) vx.push_back(vi.d.x);
+  std::sort(vx.begin(), vx.end());
+  vx.erase(std::unique(vx.begin(), vx.end()), vx.end());
+  std::vector<std::size_t> face_above(res.edges.size()), face_below(res.edges.size());
+  for (std::size_t i = 0; i < res.edges.size(); ++i) {
+    const bool l2r = edge_he[i]->direction() == CGAL::ARR_LEFT_TO_RIGHT;
+    face_above[i] = l2r ? res.edges[i].face_left : res.edges[i].face_right;
+    face_below[i] = l2r ? res.edges[i].face_right : res.edges[i].face_left;
+  }
+  std::vector<std::pair<double, double>> face_x(res.faces.size(), {INFINITY, -INFINITY});
   for (auto f = arr.faces_begin(); f != arr.faces_end(); ++f) {
     ArrFace& F = res.faces[face_index.at(&*f)];
-    if (F.unbounded) continue;
+    if (F.unbounded || F.boundary.empty()) continue;
+    auto& r = face_x[face_index.at(&*f)];
+    for (auto [e, fwd] : F.boundary.front())
+      for (const Point2& q : {res.edges[e].source_d, res.edges[e].target_d})
+        r.first = std::min(r.first, q.x), r.second = std::max(r.second, q.x);
+  }
+  std::size_t slab_lines = 0, slab_lines_skipped = 0;
+  auto slab_pass = [&](bool second) {
+    // The lines: a minimum set of points stabbing the intervals [x0f + w/4, x1f - w/4] of the
+    // faces still lacking the sample (greedy by right end, optimal for intervals), each moved
+    // to a fixed fraction of its slab. A slab strictly inside a face's x-range [x0f, x1f] (its
+    // ends are consecutive vertex x-values, and x0f, x1f are vertex x-values) lies in that
+    // range, so the moved line still meets every face it stabbed (faces are connected).
+    std::vector<std::pair<double, double>> want;  // (right end, left end)
+    for (std::size_t fi = 0; fi < res.faces.size(); ++fi) {
+      const ArrFace& F = res.faces[fi];
+      if (F.unbounded || (second ? (!F.has_sample || F.has_second_sample) : F.has_sample)) continue;
+      const auto [x0f, x1f] = face_x[fi];
+      if (!(x1f > x0f)) continue;
+      const double w = x1f - x0f;
+      want.emplace_back(x1f - 0.25 * w, x0f + 0.25 * w);
+    }
+    std::sort(want.begin(), want.end());
+    std::map<std::size_t, double> lines;  // slab index -> x0
+    double last = -INFINITY;
+    for (const auto& [r, l] : want) {
+      if (l <= last) continue;  // stabbed already
+      last = r;
+      auto it = std::upper_bound(vx.begin(), vx.end(), r);
+      if (it == vx.begin() || it == vx.end()) continue;
+      const double xl = *(it - 1), xr = *it;
+      if (!(xr - xl > 1e-12 * (1 + std::abs(xl) + std::abs(xr)))) continue;
+      lines.emplace(static_cast<std::size_t>(it - vx.begin()), xl + (second ? 0.37 : 0.5) * (xr - xl));
+    }
+    // Sweep the lines left to right with the edges whose padded x-span contains x0.
+    std::vector<std::size_t> by_lo(res.edges.size());
+    std::iota(by_lo.begin(), by_lo.end(), 0);
+    std::sort(by_lo.begin(), by_lo.end(), [&](std::size_t i, std::size_t j) { return span[i].lo < span[j].lo; });
+    std::size_t next = 0;
+    std::vector<std::size_t> active;
+    for (const auto& [slab, x0] : lines) {
+      while (next < by_lo.size() && span[by_lo[next]].lo <= x0) active.push_back(by_lo[next++]);
+      active.erase(std::remove_if(active.begin(), active.end(), [&](std::size_t i) { return span[i].hi < x0; }),
+                   active.end());
+      auto needs = [&](std::size_t fi) {
+        const ArrFace& F = res.faces[fi];
+        if (F.unbounded) return false;
+        if (!F.has_sample) return true;
+        return second && !F.has_second_sample && F.sample.x != x0;
+      };
+      bool any = false;
+      for (std::size_t i : active)
+        if (needs(face_above[i])) { any = true; break; }
+      if (!any) { ++slab_lines_skipped; continue; }
+      ++slab_lines;
+      const Alg X(gq(x0));
+      std::vector<std::size_t> crossing;
+      bool rejected = false;
+      for (std::size_t i : active) {
+        const XCurve& xc = edge_he[i]->curve();
+        if (xc.is_vertical()) {
+          if (CGAL::compare(edge_he[i]->source()->point().x(), X) == CGAL::EQUAL) { rejected = true; break; }
+          continue;
+        }
+        bool eq_min = false, eq_max = false;
+        if (!xc.is_in_x_range(X, &eq_min, &eq_max)) continue;
+        if (eq_min || eq_max) { rejected = true; break; }  // a vertex at x0
+        crossing.push_back(i);
+      }
+      if (rejected || crossing.size() < 2) continue;
+      std::vector<Point> pts;
+      pts.reserve(crossing.size());
+      for (std::size_t i : crossing) pts.push_back(traits().construct_point_2_object()(X, edge_he[i]->curve()));
+      std::vector<std::size_t> ord(crossing.size());
+      std::iota(ord.begin(), ord.end(), 0);
+      bool tie = false;
+      std::sort(ord.begin(), ord.end(), [&](std::size_t u, std::size_t v) {
+        const CGAL::Comparison_result r = cmp_xy(pts[u], pts[v]);
+        if (r == CGAL::EQUAL && u != v) tie = true;
+        return r == CGAL::SMALLER;
+      });
+      if (tie) continue;  // two edges meet at x0: cannot happen off vertices; skip the line
+      for (std::size_t k = 0; k + 1 < ord.size(); ++k) {
+        const std::size_t lo = crossing[ord[k]], hi = crossing[ord[k + 1]];
+        const std::size_t fi = face_above[lo];
+        if (fi != face_below[hi]) throw std::logic_error("caging-set arrangement: inconsistent slab order");
+        if (!needs(fi)) continue;
+        const Point &pl = pts[ord[k]], &ph = pts[ord[k + 1]];
+        double ystar = 0;
+        Bound Y;
+        bool ok = false;
+        for (int it = 0; it < 60 && !ok; ++it) {
+          if (it > 0) pl.xy().refine_y(), ph.xy().refine_y();
+          const double a = y_bounds(pl).second, b = y_bounds(ph).first;
+          ystar = 0.5 * (a + b);
+          Y = gq(ystar);
+          ok = pl.xy().upper_bound_y() < Y && Y < ph.xy().lower_bound_y();
+        }
+        if (!ok) continue;
+        ArrFace& F = res.faces[fi];
+        if (!F.has_sample) F.sample = {x0, ystar}, F.has_sample = true;
+        else F.second_sample = {x0, ystar}, F.has_second_sample = true;
+      }
+    }
+  };
+  if (options.shared_lines) {
+    slab_pass(false);
+    slab_pass(true);
+  }
+  res.slab_lines = slab_lines;
+  res.slab_lines_skipped = slab_lines_skipped;
+
+  for (auto f = arr.faces_begin(); f != arr.faces_end(); ++f) {
+    ArrFace& F = res.faces[face_index.at(&*f)];
+    if (F.unbounded || (F.has_sample && F.has_second_sample)) continue;
+    ++res.faces_searched;
     // Candidate halfedges, widest x-range first.
     std::vector<std::pair<double, Arr::Halfedge_const_handle>> cand;
     auto c = f->outer_ccb(), cur = c;
@@ -507,7 +712,7 @@ ArrResult build_arrangement(const std::vector<ArrInput>& inputs, const ArrOption
     } while (++cur != c);
     std::stable_sort(cand.begin(), cand.end(),
                      [](const auto& x, const auto& y) { return x.first > y.first; });
-    int found = 0;
+    int found = F.has_sample ? 1 : 0;
     for (const auto& [w, h] : cand) {
       if (found == 2) break;
       const std::size_t e = edge_of_halfedge.at(&*h).first;

@@ -50,6 +50,10 @@ struct ArrOptions {
   int polyline_points = 12;
   /// When > 0: at least one polyline point per this x-distance (up to 400 per edge).
   double polyline_step = 0;
+  /// Interior points from shared vertical lines first (one exact point per crossing edge per
+  /// line), the per-face nearest-edge search only for faces they miss. false: the per-face
+  /// search for every face (the earlier method, kept as the reference for tests).
+  bool shared_lines = true;
 };
 
 /// One edge of the arrangement (both halfedges).
@@ -79,6 +83,9 @@ struct ArrResult {
   std::vector<ArrEdge> edges;
   std::vector<ArrFace> faces;
   std::size_t vertices = 0;
+  /// Sample phase: vertical lines cut (one exact point per crossing edge), lines skipped (every
+  /// face on them already sampled), faces left to the per-face nearest-edge search.
+  std::size_t slab_lines = 0, slab_lines_skipped = 0, faces_searched = 0;
   double seconds_build = 0, seconds_samples = 0, seconds_polylines = 0;
 };
 

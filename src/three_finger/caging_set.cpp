@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <map>
 #include <numeric>
@@ -18,10 +19,16 @@
 namespace cagekit::three_finger {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
+// Thread CPU time (the machine is shared: wall time measures the neighbours too).
+struct Clock {
+  using time_point = double;
+  static double now() {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+  }
+};
+double since(double t0) { return Clock::now() - t0; }
 
 // Bivariate rational polynomial, sum c x^i y^j.
 struct RPoly {
@@ -271,6 +278,7 @@ CagingSet caging_set(const Polygon& P, const Point2& a, const Point2& b,
   detail::ArrOptions aopt;
   aopt.polyline_points = options.arrangement_polyline_points;
   aopt.polyline_step = diag / 400;
+  aopt.shared_lines = options.shared_sample_lines;
   detail::ArrResult arr = detail::build_arrangement(inputs, aopt);
   out.timings.arrangement = arr.seconds_build;
   out.timings.samples = arr.seconds_samples;
@@ -278,6 +286,9 @@ CagingSet caging_set(const Polygon& P, const Point2& a, const Point2& b,
   out.counts.arrangement_vertices = arr.vertices;
   out.counts.arrangement_edges = arr.edges.size();
   out.counts.faces = arr.faces.size();
+  out.counts.sample_lines = arr.slab_lines;
+  out.counts.sample_lines_skipped = arr.slab_lines_skipped;
+  out.counts.faces_searched = arr.faces_searched;
   (void)t_arr;
 
   // Edges: which polygon edge / support / curves; mergeable or not.

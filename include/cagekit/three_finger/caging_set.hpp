@@ -95,8 +95,12 @@ struct CagingSetCounts {
   std::size_t supports = 0, arrangement_vertices = 0, arrangement_edges = 0, faces = 0,
               faces_outside = 0, regions = 0, oracle_calls = 0, caging_faces = 0,
               undecided_faces = 0, caging_curve_pieces = 0;
+  /// Interior points (docs/three-finger.md, step 4): vertical lines cut, lines skipped (all
+  /// their faces already had points), faces left to the per-face nearest-edge search.
+  std::size_t sample_lines = 0, sample_lines_skipped = 0, faces_searched = 0;
 };
 
+/// Thread CPU seconds per phase ("polylines" includes the vertex approximations and strings).
 struct CagingSetTimings {
   double curves = 0, arrangement = 0, samples = 0, polylines = 0, labels = 0, total = 0;  // s
 };
@@ -127,6 +131,10 @@ struct CagingSetOptions {
   double merge_margin = 1e-3;
   double polyline_tolerance = 1e-5;  // relative to the scene diagonal (drawing, merging)
   int arrangement_polyline_points = 12;  // samples per arrangement edge (drawing, areas)
+  /// Interior points from shared vertical lines (docs/three-finger.md, step 4); false: one
+  /// nearest-edge search per face (slower; the reference the tests compare against). Both
+  /// are exact, so the labels agree; only where in a face the point lies differs.
+  bool shared_sample_lines = true;
 };
 
 /// C(a, b) for base fingers a, b in F (thesis Theorem 5.3.1), labelled by `oracle`.
