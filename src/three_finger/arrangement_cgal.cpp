@@ -224,6 +224,52 @@ std::pair<double, double> y_bounds(const Point& p) {
   return {std::nextafter(lo, -INFINITY), std::nextafter(hi, INFINITY)};
 }
 
+using AK1 = Traits::Algebraic_kernel_d_1;
+
+// The fiber of a curve over a RATIONAL x0: the real roots of the univariate integer polynomial
+// f(x0, y) (numerators of f(p/q, y) q^deg_x), isolated by the univariate Descartes method, in
+// increasing order. Much cheaper than CGAL's status line at x0, which runs the bivariate
+// bitstream machinery even when x0 is rational. ok = false when f(x0, .) drops degree or has
+// a multiple root (x0 is an event of the curve: then its arc numbers are not simply the root
+// indices, and the caller falls back). For x0 not an event, the arc with number k (counted
+// from the bottom, CGAL's arcno) passes through the k-th root.
+struct Fiber {
+  bool ok = false;
+  std::vector<Alg> roots;
+};
+Fiber fiber_at(const Curve& cv, const mpq_class& x0) {
+  Fiber out;
+  const Polynomial_2 f = cv.polynomial_2();
+  const int dy = f.degree();
+  if (dy < 1) return out;
+  int dx = 0;
+  for (int j = 0; j <= dy; ++j) dx = std::max(dx, f[j].degree());
+  const Integer p = gz(x0.get_num()), q = gz(x0.get_den());
+  std::vector<Integer> ppow(dx + 1, Integer(1)), qpow(dx + 1, Integer(1));
+  for (int i = 1; i <= dx; ++i) ppow[i] = ppow[i - 1] * p, qpow[i] = qpow[i - 1] * q;
+  std::vector<Integer> c(dy + 1, Integer(0));
+  for (int j = 0; j <= dy; ++j) {
+    const auto& a = f[j];
+    if (CGAL::is_zero(a)) continue;
+    for (int i = 0; i <= a.degree(); ++i) c[j] += a[i] * ppow[i] * qpow[dx - i];
+  }
+  if (CGAL::is_zero(c[dy])) return out;
+  const Polynomial_1 g(c.begin(), c.end());
+  std::vector<std::pair<Alg, AK1::Multiplicity_type>> r;
+  AK1().solve_1_object()(g, std::back_inserter(r));
+  for (const auto& [root, m] : r)
+    if (m != 1) return out;
+  for (auto& [root, m] : r) out.roots.push_back(root);
+  out.ok = true;
+  return out;
+}
+
+// Outward double bounds of an algebraic real, from its isolating interval.
+std::pair<double, double> bounds_of(const Alg& a) {
+  return {std::nextafter(CGAL::to_double(a.low()), -INFINITY),
+          std::nextafter(CGAL::to_double(a.high()), INFINITY)};
+}
+
 }  // namespace
 
 ArrResult build_arrangement(const std::vector<ArrInput>& inputs, const ArrOptions& options) {
@@ -286,35 +332,50 @@ ArrResult build_arrangement(const std::vector<ArrInput>& inputs, const ArrOption
     F.unbounded = f->is_unbounded();
     res.faces.push_back(F);
   }
-  // A double approximation of an exact point for drawing and for the double filters (x: the
-  // algebraic x to double; y: the isolating interval refined to ~1e-9 relative width, then
-  // Newton on f(x, .) of a curve through the point, kept only if it stays in the interval).
-  // Point_2::to_double refines to full double precision at an algebraic x and dominated the
-  // run time (about 2 ms per vertex on the n = 16 benchmark).
-  auto approx = [&](const Point& p, const DPoly* dp) -> Point2 {
+  // A double approximation of an exact point for drawing (x: the algebraic x to double; y: the
+  // isolating interval refined to ~1e-4 relative width, then Newton on f(x, .) of a curve
+  // through the point, kept when it stays in the interval and converged; otherwise the
+  // interval refined to ~1e-9). `ylo`, `yhi`: the rigorous (outward-rounded) y bounds, which
+  // the pruning of the per-face search uses. Point_2::to_double refines to full double
+  // precision at an algebraic x, which dominated the run time (~2 ms per vertex at n = 16).
+  auto approx = [&](const Point& p, const DPoly* dp, double* ylo = nullptr, double* yhi = nullptr) -> Point2 {
     const double x = CGAL::to_double(p.x());
     auto [lo, hi] = y_bounds(p);
-    auto narrow = [&]() { return hi - lo <= 1e-9 * (1 + std::abs(lo) + std::abs(hi)); };
-    for (int it = 0; it < 200 && !narrow(); ++it) {
+    auto narrow = [&](double rel) { return hi - lo <= rel * (1 + std::abs(lo) + std::abs(hi)); };
+    for (int it = 0; it < 200 && !narrow(1e-4); ++it) {
       p.xy().refine_y();
       std::tie(lo, hi) = y_bounds(p);
     }
     double y = 0.5 * (lo + hi);
-    if (dp && narrow()) {
+    bool newton = false;
+    if (dp && narrow(1e-4)) {
       double t = y;
-      for (int it = 0; it < 8; ++it) {
+      for (int it = 0; it < 12; ++it) {
         auto [g, dg] = dp->at(x, t);
         if (!(std::abs(dg) > 0) || !std::isfinite(g)) break;
-        t -= g / dg;
+        const double step = g / dg;
+        t -= step;
+        if (std::abs(step) <= 1e-14 * (1 + std::abs(t))) { newton = true; break; }
       }
-      if (std::isfinite(t) && t >= lo && t <= hi) y = t;
+      if (newton && std::isfinite(t) && t >= lo && t <= hi) y = t;
+      else newton = false;
     }
+    if (!newton) {
+      for (int it = 0; it < 200 && !narrow(1e-9); ++it) {
+        p.xy().refine_y();
+        std::tie(lo, hi) = y_bounds(p);
+      }
+      y = 0.5 * (lo + hi);
+    }
+    if (ylo) *ylo = lo;
+    if (yhi) *yhi = hi;
     return {x, y};
   };
   // Vertices: the double approximation and the printed form once per vertex (not per edge
   // end: to_double on an algebraic point is the expensive part).
   struct VertexInfo {
     Point2 d;
+    double ylo = 0, yhi = 0;
     std::string str;
   };
   std::unordered_map<const void*, VertexInfo> vertex_info;
@@ -325,11 +386,13 @@ ArrResult build_arrangement(const std::vector<ArrInput>& inputs, const ArrOption
       auto it = dpoly_of_curve.find(v->incident_halfedges()->curve().curve().id());
       if (it != dpoly_of_curve.end()) dp = &it->second;
     }
-    const Point2 d = approx(v->point(), dp);
-    vertex_info[&*v] = {d, point_string(v->point(), {d.x, d.y})};
+    double ylo = 0, yhi = 0;
+    const Point2 d = approx(v->point(), dp, &ylo, &yhi);
+    vertex_info[&*v] = {d, ylo, yhi, point_string(v->point(), {d.x, d.y})};
   }
   std::unordered_map<const void*, std::pair<std::size_t, bool>> edge_of_halfedge;
   std::vector<Arr::Halfedge_handle> edge_he;
+  std::vector<std::pair<double, double>> edge_ybounds;  // rigorous y bounds of the end points
   for (auto e = arr.edges_begin(); e != arr.edges_end(); ++e) {
     Arr::Halfedge_handle h = e;
     ArrEdge E;
@@ -341,6 +404,7 @@ ArrResult build_arrangement(const std::vector<ArrInput>& inputs, const ArrOption
     E.target = t.str;
     E.source_d = s.d;
     E.target_d = t.d;
+    edge_ybounds.emplace_back(std::min(s.ylo, t.ylo), std::max(s.yhi, t.yhi));
     auto it = tags_of_curve.find(h->curve().curve().id());
     if (it != tags_of_curve.end()) E.tags = it->second;
     edge_of_halfedge[&*h] = {res.edges.size(), true};
@@ -360,8 +424,30 @@ ArrResult build_arrangement(const std::vector<ArrInput>& inputs, const ArrOption
     const double xm = 0.5 * (E.source_d.x + E.target_d.x);
     const Alg Xm(gq(xm));
     if (!xc.is_vertical() && xc.is_in_x_range_interior(Xm)) {
-      const Point2 mid = approx(traits().construct_point_2_object()(Xm, xc),
-                                dp != dpoly_of_curve.end() ? &dp->second : nullptr);
+      const DPoly* dpp = dp != dpoly_of_curve.end() ? &dp->second : nullptr;
+      Point2 mid;
+      const Fiber fb = fiber_at(xc.curve(), mpq_class(xm));
+      if (fb.ok && static_cast<std::size_t>(xc.arcno()) < fb.roots.size()) {
+        // y from the univariate root (cheap at a rational x), refined to ~1e-9, then Newton.
+        const Alg& r = fb.roots[static_cast<std::size_t>(xc.arcno())];
+        auto [lo, hi] = bounds_of(r);
+        for (int it = 0; it < 200 && !(hi - lo <= 1e-9 * (1 + std::abs(lo) + std::abs(hi))); ++it) {
+          r.refine();
+          std::tie(lo, hi) = bounds_of(r);
+        }
+        mid = {xm, 0.5 * (lo + hi)};
+        if (dpp) {
+          double t = mid.y;
+          for (int it = 0; it < 8; ++it) {
+            auto [g, dg] = dpp->at(xm, t);
+            if (!(std::abs(dg) > 0) || !std::isfinite(g)) break;
+            t -= g / dg;
+          }
+          if (std::isfinite(t) && t >= lo && t <= hi) mid.y = t;
+        }
+      } else {
+        mid = approx(traits().construct_point_2_object()(Xm, xc), dpp);
+      }
       int k = std::max(1, options.polyline_points / 2);
       if (options.polyline_step > 0)
         k = std::max(k, std::min(200, static_cast<int>(std::abs(E.target_d.x - E.source_d.x) /
@@ -481,7 +567,7 @@ ArrResult build_arrangement(const std::vector<ArrInput>& inputs, const ArrOption
       if (!bbox[i]) {
         const auto& E = res.edges[i];
         const double x0e = std::min(E.source_d.x, E.target_d.x), x1e = std::max(E.source_d.x, E.target_d.x);
-        double y0e = std::min(E.source_d.y, E.target_d.y), y1e = std::max(E.source_d.y, E.target_d.y);
+        double y0e = edge_ybounds[i].first, y1e = edge_ybounds[i].second;
         const Shape& sh = shape_of_curve[edge_he[i]->curve().curve().id()];
         if (sh.kind == Shape::circle) {
           const double pr = 1e-9 * (1 + std::abs(sh.cx) + sh.r);
@@ -655,14 +741,27 @@ ArrResult build_arrangement(const std::vector<ArrInput>& inputs, const ArrOption
         crossing.push_back(i);
       }
       if (rejected || crossing.size() < 2) continue;
-      std::vector<Point> pts;
-      pts.reserve(crossing.size());
-      for (std::size_t i : crossing) pts.push_back(traits().construct_point_2_object()(X, edge_he[i]->curve()));
+      // The y of every crossing edge at x0: the root with the edge's arc number in the fiber
+      // of its curve (one univariate root isolation per curve and line).
+      const mpq_class x0q(x0);
+      std::unordered_map<std::size_t, Fiber> fibers;
+      std::vector<Alg> ys;
+      ys.reserve(crossing.size());
+      for (std::size_t i : crossing) {
+        const XCurve& xc = edge_he[i]->curve();
+        auto it = fibers.find(xc.curve().id());
+        if (it == fibers.end()) it = fibers.emplace(xc.curve().id(), fiber_at(xc.curve(), x0q)).first;
+        const Fiber& fb = it->second;
+        const int k = xc.arcno();
+        if (!fb.ok || k < 0 || static_cast<std::size_t>(k) >= fb.roots.size()) { rejected = true; break; }
+        ys.push_back(fb.roots[static_cast<std::size_t>(k)]);
+      }
+      if (rejected) continue;
       std::vector<std::size_t> ord(crossing.size());
       std::iota(ord.begin(), ord.end(), 0);
       bool tie = false;
       std::sort(ord.begin(), ord.end(), [&](std::size_t u, std::size_t v) {
-        const CGAL::Comparison_result r = cmp_xy(pts[u], pts[v]);
+        const CGAL::Comparison_result r = CGAL::compare(ys[u], ys[v]);
         if (r == CGAL::EQUAL && u != v) tie = true;
         return r == CGAL::SMALLER;
       });
@@ -672,16 +771,16 @@ ArrResult build_arrangement(const std::vector<ArrInput>& inputs, const ArrOption
         const std::size_t fi = face_above[lo];
         if (fi != face_below[hi]) throw std::logic_error("caging-set arrangement: inconsistent slab order");
         if (!needs(fi)) continue;
-        const Point &pl = pts[ord[k]], &ph = pts[ord[k + 1]];
+        const Alg &yl = ys[ord[k]], &yh = ys[ord[k + 1]];
         double ystar = 0;
-        Bound Y;
         bool ok = false;
-        for (int it = 0; it < 60 && !ok; ++it) {
-          if (it > 0) pl.xy().refine_y(), ph.xy().refine_y();
-          const double a = y_bounds(pl).second, b = y_bounds(ph).first;
+        for (int it = 0; it < 200 && !ok; ++it) {
+          if (it > 0) yl.refine(), yh.refine();
+          const double a = bounds_of(yl).second, b = bounds_of(yh).first;
+          if (!(a < b)) continue;
           ystar = 0.5 * (a + b);
-          Y = gq(ystar);
-          ok = pl.xy().upper_bound_y() < Y && Y < ph.xy().lower_bound_y();
+          const Alg Y(gq(ystar));
+          ok = CGAL::compare(yl, Y) == CGAL::SMALLER && CGAL::compare(Y, yh) == CGAL::SMALLER;
         }
         if (!ok) continue;
         ArrFace& F = res.faces[fi];
