@@ -1,15 +1,17 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Cost of C(a, b) (thesis 5.3): equilibrium curves, the exact arrangement of E_P(a, b) ∪ ∂P,
-// exact face samples, and (separately) the labels. Convex: regular n-gons on integer-rounded
-// coordinates; non-convex: star polygons (alternating radii 10 and 6). Base fingers below P.
-// Counters: n, curves, supports, arrangement edges, faces, regions, peak RSS (MB).
-// The geometry runs use a constant oracle (no search) so they time the arrangement alone;
-// BM_Labelled_* use the PlacementDecider (certifying search, 5 s budget per region).
+// exact face samples, and (separately) the labels. Convex: random convex n-gons; non-convex:
+// random star polygons (fixed seeds, coordinates rounded to 1/64). Base fingers below P.
+// Counters: n, curves, supports, arrangement edges, faces, regions, phase CPU seconds, peak RSS
+// (MB, process-wide: run one size per process for per-size figures).
+// The geometry runs use a constant oracle (no decision) so they time the arrangement alone;
+// BM_Labelled_* use the default PlacementDecider (exact G_δ) for every face outside P.
 #include <benchmark/benchmark.h>
 
 #include <sys/resource.h>
 
 #include <cmath>
+#include <random>
 
 #include "cagekit/three_finger/caging_set.hpp"
 #include "cagekit/three_finger/placement.hpp"
@@ -22,7 +24,36 @@ using namespace cagekit::three_finger;
 // Coordinates rounded to 1/64: small exact rationals, like measured part outlines.
 double r64(double v) { return std::round(v * 64) / 64; }
 
+// Random convex n-gon (fixed seed per n): vertices on the circle of radius 10 at jittered
+// angles 2 pi (i + 1/2 + u) / n, u uniform in [-0.3, 0.3] (no parallel edges in general).
 Polygon convex(int n) {
+  std::mt19937 rng(1000 + n);
+  std::uniform_real_distribution<double> u(-0.3, 0.3);
+  std::vector<Point2> v;
+  for (int i = 0; i < n; ++i) {
+    const double t = 2 * M_PI * (i + 0.5 + u(rng)) / n;
+    v.push_back({r64(10 * std::cos(t)), r64(10 * std::sin(t))});
+  }
+  return Polygon::from_vertices(v);
+}
+
+// Random star n-gon (n even, fixed seed per n): radii 10 and 6 alternating, each scaled by
+// 1 + w, w uniform in [-0.05, 0.05], at angles jittered as above by up to 0.2 of a step.
+Polygon star(int n) {
+  std::mt19937 rng(2000 + n);
+  std::uniform_real_distribution<double> u(-0.2, 0.2), w(-0.05, 0.05);
+  std::vector<Point2> v;
+  for (int i = 0; i < n; ++i) {
+    const double t = 2 * M_PI * (i + 0.5 + u(rng)) / n, r = (i % 2 ? 6 : 10) * (1 + w(rng));
+    v.push_back({r64(r * std::cos(t)), r64(r * std::sin(t))});
+  }
+  return Polygon::from_vertices(v);
+}
+
+// The regular n-gon and the regular star (radii 10, 6) of the earlier measurements: symmetric,
+// so many equilibrium curves share supports (regular convex n = 8: 128 curves on 13 supports;
+// the random convex 8-gon: 168 curves on 135 supports), and even n gives parallel edges.
+Polygon regular_convex(int n) {
   std::vector<Point2> v;
   for (int i = 0; i < n; ++i) {
     const double t = 2 * M_PI * (i + 0.5) / n;
@@ -30,8 +61,7 @@ Polygon convex(int n) {
   }
   return Polygon::from_vertices(v);
 }
-
-Polygon star(int n) {
+Polygon regular_star(int n) {
   std::vector<Point2> v;
   for (int i = 0; i < n; ++i) {
     const double t = 2 * M_PI * (i + 0.5) / n, r = i % 2 ? 6 : 10;
@@ -47,13 +77,11 @@ double peak_rss_mb() {
 }
 
 void run(benchmark::State& state, const Polygon& P, bool labelled) {
-  const Point2 a{-3, -10.5}, b{3, -10.5};
+  const Point2 a{-3, -11}, b{3, -11};  // below P (all radii <= 10.5)
   CagingSet cs;
   for (auto _ : state) {
     if (labelled) {
-      PlacementOptions o;
-      o.time_limit_seconds = 5;
-      PlacementDecider d(P, o);
+      PlacementDecider d(P);
       cs = caging_set(P, a, b, [&](const Point2& x, const Point2& y, const Point2& z) {
         return d.decide(x, y, z).verdict;
       });
@@ -65,6 +93,7 @@ void run(benchmark::State& state, const Polygon& P, bool labelled) {
     benchmark::DoNotOptimize(cs);
   }
   state.counters["n"] = static_cast<double>(P.size());
+  state.counters["oracle_calls"] = static_cast<double>(cs.counts.oracle_calls);
   state.counters["curves"] = static_cast<double>(cs.curves.size());
   state.counters["supports"] = static_cast<double>(cs.counts.supports);
   state.counters["edges"] = static_cast<double>(cs.counts.arrangement_edges);
@@ -84,13 +113,19 @@ void run(benchmark::State& state, const Polygon& P, bool labelled) {
 
 void BM_Convex(benchmark::State& s) { run(s, convex(static_cast<int>(s.range(0))), false); }
 void BM_Star(benchmark::State& s) { run(s, star(static_cast<int>(s.range(0))), false); }
+void BM_RegularConvex(benchmark::State& s) { run(s, regular_convex(static_cast<int>(s.range(0))), false); }
+void BM_RegularStar(benchmark::State& s) { run(s, regular_star(static_cast<int>(s.range(0))), false); }
 void BM_Labelled_Convex(benchmark::State& s) { run(s, convex(static_cast<int>(s.range(0))), true); }
 void BM_Labelled_Star(benchmark::State& s) { run(s, star(static_cast<int>(s.range(0))), true); }
 
 }  // namespace
 
+// One size per process for a peak-memory figure per size: scripts/bench_caging_set.sh runs
+// --benchmark_filter='^BM_Convex/32/' etc. with a time limit.
 BENCHMARK(BM_Convex)->Arg(8)->Arg(16)->Arg(32)->Arg(64)->Unit(benchmark::kSecond)->Iterations(1);
-BENCHMARK(BM_Star)->Arg(8)->Arg(16)->Arg(32)->Unit(benchmark::kSecond)->Iterations(1);
-BENCHMARK(BM_Labelled_Convex)->Arg(8)->Unit(benchmark::kSecond)->Iterations(1);
-BENCHMARK(BM_Labelled_Star)->Arg(8)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_Star)->Arg(8)->Arg(16)->Arg(32)->Arg(64)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_RegularConvex)->Arg(8)->Arg(16)->Arg(32)->Arg(64)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_RegularStar)->Arg(8)->Arg(16)->Arg(32)->Arg(64)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_Labelled_Convex)->Arg(8)->Arg(16)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_Labelled_Star)->Arg(8)->Arg(16)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK_MAIN();

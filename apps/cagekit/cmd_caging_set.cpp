@@ -205,7 +205,8 @@ void run_caging_set(const Polygon& P, const Point2& a, const Point2& b, bool jso
                    {"faces_outside", c.faces_outside}, {"regions", c.regions},
                    {"oracle_calls", c.oracle_calls}, {"caging_faces", c.caging_faces},
                    {"undecided_faces", c.undecided_faces},
-                   {"caging_curve_pieces", c.caging_curve_pieces}};
+                   {"caging_curve_pieces", c.caging_curve_pieces},
+                   {"sample_lines", c.sample_lines}, {"faces_searched", c.faces_searched}};
     const auto& t = cs.timings;
     j["timings_ms"] = {{"curves", 1e3 * t.curves}, {"arrangement", 1e3 * t.arrangement},
                        {"samples", 1e3 * t.samples}, {"polylines", 1e3 * t.polylines},
@@ -227,7 +228,7 @@ void run_caging_set(const Polygon& P, const Point2& a, const Point2& b, bool jso
                 << ", " << r.faces.size() << " faces, sample (" << r.interior_point.x << ", "
                 << r.interior_point.y << ")\n";
     }
-    std::cout << "time: " << 1e3 * cs.timings.total << " ms (arrangement "
+    std::cout << "CPU time: " << 1e3 * cs.timings.total << " ms (arrangement "
               << 1e3 * cs.timings.arrangement << " ms, labels " << 1e3 * cs.timings.labels
               << " ms)\n";
   }
