@@ -342,13 +342,18 @@ ArrResult build_arrangement(const std::vector<ArrInput>& inputs, const ArrOption
     const double x = CGAL::to_double(p.x());
     auto [lo, hi] = y_bounds(p);
     auto narrow = [&](double rel) { return hi - lo <= rel * (1 + std::abs(lo) + std::abs(hi)); };
-    for (int it = 0; it < 200 && !narrow(1e-4); ++it) {
+    // The point's own curve: its isolating interval holds exactly one root of that curve's
+    // polynomial, so Newton converging inside the interval found the point's y; no refinement.
+    const DPoly* own = nullptr;
+    if (auto it = dpoly_of_curve.find(p.curve().id()); it != dpoly_of_curve.end()) own = &it->second;
+    if (own) dp = own;
+    for (int it = 0; it < 200 && !own && !narrow(1e-4); ++it) {
       p.xy().refine_y();
       std::tie(lo, hi) = y_bounds(p);
     }
     double y = 0.5 * (lo + hi);
     bool newton = false;
-    if (dp && narrow(1e-4)) {
+    if (dp && (own || narrow(1e-4))) {
       double t = y;
       for (int it = 0; it < 12; ++it) {
         auto [g, dg] = dp->at(x, t);
@@ -679,31 +684,35 @@ ArrResult build_arrangement(const std::vector<ArrInput>& inputs, const ArrOption
   }
   std::size_t slab_lines = 0, slab_lines_skipped = 0;
   auto slab_pass = [&](bool second) {
-    // The lines: a minimum set of points stabbing the intervals [x0f + w/4, x1f - w/4] of the
-    // faces still lacking the sample (greedy by right end, optimal for intervals), each moved
-    // to a fixed fraction of its slab. A slab strictly inside a face's x-range [x0f, x1f] (its
-    // ends are consecutive vertex x-values, and x0f, x1f are vertex x-values) lies in that
-    // range, so the moved line still meets every face it stabbed (faces are connected).
-    std::vector<std::pair<double, double>> want;  // (right end, left end)
+    // The lines: a minimum set of slabs stabbing the faces still lacking the sample. Face f
+    // spans the slabs between its extreme vertex x-values x0f = vx[L], x1f = vx[R], i.e. slab
+    // indices L..R-1 (a slab lies strictly inside f's x-range, so a vertical line through it
+    // meets f: faces are connected); greedy by right end (optimal for intervals), the line at
+    // a fixed fraction of the slab (the second samples' fraction differs from the first's).
+    std::vector<std::pair<std::size_t, std::size_t>> want;  // (last slab, first slab)
     for (std::size_t fi = 0; fi < res.faces.size(); ++fi) {
       const ArrFace& F = res.faces[fi];
       if (F.unbounded || (second ? (!F.has_sample || F.has_second_sample) : F.has_sample)) continue;
       const auto [x0f, x1f] = face_x[fi];
       if (!(x1f > x0f)) continue;
-      const double w = x1f - x0f;
-      want.emplace_back(x1f - 0.25 * w, x0f + 0.25 * w);
+      const auto L = static_cast<std::size_t>(std::lower_bound(vx.begin(), vx.end(), x0f) - vx.begin());
+      const auto R = static_cast<std::size_t>(std::lower_bound(vx.begin(), vx.end(), x1f) - vx.begin());
+      if (R <= L || R >= vx.size()) continue;
+      // second samples: prefer a slab other than the first sample's when the face has several
+      std::size_t last = R - 1;
+      if (second && R - 1 > L && F.sample.x > vx[R - 1]) last = R - 2;
+      want.emplace_back(last, L);
     }
     std::sort(want.begin(), want.end());
-    std::map<std::size_t, double> lines;  // slab index -> x0
-    double last = -INFINITY;
+    std::map<std::size_t, double> lines;  // slab index k: (vx[k], vx[k+1]) -> x0
+    std::size_t last_line = 0;
+    bool have_line = false;
     for (const auto& [r, l] : want) {
-      if (l <= last) continue;  // stabbed already
-      last = r;
-      auto it = std::upper_bound(vx.begin(), vx.end(), r);
-      if (it == vx.begin() || it == vx.end()) continue;
-      const double xl = *(it - 1), xr = *it;
+      if (have_line && l <= last_line) continue;  // stabbed already
+      const double xl = vx[r], xr = vx[r + 1];
       if (!(xr - xl > 1e-12 * (1 + std::abs(xl) + std::abs(xr)))) continue;
-      lines.emplace(static_cast<std::size_t>(it - vx.begin()), xl + (second ? 0.37 : 0.5) * (xr - xl));
+      last_line = r, have_line = true;
+      lines.emplace(r, xl + (second ? 0.37 : 0.5) * (xr - xl));
     }
     // Sweep the lines left to right with the edges whose padded x-span contains x0.
     std::vector<std::size_t> by_lo(res.edges.size());
@@ -791,14 +800,14 @@ ArrResult build_arrangement(const std::vector<ArrInput>& inputs, const ArrOption
   };
   if (options.shared_lines) {
     slab_pass(false);
-    slab_pass(true);
+    if (options.second_samples) slab_pass(true);
   }
   res.slab_lines = slab_lines;
   res.slab_lines_skipped = slab_lines_skipped;
 
   for (auto f = arr.faces_begin(); f != arr.faces_end(); ++f) {
     ArrFace& F = res.faces[face_index.at(&*f)];
-    if (F.unbounded || (F.has_sample && F.has_second_sample)) continue;
+    if (F.unbounded || (F.has_sample && (F.has_second_sample || !options.second_samples))) continue;
     ++res.faces_searched;
     // Candidate halfedges, widest x-range first.
     std::vector<std::pair<double, Arr::Halfedge_const_handle>> cand;
@@ -812,8 +821,9 @@ ArrResult build_arrangement(const std::vector<ArrInput>& inputs, const ArrOption
     std::stable_sort(cand.begin(), cand.end(),
                      [](const auto& x, const auto& y) { return x.first > y.first; });
     int found = F.has_sample ? 1 : 0;
+    const int wanted = options.second_samples ? 2 : 1;
     for (const auto& [w, h] : cand) {
-      if (found == 2) break;
+      if (found == wanted) break;
       const std::size_t e = edge_of_halfedge.at(&*h).first;
       const bool above = h->direction() == CGAL::ARR_LEFT_TO_RIGHT;
       const auto& E = res.edges[e];
@@ -824,6 +834,7 @@ ArrResult build_arrangement(const std::vector<ArrInput>& inputs, const ArrOption
         if (!sample_at(e, above, xl + frac * (xr - xl), s)) continue;
         if (found == 0) {
           F.sample = s, F.has_sample = true, found = 1;
+          if (wanted == 1) break;
           continue;  // look for the second sample on the next edge
         }
         if (s.x != F.sample.x || s.y != F.sample.y) {

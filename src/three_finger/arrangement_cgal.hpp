@@ -54,6 +54,8 @@ struct ArrOptions {
   /// line), the per-face nearest-edge search only for faces they miss. false: the per-face
   /// search for every face (the earlier method, kept as the reference for tests).
   bool shared_lines = true;
+  /// Also a second sample per face (ArrFace::second_sample).
+  bool second_samples = true;
 };
 
 /// One edge of the arrangement (both halfedges).

@@ -279,6 +279,7 @@ CagingSet caging_set(const Polygon& P, const Point2& a, const Point2& b,
   aopt.polyline_points = options.arrangement_polyline_points;
   aopt.polyline_step = diag / 400;
   aopt.shared_lines = options.shared_sample_lines;
+  aopt.second_samples = options.second_interior_points;
   detail::ArrResult arr = detail::build_arrangement(inputs, aopt);
   out.timings.arrangement = arr.seconds_build;
   out.timings.samples = arr.seconds_samples;

@@ -49,7 +49,9 @@ double dist_to_polyline(const Point2& p, const std::vector<Point2>& pl) {
 
 TEST(CagingSet, TriangleLabelsAgreeAtSecondPointAndKLiesOnCurves) {
   Fixture fx;
-  const CagingSet cs = caging_set(fx.P, fx.a, fx.b, fx.oracle);
+  CagingSetOptions with_second;
+  with_second.second_interior_points = true;
+  const CagingSet cs = caging_set(fx.P, fx.a, fx.b, fx.oracle, with_second);
   ASSERT_FALSE(cs.base_pair_cages);
   EXPECT_GT(cs.counts.caging_faces, 0u);
   EXPECT_GT(cs.caging_curve.size(), 0u);

@@ -38,6 +38,7 @@ void compare(const Case& c) {
   };
   CagingSetOptions fast, reference;
   reference.shared_sample_lines = false;
+  fast.second_interior_points = reference.second_interior_points = true;
   const CagingSet A = caging_set(P, c.a, c.b, oracle, fast);
   const CagingSet B = caging_set(P, c.a, c.b, oracle, reference);
   ASSERT_EQ(A.faces.size(), B.faces.size());

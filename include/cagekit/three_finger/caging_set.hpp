@@ -71,7 +71,7 @@ struct CagingFace {
   std::vector<std::size_t> boundary_pieces;  // indices into CagingSet::pieces
   Point2 interior_point;                     // the generic placement that was decided
   bool has_interior_point = false;
-  Point2 second_point;  // another exact interior point (tests: the label must agree there)
+  Point2 second_point;  // another exact interior point (options.second_interior_points)
   bool has_second_point = false;
   PlacementVerdict label = PlacementVerdict::undecided;
   bool bounded = true;
@@ -135,6 +135,9 @@ struct CagingSetOptions {
   /// nearest-edge search per face (slower; the reference the tests compare against). Both
   /// are exact, so the labels agree; only where in a face the point lies differs.
   bool shared_sample_lines = true;
+  /// Also find a second exact interior point per face (CagingFace::second_point; tests check
+  /// the label there). Off by default: it doubles the interior-point phase.
+  bool second_interior_points = false;
 };
 
 /// C(a, b) for base fingers a, b in F (thesis Theorem 5.3.1), labelled by `oracle`.
