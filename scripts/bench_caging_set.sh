@@ -11,7 +11,9 @@ KINDS=${3:-"Convex Star"}
 SIZES=${4:-"8 16 32 64"}
 out="$BUILD/bench-results/caging_set"
 mkdir -p "$out"
+# SKIP_RUN=1: only tabulate the JSON files already in $out.
 for k in $KINDS; do
+  [ "${SKIP_RUN:-0}" = 1 ] && break
   for n in $SIZES; do
     f="$out/${k}_$n.json"
     echo "== BM_$k/$n (limit ${LIMIT}s CPU)" >&2
@@ -32,7 +34,7 @@ print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
 for k in kinds:
     rows = []
     for f in glob.glob(os.path.join(out, f"{k}_*.json")):
-        try: b = json.load(open(f))["benchmarks"][0]
+        try: b = json.load(open(f))["benchmarks"][0]; b["n"]
         except Exception: continue
         rows.append(b)
     rows.sort(key=lambda b: b["n"])

@@ -34,7 +34,7 @@ with open(f"{tmp}/grid", "w") as g:
             g.write(f"-3 -11 3 -11 {x:.6f} {y:.6f}\n")
 PY
 cpu() { /usr/bin/time -f "%U %S %M" -o "$tmp/t" "$@" > "$tmp/out" 2>/dev/null || true
-        awk '{printf "%.2f %d", $1 + $2, $3 / 1024}' "$tmp/t"; }
+        tail -n 1 "$tmp/t" | awk '{printf "%.2f %d\n", $1 + $2, $3 / 1024}'; }
 read cs_t cs_m < <(cpu "$CLI" caging-set "$tmp/P.json" --base -3 -11 3 -11 --json --no-polyline)
 cs_counts=$(python3 -c "import json,sys; j=json.load(open('$tmp/out')); c=j['counts']; print(c['faces_outside'], c['caging_faces'], round(j['caging_area'],3))")
 read ck_t ck_m < <(cpu "$CLI" check "$tmp/P.json" --budget "$BUDGET" < "$tmp/grid")
