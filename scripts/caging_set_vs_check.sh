@@ -26,16 +26,26 @@ for i in range(n):
         r = (6 if i % 2 else 10) * (1 + rng.uniform(-0.05, 0.05))
     V.append([r64(r * math.cos(t)), r64(r * math.sin(t))])
 json.dump({"name": f"{kind}{n}", "vertices": V}, open(f"{tmp}/P.json", "w"))
-# 50 x 50 grid of third fingers on [-16, 16] x [-16, 16]; base fingers below P.
+# Base fingers 0.05 outside the midpoints of edges 0 and n/3 (counterclockwise P: the outward
+# normal of edge (p, q) is (dy, -dx)), so that C(a, b) is not empty; a 50 x 50 grid of third
+# fingers on [-12, 12]^2.
+def push(e):
+    p, q = V[e], V[(e + 1) % n]
+    dx, dy = q[0] - p[0], q[1] - p[1]; l = math.hypot(dx, dy)
+    return [r64((p[0] + q[0]) / 2 + 0.05 * dy / l), r64((p[1] + q[1]) / 2 - 0.05 * dx / l)]
+a, b = push(0), push(n // 3)
+open(f"{tmp}/base", "w").write(f"{a[0]} {a[1]} {b[0]} {b[1]}\n")
 with open(f"{tmp}/grid", "w") as g:
     for i in range(50):
         for j in range(50):
-            x, y = -16 + 32 * (i + 0.5) / 50, -16 + 32 * (j + 0.5) / 50
-            g.write(f"-3 -11 3 -11 {x:.6f} {y:.6f}\n")
+            x, y = -12 + 24 * (i + 0.5) / 50, -12 + 24 * (j + 0.5) / 50
+            g.write(f"{a[0]} {a[1]} {b[0]} {b[1]} {x:.6f} {y:.6f}\n")
 PY
 cpu() { /usr/bin/time -f "%U %S %M" -o "$tmp/t" "$@" > "$tmp/out" 2>/dev/null || true
         tail -n 1 "$tmp/t" | awk '{printf "%.2f %d\n", $1 + $2, $3 / 1024}'; }
-read cs_t cs_m < <(cpu "$CLI" caging-set "$tmp/P.json" --base -3 -11 3 -11 --json --no-polyline)
+read ax ay bx by < "$tmp/base"
+echo "base fingers: ($ax, $ay) ($bx, $by)"
+read cs_t cs_m < <(cpu "$CLI" caging-set "$tmp/P.json" --base $ax $ay $bx $by --json --no-polyline)
 cs_counts=$(python3 -c "import json,sys; j=json.load(open('$tmp/out')); c=j['counts']; print(c['faces_outside'], c['caging_faces'], round(j['caging_area'],3))")
 read ck_t ck_m < <(cpu "$CLI" check "$tmp/P.json" --budget "$BUDGET" < "$tmp/grid")
 ck_counts=$(sort "$tmp/out" | uniq -c | tr '\n' ' ')
