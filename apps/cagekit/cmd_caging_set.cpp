@@ -14,6 +14,7 @@
 #include "cagekit/three_finger/caging_set.hpp"
 #include "cagekit/three_finger/equilibrium_curves.hpp"
 #include "cagekit/three_finger/placement.hpp"
+#include "caging_set_convex.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
 
@@ -263,10 +264,21 @@ void add_caging_set_command(CLI::App& app) {
   sub->add_flag("--no-polyline", *no_polyline, "omit the drawing polylines from the JSON");
   sub->add_option("--tolerance", *tol, "polyline chordal tolerance (default: diagonal/2000)");
   sub->add_option("--svg", *svg, "write a drawing of P, the base fingers and the curves (SVG)");
+  auto convex_path = std::make_shared<bool>(false);
+  sub->add_flag("--convex", *convex_path,
+                "convex polygons: the exact caging curve K(q') of the canonical placement q' of the base "
+                "fingers' placement q (thesis chapters 6-7, docs/convex.md) instead of the general "
+                "arrangement; C(q) is the part of it where (q, c) vertically encloses P (Theorem 6.3.4), "
+                "which is not clipped here; needs |b - a| rational");
   set_example(sub, "cagekit caging-set examples/cup.json --base 3 3 7 3.5 --json --svg cup.svg");
   sub->callback([=] {
     const Polygon P = read_polygon(*path);
     const Point2 a{(*base)[0], (*base)[1]}, b{(*base)[2], (*base)[3]};
+    if (*convex_path) {
+      if (*curves_only) throw InputError(InputErrorCode::bad_parameter, "--convex and --curves-only exclude each other");
+      exit_code_slot() = run_convex_caging_set(P, a, b, *json, *svg);
+      return;
+    }
     if (!*curves_only) {
       const double tolerance = *tol > 0 ? *tol : P.bbox().diagonal() / 2000;
       run_caging_set(P, a, b, *json, !*no_polyline, tolerance, *svg, *budget, *merge);
