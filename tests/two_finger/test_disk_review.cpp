@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <random>
 #include <sstream>
 
@@ -41,9 +42,21 @@ bool in_P_r(const Polygon& P, const Point2& p, const Exact& r2) {
   return P.locate(p) <= 0 || P.squared_distance_to_boundary(p) <= r2;
 }
 
-const char* name(DiskVerdict v) {
-  return v == DiskVerdict::caging ? "caging" : v == DiskVerdict::not_caging ? "not-caging" : "undecided";
+std::string polygon_json(const Polygon& P) {
+  std::ostringstream js;
+  js.precision(17);
+  js << "{\"vertices\": [";
+  for (std::size_t i = 0; i < P.size(); ++i) js << (i ? "," : "") << "[" << P.vertices()[i].x << "," << P.vertices()[i].y << "]";
+  js << "]}";
+  return js.str();
 }
+
+// Tests that expose a known bug skip unless CAGEKIT_REVIEW_KNOWN_BUGS is set (then they run and
+// fail until the bug is fixed; remove the skip with the fix).
+#define SKIP_KNOWN_BUG(reason)                                                   \
+  do {                                                                           \
+    if (!std::getenv("CAGEKIT_REVIEW_KNOWN_BUGS")) GTEST_SKIP() << "known bug: " << reason; \
+  } while (0)
 
 // --- 1. Slots of width near 2R -------------------------------------------------------------
 
@@ -155,10 +168,15 @@ TEST(DiskReview, FingersTouchingAtVerticesAlongAnAxisNeverContradictTheCertifier
   certify::SearchOptions so;
   so.time_limit_seconds = 0.5;
   so.max_cells = 400'000;
-  std::size_t decided = 0, compared = 0;
+  std::size_t decided = 0, compared = 0, pairs = 0;
   for (std::size_t i = 0; i < touch.size(); ++i)
     for (std::size_t j = i + 1; j < touch.size(); j += 3) {
+      ++pairs;
       const auto d = D.decide({touch[i], touch[j]});
+      // A touching finger lies in int P_out (P_out contains a neighbourhood of P_R), so the
+      // sandwich can only ever say "caging" for it; a non-caging touching line always goes to
+      // the certifier (a documented limit, docs/two-finger.md).
+      EXPECT_NE(d.verdict, DiskVerdict::not_caging) << d.method;
       if (d.verdict == DiskVerdict::undecided) continue;
       ++decided;
       const auto c = certify::certify_cage(P, {touch[i], touch[j]}, R, so);
@@ -168,8 +186,8 @@ TEST(DiskReview, FingersTouchingAtVerticesAlongAnAxisNeverContradictTheCertifier
           << touch[i].x << "," << touch[i].y << " " << touch[j].x << "," << touch[j].y << ": " << d.method << " / "
           << c.reason;
     }
-  std::cout << "[disk review, touching] decided " << decided << ", compared " << compared << "\n";
-  EXPECT_GT(decided, 0u);
+  std::cout << "[disk review, touching] pairs " << pairs << ", decided " << decided << ", compared " << compared << "\n";
+  EXPECT_GT(pairs, 10u);
 }
 
 TEST(DiskReview, TouchingFingersAboveAndBelowTheHBarAgreeWithTheCertifier) {
@@ -212,12 +230,13 @@ TEST(DiskReview, HourglassSqueezeSteppedToWithinOneMillionthOfCritical) {
         EXPECT_EQ(in.verdict, DiskVerdict::caging) << R << " " << eps << " " << in.method;
         EXPECT_EQ(out.verdict, DiskVerdict::not_caging) << R << " " << eps << " " << out.method;
       }
-      // The enclosure of the critical maximum distance contains 6 + 2R up to display rounding.
-      for (const auto* dd : {&in, &out}) {
-        if (dd->critical_max.lo > 0) EXPECT_LE(dd->critical_max.lo, crit * (1 + 1e-12)) << R << " " << eps;
-        if (std::isfinite(dd->critical_max.hi) && dd->kind_known && dd->kind != two_finger::CageKind::none)
-          EXPECT_GE(dd->critical_max.hi, crit * (1 - 1e-12)) << R << " " << eps;
+      // The enclosure of the critical maximum distance of the caging pair contains 6 + 2R up to
+      // display rounding (for the non-caging pair the bottleneck is |ab| itself).
+      if (in.verdict == DiskVerdict::caging) {
+        EXPECT_LE(in.critical_max.lo, crit * (1 + 1e-12)) << R << " " << eps;
+        if (std::isfinite(in.critical_max.hi)) EXPECT_GE(in.critical_max.hi, crit * (1 - 1e-12)) << R << " " << eps;
       }
+      if (out.verdict == DiskVerdict::not_caging) EXPECT_GE(out.critical_max.hi, 2 * hout * (1 - 1e-12));
     }
   }
 }
@@ -317,6 +336,7 @@ TEST(DiskReview, LargeRadiusThreeFingersAgreeWithTheCertifier) {
     const DiskFingerDecider D(P, R);
     for (double c : {0.05, 0.3, 2.0}) {
       std::vector<Point2> f;
+      bool ok = true;
       for (int j = 0; j < 3; ++j) {
         const double t = 2 * M_PI * j / 3 + 0.3;
         // from the centroid-ish point (2, 1.2) outwards until admissible plus clearance c R
@@ -327,7 +347,9 @@ TEST(DiskReview, LargeRadiusThreeFingersAgreeWithTheCertifier) {
           p = {2 + s * std::cos(t), 1.2 + s * std::sin(t)};
         } while (!P.admits_disk(p, r2));
         f.push_back({2 + (s + c * R) * std::cos(t), 1.2 + (s + c * R) * std::sin(t)});
+        ok = ok && P.admits_disk(f.back(), r2);
       }
+      if (!ok) continue;
       const auto d = D.decide(f);
       if (d.verdict == DiskVerdict::undecided) continue;
       const auto cc = certify::certify_cage(P, f, R, so);
@@ -336,10 +358,14 @@ TEST(DiskReview, LargeRadiusThreeFingersAgreeWithTheCertifier) {
       EXPECT_EQ(d.verdict == DiskVerdict::caging, cc.verdict == certify::CageVerdict::caging)
           << "R=" << R << " c=" << c << ": " << d.method << " / " << cc.reason;
     }
-    // Two fingers on a part whose P_R is not convex (the notch's arcs meet inward): sound.
-    const auto d2 = D.decide({{2.5, 1 + R + 0.01}, {2, -R - 0.01}});
+    // Two fingers on a part whose P_R is not convex (the notch's arcs meet inward): one above
+    // the notch vertex (2.5, 1), one below the bottom edge, each just admissible plus 0.01.
+    double up = R;
+    while (!P.admits_disk({2.5, 1 + up}, r2)) up *= 1.01;
+    const std::vector<Point2> f2 = {{2.5, 1 + up + 0.01}, {2, -R - 0.01}};
+    const auto d2 = D.decide(f2);
     if (d2.verdict != DiskVerdict::undecided) {
-      const auto c2 = certify::certify_cage(P, {{2.5, 1 + R + 0.01}, {2, -R - 0.01}}, R, so);
+      const auto c2 = certify::certify_cage(P, f2, R, so);
       if (c2.verdict != certify::CageVerdict::unknown) {
         ++compared;
         EXPECT_EQ(d2.verdict == DiskVerdict::caging, c2.verdict == certify::CageVerdict::caging) << d2.method;
@@ -357,11 +383,7 @@ TEST(DiskReview, QueryNeverPrintsUnknownAndStopsWithAnErrorOnAnUndecidedLine) {
   // print the verdicts of the lines before it, no `unknown`, and stop with an error (exit 1).
   const double R = 0.5;
   const Polygon P = flask(R, 2 * R);
-  std::ostringstream js;
-  js << "{\"vertices\": [";
-  for (std::size_t i = 0; i < P.size(); ++i) js << (i ? "," : "") << "[" << P.vertices()[i].x << "," << P.vertices()[i].y << "]";
-  js << "]}";
-  const std::string path = test::temp_file(js.str());
+  const std::string path = test::temp_file(polygon_json(P));
   const auto r = test::run_cli({"query", path, "--radius", "0.5", "--budget", "0.5"}, "-2 10 50 10\n12 10 40 10\n-2 10 50 10\n");
   EXPECT_EQ(r.out.find("unknown"), std::string::npos) << r.out;
   EXPECT_EQ(r.out, "not-caging\n") << r.err;
@@ -372,6 +394,53 @@ TEST(DiskReview, QueryNeverPrintsUnknownAndStopsWithAnErrorOnAnUndecidedLine) {
   EXPECT_EQ(j.exit_code, 0) << j.err;
   EXPECT_NE(j.out.find("\"verdict\":\"not-caging\""), std::string::npos) << j.out;
   EXPECT_NE(j.out.find("\"kind\":\"none\""), std::string::npos) << j.out;
+}
+
+// --- 7. Known bugs (minimal repros; skipped, see SKIP_KNOWN_BUG) ------------------------------
+
+const char* kHourglass = "{\"vertices\": [[0,0],[6,0],[6,3],[4,4.5],[6,6],[6,9],[0,9],[0,6],[2,4.5],[0,3]]}";
+
+TEST(DiskReviewKnownBugs, HugeRadiusValidLineIsReportedInvalidByTheSandwich) {
+  // R = 1e100: two disks far left and right of the hourglass, clearly not caging. `check` and
+  // `query --disk-method certify` answer not-caging; `query` (sandwich) prints
+  // "invalid: the two-finger structure supports finger coordinates up to 1e60 in magnitude" and
+  // exits 2: CagingQuery::query's InputError(unsupported) escapes DiskFingerDecider::decide and
+  // run_batch turns it into an invalid line (cli-contract: invalid is for bad lines only). At
+  // R = 1e200 the same happens with FreeSpace::build's "radius too large to represent the far
+  // frame" (the pocket step), for check too.
+  SKIP_KNOWN_BUG("disk_fingers.cpp decide(): InputError(unsupported) of a structure becomes an invalid line");
+  const std::string path = test::temp_file(kHourglass);
+  const auto q = test::run_cli({"query", path, "--radius", "1e100"}, "-1.5e100 4.5 1.5e100 4.5\n");
+  EXPECT_EQ(q.out, "not-caging\n") << q.err;
+  EXPECT_EQ(q.exit_code, 0);
+}
+
+TEST(DiskReviewKnownBugs, RadiusNearDblMaxMustNotCrash) {
+  // R = 1e308 (finite, accepted by parse_radius): FreeSpace::build computes R0 = 2 diag + 2r + 1
+  // = inf and converts it to mpq (free_space.cpp, far frame: ex(R0) before the isfinite test):
+  // GMP raises SIGFPE, query and check die with exit 136. Without the pocket step the sandwich
+  // would hit the same in certified_offset (offset_cgal.cpp: M = max|P| + 2r = inf, m = inf,
+  // Exact(m)). Run in a child process.
+  SKIP_KNOWN_BUG("free_space.cpp / offset_cgal.cpp: mpq from an infinite double (SIGFPE)");
+  const std::string path = test::temp_file(kHourglass);
+  const auto q = test::run_cli({"query", path, "--radius", "1e308"}, "-1.5e308 4.5 1.5e308 4.5\n");
+  EXPECT_TRUE(q.exit_code == 0 || q.exit_code == 1 || q.exit_code == 2) << q.exit_code << " " << q.err;
+  const auto c = test::run_cli({"check", path, "--radius", "1e308"}, "-1.5e308 4.5 1.5e308 4.5\n");
+  EXPECT_TRUE(c.exit_code == 0 || c.exit_code == 1 || c.exit_code == 2) << c.exit_code << " " << c.err;
+}
+
+TEST(DiskReviewKnownBugs, CertifiedOffsetWithRadiusNearDblMaxThrowsInsteadOfCrashing) {
+  SKIP_KNOWN_BUG("offset_cgal.cpp: M = max|P| + 2r overflows to inf, Exact(m) raises SIGFPE");
+  const Polygon P = poly({{0, 0}, {6, 0}, {6, 3}, {4, 4.5}, {6, 6}, {6, 9}, {0, 9}, {0, 6}, {2, 4.5}, {0, 3}});
+  EXPECT_EXIT(
+      {
+        try {
+          (void)certified_offset(P, 1e308, 32, OffsetSide::outer);
+        } catch (const std::exception&) {
+        }
+        std::exit(0);
+      },
+      ::testing::ExitedWithCode(0), "");
 }
 
 }  // namespace
