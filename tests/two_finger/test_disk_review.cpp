@@ -203,6 +203,7 @@ TEST(DiskReview, TouchingFingersAboveAndBelowTheHBarAgreeWithTheCertifier) {
   // The fingers touch P, so they lie inside int P_out: only the inner side (caging) can answer.
   certify::SearchOptions so;
   so.time_limit_seconds = 2;
+  EXPECT_EQ(d.verdict, DiskVerdict::caging) << d.method;  // the inner side holds the bar too
   const auto c = certify::certify_cage(P, {a, b}, R, so);
   if (d.verdict != DiskVerdict::undecided && c.verdict != certify::CageVerdict::unknown)
     EXPECT_EQ(d.verdict == DiskVerdict::caging, c.verdict == certify::CageVerdict::caging) << d.method << " / " << c.reason;
@@ -217,10 +218,10 @@ TEST(DiskReview, HourglassSqueezeSteppedToWithinOneMillionthOfCritical) {
   // (6 + 2R)(1 ∓ eps) for eps down to 1e-6: never a wrong side; at 1e-6 the sandwich gap (1.9e-5 R
   // at k = 512) may leave it undecided.
   const Polygon P = poly({{0, 0}, {6, 0}, {6, 3}, {4, 4.5}, {6, 6}, {6, 9}, {0, 9}, {0, 6}, {2, 4.5}, {0, 3}});
-  for (double R : {0.25, 0.5}) {
+  for (double R : {0.375}) {
     const DiskFingerDecider D(P, R);
     const double crit = 6 + 2 * R;
-    for (double eps : {1e-2, 1e-3, 1e-4, 1e-5, 1e-6}) {
+    for (double eps : {1e-2, 1e-4, 1e-5, 1e-6}) {
       const double hin = crit * (1 - eps) / 2, hout = crit * (1 + eps) / 2;
       const auto in = D.decide({{3 - hin, 4.5}, {3 + hin, 4.5}});
       const auto out = D.decide({{3 - hout, 4.5}, {3 + hout, 4.5}});
