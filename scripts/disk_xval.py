@@ -244,6 +244,7 @@ def main():
     ap.add_argument("--per", type=int, default=6)
     ap.add_argument("--rels", default="0.002,0.02,0.08,0.5")
     ap.add_argument("--synthetic", type=int, default=1)
+    ap.add_argument("--synthetic-radii", default="0.5,0.1")
     ap.add_argument("--log", default="")
     args = ap.parse_args()
     rng = random.Random(args.seed)
@@ -290,7 +291,7 @@ def main():
                 if a["verdict"] == "STOPPED":
                     tally["q_stopped"] += 1
                     kind = None
-                elif m == "sandwich":
+                elif m.startswith("sandwich"):  # "sandwich" or "sandwich+snap"
                     tally["q_sandwich"] += 1
                     kind = "sandwich"
                 elif m.startswith("theorem"):
@@ -327,7 +328,7 @@ def main():
             one(name, P, R)
         print(f"[disk-xval] {name}: {json.dumps(tally)}", flush=True)
     if args.synthetic:
-        for R in (0.5, 0.1):
+        for R in map(float, args.synthetic_radii.split(",")):
             for name, P in synthetic(R):
                 one(name, ccw(P), R)
             print(f"[disk-xval] synthetic R={R}: {json.dumps(tally)}", flush=True)

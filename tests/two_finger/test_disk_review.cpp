@@ -397,6 +397,85 @@ TEST(DiskReview, QueryNeverPrintsUnknownAndStopsWithAnErrorOnAnUndecidedLine) {
   EXPECT_NE(j.out.find("\"kind\":\"none\""), std::string::npos) << j.out;
 }
 
+// --- 6b. Snapping (disk_snap.cpp): a caging line in a coarse level's gap ------------------------
+//
+// Snapping decides a line in the sandwich gap "not caging" when no candidate equilibrium-grasp
+// distance of P_R lies between |ab| and the outer bound. If the candidate set missed the true
+// critical distance, a caging line in the gap would be called not caging. Oracle: decider B
+// (k = 512 only) proves a line caging by its inner side; the same line lies in the gap of decider
+// A (k = 32 only, same polygon and R), where snapping acts: A must never say not-caging. Lines:
+// caging pairs stepped along their finger line to just inside B's certified lower bound of the
+// critical maximum distance (squeezing) or just outside its upper bound of the critical minimum
+// distance (stretching).
+
+TEST(DiskReview, SnappingNeverCallsACagingLineOfACoarseGapNotCaging) {
+  std::mt19937_64 rng(test::test_seed(99));
+  std::vector<Polygon> polys = {
+      poly({{0, 0}, {6, 0}, {6, 3}, {4, 4.5}, {6, 6}, {6, 9}, {0, 9}, {0, 6}, {2, 4.5}, {0, 3}}),
+      poly({{0, 0}, {3, 0}, {3, 4}, {7, 4}, {7, 0}, {10, 0}, {10, 10}, {7, 10}, {7, 6}, {3, 6}, {3, 10}, {0, 10}}),
+      poly({{0, 0}, {10, 0}, {10, 8}, {8, 8}, {8, 2}, {2, 2}, {2, 8}, {0, 8}})};
+  for (int k = 0; k < 3; ++k) polys.push_back(test::random_star_polygon(rng, 8 + 3 * k, 0.3, 1.0));
+  int glyphs = 0;
+  for (const auto& f : test::shape_files("glyphs", 10, 24)) {
+    const Polygon g = test::load_shape("glyphs", f);
+    if (g.is_convex() || (rng() % 25) != 0) continue;
+    polys.push_back(g);
+    if (++glyphs >= 2) break;
+  }
+  two_finger::DiskQueryOptions qb;
+  qb.bounds = true;
+  std::size_t in_gap = 0, a_undecided = 0, a_snapped_kept = 0, tried = 0;
+  for (std::size_t pi = 0; pi < polys.size(); ++pi) {
+    const Polygon& P = polys[pi];
+    for (double rel : {0.01, 0.03}) {
+      const double R = rel * P.bbox().diagonal();
+      const Exact r2 = Exact(R) * Exact(R);
+      two_finger::DiskFingerOptions oa, ob;
+      oa.sides = {32};
+      ob.sides = {512};
+      const DiskFingerDecider A(P, R, oa), B(P, R, ob);
+      const auto& bb = P.bbox();
+      const double m = 0.1 * bb.diagonal();
+      std::uniform_real_distribution<double> ux(bb.xmin - m, bb.xmax + m), uy(bb.ymin - m, bb.ymax + m);
+      int found = 0;
+      for (int g = 0; g < 3000 && found < 4; ++g) {
+        const Point2 a{ux(rng), uy(rng)}, c{ux(rng), uy(rng)};
+        if (!P.admits_disk(a, r2) || !P.admits_disk(c, r2) || a == c) continue;
+        const auto d0 = A.decide({a, c});
+        if (d0.verdict != DiskVerdict::caging) continue;
+        ++found;
+        const auto db = B.decide({a, c}, qb);
+        if (db.verdict != DiskVerdict::caging || !db.kind_known) continue;
+        const double len = std::sqrt(to_double(squared_distance(a, c)));
+        const Point2 mid{(a.x + c.x) / 2, (a.y + c.y) / 2}, u{(c.x - a.x) / len, (c.y - a.y) / len};
+        std::vector<double> targets;
+        if (db.kind != two_finger::CageKind::stretching && db.critical_max.lo > len)
+          for (double e : {1e-4, 1e-6, 1e-9}) targets.push_back(db.critical_max.lo * (1 - e));
+        if (db.kind != two_finger::CageKind::squeezing && db.critical_min.hi < len)
+          for (double e : {1e-4, 1e-6, 1e-9}) targets.push_back(db.critical_min.hi * (1 + e));
+        for (double t : targets) {
+          const Point2 a2{mid.x - u.x * t / 2, mid.y - u.y * t / 2}, c2{mid.x + u.x * t / 2, mid.y + u.y * t / 2};
+          if (!P.admits_disk(a2, r2) || !P.admits_disk(c2, r2)) continue;
+          ++tried;
+          const auto b2 = B.decide({a2, c2});
+          if (b2.verdict != DiskVerdict::caging) continue;  // B's proof is the oracle
+          const auto a2d = A.decide({a2, c2});
+          if (a2d.sides == 32 && a2d.verdict == DiskVerdict::caging) continue;  // not in A's gap
+          ++in_gap;
+          a_undecided += a2d.verdict == DiskVerdict::undecided;
+          a_snapped_kept += a2d.method.find("candidate critical distance lies between") != std::string::npos;
+          EXPECT_NE(a2d.verdict, DiskVerdict::not_caging)
+              << "polygon " << pi << " R=" << R << " line " << a2.x << " " << a2.y << " " << c2.x << " " << c2.y
+              << ": B (k=512) proves caging (" << b2.method << "), A (k=32) says " << a2d.method;
+        }
+      }
+    }
+  }
+  std::cout << "[disk review, snapping] stepped lines " << tried << ", caging by k=512 and in the k=32 gap " << in_gap
+            << " (A undecided " << a_undecided << ", of which a candidate blocked the snap " << a_snapped_kept << ")\n";
+  EXPECT_GT(in_gap, 5u);
+}
+
 // --- 7. Known bugs (minimal repros; skipped, see SKIP_KNOWN_BUG) ------------------------------
 
 const char* kHourglass = "{\"vertices\": [[0,0],[6,0],[6,3],[4,4.5],[6,6],[6,9],[0,9],[0,6],[2,4.5],[0,3]]}";
