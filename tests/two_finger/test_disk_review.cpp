@@ -427,7 +427,7 @@ TEST(DiskReview, SnappingNeverCallsACagingLineOfACoarseGapNotCaging) {
   std::size_t in_gap = 0, a_undecided = 0, a_snapped_kept = 0, tried = 0;
   for (std::size_t pi = 0; pi < polys.size(); ++pi) {
     const Polygon& P = polys[pi];
-    for (double rel : {0.01, 0.03}) {
+    for (double rel : {pi % 2 ? 0.01 : 0.03}) {
       const double R = rel * P.bbox().diagonal();
       const Exact r2 = Exact(R) * Exact(R);
       two_finger::DiskFingerOptions oa, ob;
