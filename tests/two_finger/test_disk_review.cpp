@@ -476,6 +476,39 @@ TEST(DiskReview, SnappingNeverCallsACagingLineOfACoarseGapNotCaging) {
   EXPECT_GT(in_gap, 5u);
 }
 
+TEST(DiskReview, HBarSqueezeHasAnAlgebraicCriticalDistanceFromAConcaveVertexOfPr) {
+  // Fingers above and below the H's bar on x = 5, R = 1/2. The squeeze breaks when the upper
+  // finger sits wedged in the notch corner (3, 6) (centre (3.5, 6.5), a concave vertex of P_R)
+  // and the lower one passes the convex vertex (7, 0): crit_max = sqrt(54.5) + 1/2 = 7.88241...
+  // (derived by hand; it must lie in the certified enclosure, which snapping reports as the one
+  // "algebraic" candidate). Lines well inside / outside agree with the certifier.
+  const Polygon P = poly({{0, 0}, {3, 0}, {3, 4}, {7, 4}, {7, 0}, {10, 0}, {10, 10}, {7, 10}, {7, 6}, {3, 6}, {3, 10}, {0, 10}});
+  const double R = 0.5;
+  const DiskFingerDecider D(P, R);
+  two_finger::DiskQueryOptions qb;
+  qb.bounds = true;
+  const double crit = std::sqrt(54.5) + 0.5;
+  auto line = [](double d) { return std::vector<Point2>{{5, 5 + d / 2}, {5, 5 - d / 2}}; };
+  const auto near = D.decide(line(7.882), qb);
+  ASSERT_EQ(near.verdict, DiskVerdict::caging) << near.method;
+  EXPECT_LE(near.critical_max.lo, crit);
+  EXPECT_GE(near.critical_max.hi, crit);
+  EXPECT_EQ(near.critical_max_exact, "algebraic");
+  // Just outside the derived value but inside the k = 32 enclosure: never caging.
+  EXPECT_NE(D.decide(line(crit * (1 + 1e-6))).verdict, DiskVerdict::caging);
+  EXPECT_NE(D.decide(line(crit * (1 - 1e-6))).verdict, DiskVerdict::not_caging);
+  certify::SearchOptions so;
+  so.time_limit_seconds = 3;
+  for (double d : {7.80, 7.95}) {
+    const auto v = D.decide(line(d));
+    ASSERT_NE(v.verdict, DiskVerdict::undecided) << d << " " << v.method;
+    const auto c = certify::certify_cage(P, line(d), R, so);
+    if (c.verdict != certify::CageVerdict::unknown)
+      EXPECT_EQ(v.verdict == DiskVerdict::caging, c.verdict == certify::CageVerdict::caging) << d << " " << c.reason;
+    EXPECT_EQ(v.verdict, d < crit ? DiskVerdict::caging : DiskVerdict::not_caging) << d;
+  }
+}
+
 // --- 7. Known bugs (minimal repros; skipped, see SKIP_KNOWN_BUG) ------------------------------
 
 const char* kHourglass = "{\"vertices\": [[0,0],[6,0],[6,3],[4,4.5],[6,6],[6,9],[0,9],[0,6],[2,4.5],[0,3]]}";
