@@ -496,7 +496,11 @@ TEST(DiskReview, HBarSqueezeHasAnAlgebraicCriticalDistanceFromAConcaveVertexOfPr
   EXPECT_EQ(near.critical_max_exact, "algebraic");
   // Just outside the derived value but inside the k = 32 enclosure: never caging.
   EXPECT_NE(D.decide(line(crit * (1 + 1e-6))).verdict, DiskVerdict::caging);
-  EXPECT_NE(D.decide(line(crit * (1 - 1e-6))).verdict, DiskVerdict::not_caging);
+  for (double e : {1e-6, 1e-7, 1e-9}) {
+    // inside: in the gap at every level when above P_in's bound; snapping must keep it open
+    const auto v = D.decide(line(crit * (1 - e)));
+    EXPECT_NE(v.verdict, DiskVerdict::not_caging) << e << " " << v.method;
+  }
   certify::SearchOptions so;
   so.time_limit_seconds = 3;
   for (double d : {7.80, 7.95}) {
