@@ -149,6 +149,33 @@ TEST(DiskReview, BoundsAroundASlotOfWidth2RIncludeAndExcludeExactly) {
   }
 }
 
+TEST(DiskReview, SlotExactlyAsWideAsTheOuterKgonTouchesItselfAndStaysSound) {
+  // The slot walls x = 0 and x = 2 rho with rho the k = 32 outer k-gon's vertex radius exactly as
+  // offset_cgal.cpp computes it (vertices at angles 0 and pi lie at x = +-rho): the two offset
+  // walls of P ⊕ Q_out coincide along the slot (a degenerate, self-touching sum). Whatever CGAL
+  // returns, the rounded bound must contain P_R or be refused; the cavity finger is not caged.
+  const double R = 0.5;
+  const int k = 32;
+  const double maxabs = 20, m = (maxabs + 2 * R) * 0x1p-44;
+  const double rho = (R + m) / std::cos(M_PI / k) * (1.0 + 0x1p-30), w = 2 * rho;
+  const Polygon P = poly({{-12, 0}, {12, 0}, {12, 20}, {w, 20}, {w, 18}, {10, 18}, {10, 2}, {-10, 2}, {-10, 18}, {0, 18}, {0, 20}, {-12, 20}});
+  ASSERT_EQ(P.max_abs_coordinate(), maxabs);
+  const auto out = certified_offset(P, R, k, OffsetSide::outer);
+  std::cout << "[disk review, self-touching sum] holes " << out.holes << ", failure '" << out.failure << "'\n";
+  const Exact r2 = Exact(R) * Exact(R);
+  if (out.polygon) {
+    std::mt19937_64 rng(77);
+    std::uniform_real_distribution<double> ux(-1, w + 1), uy(16, 21);
+    for (int s = 0; s < 4000; ++s) {
+      const Point2 p{ux(rng), uy(rng)};
+      if (in_P_r(P, p, r2)) EXPECT_LE(out.polygon->locate(p), 0) << p.x << "," << p.y;
+    }
+  }
+  const DiskFingerDecider D(P, R);
+  const auto d = D.decide({{0, 10}, {30, 10}});
+  EXPECT_NE(d.verdict, DiskVerdict::caging) << d.method;
+}
+
 // --- 2. Exactly touching fingers --------------------------------------------------------------
 
 TEST(DiskReview, FingersTouchingAtVerticesAlongAnAxisNeverContradictTheCertifier) {
