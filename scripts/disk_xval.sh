@@ -14,5 +14,6 @@ here=$(cd "$(dirname "$0")" && pwd)
 # a private copy of the binary: rebuilding during a long run must not break it
 bin=$(mktemp /tmp/cagekit_xval.XXXXXX)
 cp "$build/bin/cagekit" "$bin"
+chmod 755 "$bin"
 trap 'rm -f "$bin"' EXIT
 python3 "$here/disk_xval.py" --bin "$bin" --seed "$seed" "$@"
