@@ -11,7 +11,9 @@
 #include <cmath>
 #include <cstdlib>
 #include <random>
+#include <filesystem>
 #include <sstream>
+#include <unistd.h>
 
 #include "cagekit/certify/escape_search.hpp"
 #include "cagekit/geometry/errors.hpp"
@@ -585,6 +587,32 @@ TEST(DiskReviewKnownBugs, CertifiedOffsetWithRadiusNearDblMaxThrowsInsteadOfCras
         std::exit(0);
       },
       ::testing::ExitedWithCode(0), "");
+}
+
+TEST(DiskReviewKnownBugs, SnappingCandidatesWriteCoreDiagnosticsIntoTheWorkingDirectory) {
+  // `cagekit query GLYPH --radius 1 --json` with one plain not-caging line (decided at k = 32 by
+  // the outer side) creates ./Core_Diagnostics with "CORE WARNING (Filter.h: 141): possible zero
+  // divisor!": with bounds, snap_values() (disk_fingers.cpp) builds the snapping candidates
+  // (disk_snap.cpp, CORE::Expr divisions) before checking that a kind is settled, and CORE writes
+  // its diagnostics file into the current directory (the library must not write files; it also
+  // litters the repository root when tests run from there). Checked in a temporary directory.
+  SKIP_KNOWN_BUG("CORE diagnostics file written by the snapping candidates (disk_snap.cpp)");
+  const Polygon P = test::load_shape("glyphs", "dejavusans-bold_u27B9_uni27B9_n31.json");
+  const auto dir = std::filesystem::temp_directory_path() / ("cagekit_core_diag_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const auto cwd = std::filesystem::current_path();
+  std::filesystem::current_path(dir);
+  {
+    const DiskFingerDecider D(P, 1.0);
+    two_finger::DiskQueryOptions qb;
+    qb.bounds = true;
+    const auto d = D.decide({{37.357126334897806, 32.15337810535808}, {32.40758425433503, 37.60106259551195}}, qb);
+    EXPECT_EQ(d.verdict, DiskVerdict::not_caging) << d.method;
+  }
+  const bool written = std::filesystem::exists(dir / "Core_Diagnostics");
+  std::filesystem::current_path(cwd);
+  std::filesystem::remove_all(dir);
+  EXPECT_FALSE(written);
 }
 
 }  // namespace
