@@ -23,6 +23,10 @@ Exact parse_radius(double r, const char* option) {
   if (!std::isfinite(r) || r < 0)
     throw InputError(InputErrorCode::bad_parameter,
                      std::string(option) + " must be a finite number >= 0");
+  // Far frames, offsets and search boxes are built a few radii out in doubles: beyond this they
+  // would overflow (docs/numeric-model.md).
+  if (r > 1e100)
+    throw InputError(InputErrorCode::unsupported, std::string(option) + " must be at most 1e100");
   const Exact e = to_exact(r);
   return e * e;
 }

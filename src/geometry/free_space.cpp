@@ -243,11 +243,12 @@ void FreeSpace::Impl::build() {
   const double diag = bb.diagonal();
   const double R0 = 2 * diag + 2 * r + 1;
   const double M = 2 * R0 + 1;
-  far2 = ex(R0) * ex(R0);
   const double fx0 = bb.xmin - M, fy0 = bb.ymin - M, fx1 = bb.xmax + M, fy1 = bb.ymax + M;
-  if (!std::isfinite(fx0) || !std::isfinite(fy0) || !std::isfinite(fx1) || !std::isfinite(fy1) ||
-      std::fabs(M) > 1e150)
+  // Checked before any conversion to a rational: GMP traps (SIGFPE) on an infinite double.
+  if (!std::isfinite(R0) || !std::isfinite(M) || !std::isfinite(fx0) || !std::isfinite(fy0) ||
+      !std::isfinite(fx1) || !std::isfinite(fy1) || std::fabs(M) > 1e150)
     throw InputError(InputErrorCode::unsupported, "free space: radius too large to represent the far frame");
+  far2 = ex(R0) * ex(R0);
 
   std::vector<Point2> pts(polygon.vertices());
   pts.push_back({fx0, fy0});

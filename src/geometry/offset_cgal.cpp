@@ -95,6 +95,12 @@ OffsetBound certified_offset(const Polygon& polygon, double r, int k, OffsetSide
   const double M = polygon.max_abs_coordinate() + 2.0 * r;
   const double m = M * 0x1p-44;
   out.margin = m;
+  // Checked before any conversion to a rational (GMP traps on an infinite double): the sum's
+  // coordinates must stay far inside the double range.
+  if (!std::isfinite(M) || M > 1e150) {
+    out.failure = "radius or coordinates too large for a certified offset";
+    return out;
+  }
   const double c = std::cos(M_PI / k);
   out.gap = (side == OffsetSide::inner ? r * (1 - c) : r * (1 / c - 1)) + 2 * m + r * 0x1p-29;
   auto finish = [&]() {

@@ -287,6 +287,8 @@ DiskDecision DiskFingerDecider::decide(const std::vector<Point2>& f, const DiskQ
   // (the true value is a candidate when the kind holds: Rimon-Blake, disk_snap.hpp).
   auto snap_values = [&]() {
     if (!q.bounds || !I.options.snap || f.size() != 2) return;
+    // Only a settled kind with both enclosure ends needs the candidates (built once, on first need).
+    if (!(squeezing == true && in_max2 && out_max2) && !(stretching == true && in_min2 && out_min2)) return;
     const auto& G = I.candidates();
     if (!G.complete()) return;
     if (squeezing == true && in_max2 && out_max2) {
@@ -349,114 +351,123 @@ DiskDecision DiskFingerDecider::decide(const std::vector<Point2>& f, const DiskQ
                std::to_string(G.size()) + " exact candidates), so neither squeezing nor stretching caging";
     return true;
   };
-  for (std::size_t li = 0; li < I.options.sides.size(); ++li) {
-    Level& L = I.level(li);
-    const std::string tag = "sandwich k=" + std::to_string(L.sides);
-    if (f.size() == 2) {
-      Side& inner = I.inner_of(L);
-      const CagingQuery* qi = I.two(L, inner);
-      const CagingQuery* qo = L.outer.polygon && L.outer.admits(f) ? I.two(L, L.outer) : nullptr;
-      std::optional<QueryResult> ri, ro;
-      QueryOptions qopt;
-      qopt.exact_values = q.bounds;  // exact squares for the certified enclosures
-      if (qi) ri = qi->query(f[0], f[1], qopt);
-      if (qo) ro = qo->query(f[0], f[1], qopt);
-      if (q.bounds) collect(ri, ro);
-      if (ri && q.bounds) {
-        d.critical_max.lo = std::max(d.critical_max.lo, lower_of(ri->critical_max_distance));
-        d.critical_min.hi = std::min(d.critical_min.hi, upper_of(ri->critical_min_distance));
-      }
-      if (ro && q.bounds) {
-        d.critical_max.hi = std::min(d.critical_max.hi, upper_of(ro->critical_max_distance));
-        if (!ro->critical_min_distance.infinite)
-          d.critical_min.lo = std::max(d.critical_min.lo, lower_of(ro->critical_min_distance));
-      }
-      if (ri) {
-        if (has_squeezing(ri->kind)) squeezing = true;
-        if (has_stretching(ri->kind)) stretching = true;
-      }
-      if (ro) {
-        if (!has_squeezing(ro->kind)) squeezing = false;
-        if (!has_stretching(ro->kind)) stretching = false;
-      }
-      if (ri && ri->caging && ro && !ro->caging)
-        throw std::logic_error("disk-finger sandwich: P_in caged but P_out not (P_in ⊆ P_out violated)");
-      if (squeezing && stretching) {
-        d.kind_known = true;
-        d.kind = *squeezing ? (*stretching ? CageKind::both : CageKind::squeezing)
-                            : (*stretching ? CageKind::stretching : CageKind::none);
-      }
-      if (ri && ri->caging) {
-        d.verdict = DiskVerdict::caging;
-        d.sides = L.sides;
-        d.method = tag + (L.inner.polygon ? ": point fingers cage P ⊕ Q_in ⊆ P_r" : ": point fingers cage P ⊆ P_r (" + L.inner.failure + ")") +
-                   " (exact two-finger structure)";
-        snap_values();
-        return done();
-      }
-      if (ro && !ro->caging) {
-        d.verdict = DiskVerdict::not_caging;
-        d.sides = L.sides;
-        d.method = tag + ": point fingers do not cage P ⊕ Q_out ⊇ P_r (exact two-finger structure)";
-        snap_values();
-        return done();
-      }
-      why = tag + ": " + (!qi ? "inner bound unavailable (" + inner.failure + ")"
-                          : !L.outer.polygon ? "outer bound unavailable (" + L.outer.failure + ")"
-                          : !L.outer.admits(f) ? "a finger lies inside the outer bound"
-                          : !qo ? "outer bound unavailable (" + L.outer.failure + ")"
-                                : "inside the sandwich gap (near a critical placement)");
-      if (L.outer.polygon && !L.outer.admits(f)) {
-        if (const auto g = lift_off_outer(L, f)) {
-          if (const CagingQuery* qm = I.two(L, L.outer); qm && !qm->query((*g)[0], (*g)[1]).caging) {
-            d.verdict = DiskVerdict::not_caging;
-            d.sides = L.sides;
-            d.method = tag + ": the hand translated along a free path of P_r to a placement outside P ⊕ Q_out ⊇ P_r that does not cage it (exact two-finger structure)";
-            return done();
-          }
+  // A point-finger structure may refuse a bound or a finger (e.g. coordinates beyond its
+  // magnitude range): the line is then left to the caller's fallback, never reported invalid.
+  try {
+    for (std::size_t li = 0; li < I.options.sides.size(); ++li) {
+      Level& L = I.level(li);
+      const std::string tag = "sandwich k=" + std::to_string(L.sides);
+      if (f.size() == 2) {
+        Side& inner = I.inner_of(L);
+        const CagingQuery* qi = I.two(L, inner);
+        const CagingQuery* qo = L.outer.polygon && L.outer.admits(f) ? I.two(L, L.outer) : nullptr;
+        std::optional<QueryResult> ri, ro;
+        QueryOptions qopt;
+        qopt.exact_values = q.bounds;  // exact squares for the certified enclosures
+        if (qi) ri = qi->query(f[0], f[1], qopt);
+        if (qo) ro = qo->query(f[0], f[1], qopt);
+        if (q.bounds) collect(ri, ro);
+        if (ri && q.bounds) {
+          d.critical_max.lo = std::max(d.critical_max.lo, lower_of(ri->critical_max_distance));
+          d.critical_min.hi = std::min(d.critical_min.hi, upper_of(ri->critical_min_distance));
         }
-      }
-      if (try_snap(L, ri, ro)) return done();
-    } else {
-      using three_finger::PlacementVerdict;
-      Side& inner = I.inner_of(L);
-      const auto* di = I.three(L, inner);
-      const auto* dout = L.outer.polygon && L.outer.admits(f) ? I.three(L, L.outer) : nullptr;
-      std::optional<three_finger::PlacementDecision> ri, ro;
-      if (di) ri = di->decide(f[0], f[1], f[2]);
-      if (ri && ri->verdict == PlacementVerdict::caging) {
-        d.verdict = DiskVerdict::caging;
-        d.sides = L.sides;
-        d.method = tag + (L.inner.polygon ? ": point fingers cage P ⊕ Q_in ⊆ P_r (" : ": point fingers cage P ⊆ P_r (") +
-                   ri->method + ")";
-        return done();
-      }
-      if (dout) ro = dout->decide(f[0], f[1], f[2]);
-      if (ro && ro->verdict == PlacementVerdict::non_caging) {
-        d.verdict = DiskVerdict::not_caging;
-        d.sides = L.sides;
-        d.method = tag + ": point fingers do not cage P ⊕ Q_out ⊇ P_r (" + ro->method + ")";
-        return done();
-      }
-      if (!dout && L.outer.polygon && !L.outer.admits(f)) {
-        if (const auto g = lift_off_outer(L, f)) {
-          if (const auto* dm = I.three(L, L.outer)) {
-            const auto rm = dm->decide((*g)[0], (*g)[1], (*g)[2]);
-            if (rm.verdict == PlacementVerdict::non_caging) {
+        if (ro && q.bounds) {
+          d.critical_max.hi = std::min(d.critical_max.hi, upper_of(ro->critical_max_distance));
+          if (!ro->critical_min_distance.infinite)
+            d.critical_min.lo = std::max(d.critical_min.lo, lower_of(ro->critical_min_distance));
+        }
+        if (ri) {
+          if (has_squeezing(ri->kind)) squeezing = true;
+          if (has_stretching(ri->kind)) stretching = true;
+        }
+        if (ro) {
+          if (!has_squeezing(ro->kind)) squeezing = false;
+          if (!has_stretching(ro->kind)) stretching = false;
+        }
+        if (ri && ri->caging && ro && !ro->caging)
+          throw std::logic_error("disk-finger sandwich: P_in caged but P_out not (P_in ⊆ P_out violated)");
+        if (squeezing && stretching) {
+          d.kind_known = true;
+          d.kind = *squeezing ? (*stretching ? CageKind::both : CageKind::squeezing)
+                              : (*stretching ? CageKind::stretching : CageKind::none);
+        }
+        if (ri && ri->caging) {
+          d.verdict = DiskVerdict::caging;
+          d.sides = L.sides;
+          d.method = tag + (L.inner.polygon ? ": point fingers cage P ⊕ Q_in ⊆ P_r" : ": point fingers cage P ⊆ P_r (" + L.inner.failure + ")") +
+                     " (exact two-finger structure)";
+          snap_values();
+          return done();
+        }
+        if (ro && !ro->caging) {
+          d.verdict = DiskVerdict::not_caging;
+          d.sides = L.sides;
+          d.method = tag + ": point fingers do not cage P ⊕ Q_out ⊇ P_r (exact two-finger structure)";
+          snap_values();
+          return done();
+        }
+        why = tag + ": " + (!qi ? "inner bound unavailable (" + inner.failure + ")"
+                            : !L.outer.polygon ? "outer bound unavailable (" + L.outer.failure + ")"
+                            : !L.outer.admits(f) ? "a finger lies inside the outer bound"
+                            : !qo ? "outer bound unavailable (" + L.outer.failure + ")"
+                                  : "inside the sandwich gap (near a critical placement)");
+        if (L.outer.polygon && !L.outer.admits(f)) {
+          if (const auto g = lift_off_outer(L, f)) {
+            if (const CagingQuery* qm = I.two(L, L.outer); qm && !qm->query((*g)[0], (*g)[1]).caging) {
               d.verdict = DiskVerdict::not_caging;
               d.sides = L.sides;
-              d.method = tag + ": the hand translated along a free path of P_r to a placement outside P ⊕ Q_out ⊇ P_r that does not cage it (" + rm.method + ")";
+              d.method = tag + ": the hand translated along a free path of P_r to a placement outside P ⊕ Q_out ⊇ P_r that does not cage it (exact two-finger structure)";
               return done();
             }
           }
         }
+        if (try_snap(L, ri, ro)) return done();
+      } else {
+        using three_finger::PlacementVerdict;
+        Side& inner = I.inner_of(L);
+        const auto* di = I.three(L, inner);
+        const auto* dout = L.outer.polygon && L.outer.admits(f) ? I.three(L, L.outer) : nullptr;
+        std::optional<three_finger::PlacementDecision> ri, ro;
+        if (di) ri = di->decide(f[0], f[1], f[2]);
+        if (ri && ri->verdict == PlacementVerdict::caging) {
+          d.verdict = DiskVerdict::caging;
+          d.sides = L.sides;
+          d.method = tag + (L.inner.polygon ? ": point fingers cage P ⊕ Q_in ⊆ P_r (" : ": point fingers cage P ⊆ P_r (") +
+                     ri->method + ")";
+          return done();
+        }
+        if (dout) ro = dout->decide(f[0], f[1], f[2]);
+        if (ro && ro->verdict == PlacementVerdict::non_caging) {
+          d.verdict = DiskVerdict::not_caging;
+          d.sides = L.sides;
+          d.method = tag + ": point fingers do not cage P ⊕ Q_out ⊇ P_r (" + ro->method + ")";
+          return done();
+        }
+        if (!dout && L.outer.polygon && !L.outer.admits(f)) {
+          if (const auto g = lift_off_outer(L, f)) {
+            if (const auto* dm = I.three(L, L.outer)) {
+              const auto rm = dm->decide((*g)[0], (*g)[1], (*g)[2]);
+              if (rm.verdict == PlacementVerdict::non_caging) {
+                d.verdict = DiskVerdict::not_caging;
+                d.sides = L.sides;
+                d.method = tag + ": the hand translated along a free path of P_r to a placement outside P ⊕ Q_out ⊇ P_r that does not cage it (" + rm.method + ")";
+                return done();
+              }
+            }
+          }
+        }
+        why = tag + ": " + (!di ? "inner bound unavailable (" + inner.failure + ")"
+                            : !L.outer.polygon ? "outer bound unavailable (" + L.outer.failure + ")"
+                            : !L.outer.admits(f) ? "a finger lies inside the outer bound"
+                            : !dout ? "outer bound unavailable (" + L.outer.failure + ")"
+                                    : "inside the sandwich gap (near a critical placement) or a point-finger decision undecided");
       }
-      why = tag + ": " + (!di ? "inner bound unavailable (" + inner.failure + ")"
-                          : !L.outer.polygon ? "outer bound unavailable (" + L.outer.failure + ")"
-                          : !L.outer.admits(f) ? "a finger lies inside the outer bound"
-                          : !dout ? "outer bound unavailable (" + L.outer.failure + ")"
-                                  : "inside the sandwich gap (near a critical placement) or a point-finger decision undecided");
     }
+  } catch (const InputError& e) {
+    if (e.code() != InputErrorCode::unsupported) throw;
+    d.verdict = DiskVerdict::undecided;
+    d.method = std::string("sandwich refused: ") + e.what();
+    return done();
   }
   d.method = why + snap_note;
   return done();

@@ -30,6 +30,14 @@ struct Feature {
   Point2 p, q;  // vertex: p; side: the edge from p to q (P counterclockwise)
 };
 
+// x / q for a non-zero rational q as a product with the exact rational 1/q: a CORE division
+// whose divisor's floating-point filter value is 0.0 (cancellation, while the exact value is
+// not 0) makes CORE append a warning to a file "Core_Diagnostics" in the working directory, and
+// exit(1) when it cannot: the library must do neither, so no CORE division by such values.
+XT times_inverse(const XT& x, const Exact& q) { return x * to_x(Exact(1) / q); }
+Exact normal_x(const Feature& f) { return Exact(f.q.y) - Exact(f.p.y); }
+Exact normal_y(const Feature& f) { return Exact(f.p.x) - Exact(f.q.x); }
+
 Feature feature_of(const Polygon& P, const grasps::ContactFeature& f) {
   Feature out;
   if (f.kind == grasps::FeatureKind::vertex) {
@@ -63,19 +71,20 @@ std::optional<std::vector<XPoint>> centres(const Feature& a, const Feature& b, c
     for (int s1 : {1, -1})
       for (int s2 : {1, -1}) {
         const XLine l1 = offset_line(a, s1, r), l2 = offset_line(b, s2, r);
-        const XT det = l1.nx * l2.ny - l1.ny * l2.nx;
+        const Exact det = normal_x(a) * normal_y(b) - normal_y(a) * normal_x(b);
         if (det == 0) return std::nullopt;
-        out.push_back({(l1.c * l2.ny - l2.c * l1.ny) / det, (l1.nx * l2.c - l2.nx * l1.c) / det});
+        out.push_back({times_inverse(l1.c * l2.ny - l2.c * l1.ny, det), times_inverse(l1.nx * l2.c - l2.nx * l1.c, det)});
       }
     return out;
   }
   if (a.vertex && b.vertex) {
     const XT px = to_x(a.p.x), py = to_x(a.p.y), qx = to_x(b.p.x), qy = to_x(b.p.y);
-    const XT dx = qx - px, dy = qy - py, d2 = dx * dx + dy * dy;
+    const XT dx = qx - px, dy = qy - py;
+    const Exact ex = Exact(b.p.x) - Exact(a.p.x), ey = Exact(b.p.y) - Exact(a.p.y), d2 = ex * ex + ey * ey;
     if (d2 == 0) return std::nullopt;
-    const XT h2 = r * r - d2 / 4;
+    const XT h2 = r * r - to_x(d2 / 4);
     if (h2 < 0) return out;
-    const XT k = sqrt(h2 / d2);
+    const XT k = sqrt(times_inverse(h2, d2));
     const XT mx = (px + qx) / 2, my = (py + qy) / 2;
     out.push_back({mx - k * dy, my + k * dx});
     out.push_back({mx + k * dy, my - k * dx});
@@ -86,12 +95,12 @@ std::optional<std::vector<XPoint>> centres(const Feature& a, const Feature& b, c
   const XT qx = to_x(vert.p.x), qy = to_x(vert.p.y);
   for (int s : {1, -1}) {
     const XLine l = offset_line(side, s, r);
-    const XT n2 = l.nx * l.nx + l.ny * l.ny;
-    const XT t = (l.c - (l.nx * qx + l.ny * qy)) / n2;
+    const Exact en2 = normal_x(side) * normal_x(side) + normal_y(side) * normal_y(side);
+    const XT t = times_inverse(l.c - (l.nx * qx + l.ny * qy), en2);
     const XT fx = qx + t * l.nx, fy = qy + t * l.ny;  // foot of q on the offset line
     const XT h2 = r * r - ((fx - qx) * (fx - qx) + (fy - qy) * (fy - qy));
     if (h2 < 0) continue;
-    const XT k = sqrt(h2 / n2);  // direction along the line: (-ny, nx) / |n|
+    const XT k = sqrt(times_inverse(h2, en2));  // direction along the line: (-ny, nx) / |n|
     out.push_back({fx - k * l.ny, fy + k * l.nx});
     out.push_back({fx + k * l.ny, fy - k * l.nx});
   }
@@ -170,7 +179,8 @@ GraspDistances GraspDistances::build(const Polygon& P, double r) {
         } else {
           const XLine l = offset_line(f, 1, XT(0));  // the side's own line n . x = n . p
           const XT s = l.nx * a.x + l.ny * a.y - l.c;
-          base = (s < 0 ? -s : s) / sqrt(l.nx * l.nx + l.ny * l.ny);
+          const Exact en2 = normal_x(f) * normal_x(f) + normal_y(f) * normal_y(f);
+          base = (s < 0 ? -s : s) * sqrt(to_x(Exact(1) / en2));
         }
         add(base + R);
         add(base - R);

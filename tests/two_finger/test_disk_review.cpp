@@ -53,12 +53,6 @@ std::string polygon_json(const Polygon& P) {
   return js.str();
 }
 
-// Tests that expose a known bug skip unless CAGEKIT_REVIEW_KNOWN_BUGS is set (then they run and
-// fail until the bug is fixed; remove the skip with the fix).
-#define SKIP_KNOWN_BUG(reason)                                                   \
-  do {                                                                           \
-    if (!std::getenv("CAGEKIT_REVIEW_KNOWN_BUGS")) GTEST_SKIP() << "known bug: " << reason; \
-  } while (0)
 
 // --- 1. Slots of width near 2R -------------------------------------------------------------
 
@@ -202,10 +196,10 @@ TEST(DiskReview, FingersTouchingAtVerticesAlongAnAxisNeverContradictTheCertifier
     for (std::size_t j = i + 1; j < touch.size(); j += 3) {
       ++pairs;
       const auto d = D.decide({touch[i], touch[j]});
-      // A touching finger lies in int P_out (P_out contains a neighbourhood of P_R), so the
-      // sandwich can only ever say "caging" for it; a non-caging touching line always goes to
-      // the certifier (a documented limit, docs/two-finger.md).
-      EXPECT_NE(d.verdict, DiskVerdict::not_caging) << d.method;
+      // A touching finger lies in int P_out (P_out contains a neighbourhood of P_R): the sandwich
+      // says "not caging" for it only after lifting the hand off ∂P_R by an exact translation.
+      if (d.verdict == DiskVerdict::not_caging)
+        EXPECT_NE(d.method.find("translated"), std::string::npos) << d.method;
       if (d.verdict == DiskVerdict::undecided) continue;
       ++decided;
       const auto c = certify::certify_cage(P, {touch[i], touch[j]}, R, so);
@@ -542,11 +536,11 @@ TEST(DiskReview, HBarSqueezeHasAnAlgebraicCriticalDistanceFromAConcaveVertexOfPr
   }
 }
 
-// --- 7. Known bugs (minimal repros; skipped, see SKIP_KNOWN_BUG) ------------------------------
+// --- 7. Bugs the review found, fixed (minimal repros) ------------------------------------------
 
 const char* kHourglass = "{\"vertices\": [[0,0],[6,0],[6,3],[4,4.5],[6,6],[6,9],[0,9],[0,6],[2,4.5],[0,3]]}";
 
-TEST(DiskReviewKnownBugs, HugeRadiusValidLineIsReportedInvalidByTheSandwich) {
+TEST(DiskReviewFixedBugs, HugeRadiusValidLineIsReportedInvalidByTheSandwich) {
   // R = 1e100: two disks far left and right of the hourglass, clearly not caging. `check` and
   // `query --disk-method certify` answer not-caging; `query` (sandwich) prints
   // "invalid: the two-finger structure supports finger coordinates up to 1e60 in magnitude" and
@@ -554,20 +548,18 @@ TEST(DiskReviewKnownBugs, HugeRadiusValidLineIsReportedInvalidByTheSandwich) {
   // run_batch turns it into an invalid line (cli-contract: invalid is for bad lines only). At
   // R = 1e200 the same happens with FreeSpace::build's "radius too large to represent the far
   // frame" (the pocket step), for check too.
-  SKIP_KNOWN_BUG("disk_fingers.cpp decide(): InputError(unsupported) of a structure becomes an invalid line");
   const std::string path = test::temp_file(kHourglass);
   const auto q = test::run_cli({"query", path, "--radius", "1e100"}, "-1.5e100 4.5 1.5e100 4.5\n");
   EXPECT_EQ(q.out, "not-caging\n") << q.err;
   EXPECT_EQ(q.exit_code, 0);
 }
 
-TEST(DiskReviewKnownBugs, RadiusNearDblMaxMustNotCrash) {
+TEST(DiskReviewFixedBugs, RadiusNearDblMaxMustNotCrash) {
   // R = 1e308 (finite, accepted by parse_radius): FreeSpace::build computes R0 = 2 diag + 2r + 1
   // = inf and converts it to mpq (free_space.cpp, far frame: ex(R0) before the isfinite test):
   // GMP raises SIGFPE, query and check die with exit 136. Without the pocket step the sandwich
   // would hit the same in certified_offset (offset_cgal.cpp: M = max|P| + 2r = inf, m = inf,
   // Exact(m)). Run in a child process.
-  SKIP_KNOWN_BUG("free_space.cpp / offset_cgal.cpp: mpq from an infinite double (SIGFPE)");
   const std::string path = test::temp_file(kHourglass);
   const auto q = test::run_cli({"query", path, "--radius", "1e308"}, "-1.5e308 4.5 1.5e308 4.5\n");
   EXPECT_TRUE(q.exit_code == 0 || q.exit_code == 1 || q.exit_code == 2) << q.exit_code << " " << q.err;
@@ -575,8 +567,7 @@ TEST(DiskReviewKnownBugs, RadiusNearDblMaxMustNotCrash) {
   EXPECT_TRUE(c.exit_code == 0 || c.exit_code == 1 || c.exit_code == 2) << c.exit_code << " " << c.err;
 }
 
-TEST(DiskReviewKnownBugs, CertifiedOffsetWithRadiusNearDblMaxThrowsInsteadOfCrashing) {
-  SKIP_KNOWN_BUG("offset_cgal.cpp: M = max|P| + 2r overflows to inf, Exact(m) raises SIGFPE");
+TEST(DiskReviewFixedBugs, CertifiedOffsetWithRadiusNearDblMaxThrowsInsteadOfCrashing) {
   const Polygon P = poly({{0, 0}, {6, 0}, {6, 3}, {4, 4.5}, {6, 6}, {6, 9}, {0, 9}, {0, 6}, {2, 4.5}, {0, 3}});
   EXPECT_EXIT(
       {
@@ -589,14 +580,13 @@ TEST(DiskReviewKnownBugs, CertifiedOffsetWithRadiusNearDblMaxThrowsInsteadOfCras
       ::testing::ExitedWithCode(0), "");
 }
 
-TEST(DiskReviewKnownBugs, SnappingCandidatesWriteCoreDiagnosticsIntoTheWorkingDirectory) {
+TEST(DiskReviewFixedBugs, SnappingCandidatesWriteCoreDiagnosticsIntoTheWorkingDirectory) {
   // `cagekit query GLYPH --radius 1 --json` with one plain not-caging line (decided at k = 32 by
   // the outer side) creates ./Core_Diagnostics with "CORE WARNING (Filter.h: 141): possible zero
   // divisor!": with bounds, snap_values() (disk_fingers.cpp) builds the snapping candidates
   // (disk_snap.cpp, CORE::Expr divisions) before checking that a kind is settled, and CORE writes
   // its diagnostics file into the current directory (the library must not write files; it also
   // litters the repository root when tests run from there). Checked in a temporary directory.
-  SKIP_KNOWN_BUG("CORE diagnostics file written by the snapping candidates (disk_snap.cpp)");
   const Polygon P = test::load_shape("glyphs", "dejavusans-bold_u27B9_uni27B9_n31.json");
   const auto dir = std::filesystem::temp_directory_path() / ("cagekit_core_diag_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
