@@ -991,17 +991,20 @@ struct CagingSolver::Impl {
     return zsign(interval_polys(interval).NX[e], space.intervals()[interval].sample_t) < 0;
   }
 
-  // Nearest root of p strictly beyond cur (in walk direction), before `end` (nullopt: ±inf).
-  std::optional<Root> nearest_root(const ZPoly& p, Root& cur, std::optional<Root>& end, int dir) const {
-    if (zdeg(p) < 1) return std::nullopt;
+  // Calls visit(root) for the roots of p strictly beyond cur (in walk direction) and strictly
+  // before lim (nullopt: ±inf), in walk order, until visit returns false. The isolated roots are
+  // sorted, so the first root at or beyond lim ends the walk.
+  template <class Visit>
+  void roots_beyond(const ZPoly& p, Root& cur, std::optional<Root>& lim, int dir, Visit&& visit) const {
+    if (zdeg(p) < 1) return;
     Exact L, H;
     if (dir > 0) {
       L = cur.low();
-      H = end ? end->up() : cauchy_bound(p) + 1;
+      H = lim ? lim->up() : cauchy_bound(p) + 1;
       if (!(L < H)) H = L + 1;
     } else {
       H = cur.up();
-      L = end ? end->low() : -(cauchy_bound(p) + 1);
+      L = lim ? lim->low() : -(cauchy_bound(p) + 1);
       if (!(L < H)) L = H - 1;
     }
     auto rs = isolate_z(p, L, H);
@@ -1009,13 +1012,22 @@ struct CagingSolver::Impl {
     for (auto& r : rs) {
       const int a = compare_roots(r, cur);
       if ((dir > 0 && a <= 0) || (dir < 0 && a >= 0)) continue;
-      if (end) {
-        const int b = compare_roots(r, *end);
-        if ((dir > 0 && b >= 0) || (dir < 0 && b <= 0)) return std::nullopt;
+      if (lim) {
+        const int b = compare_roots(r, *lim);
+        if ((dir > 0 && b >= 0) || (dir < 0 && b <= 0)) return;
       }
-      return r;
+      if (!visit(r)) return;
     }
-    return std::nullopt;
+  }
+
+  // Nearest root of p strictly beyond cur (in walk direction), before `end` (nullopt: ±inf).
+  std::optional<Root> nearest_root(const ZPoly& p, Root& cur, std::optional<Root>& end, int dir) const {
+    std::optional<Root> out;
+    roots_beyond(p, cur, end, dir, [&](Root& r) {
+      out = r;
+      return false;
+    });
+    return out;
   }
 
   // Equilibrium walls strictly between cur and lim (lim nullopt: up to `end`, or ±inf).
@@ -1468,28 +1480,10 @@ struct CagingSolver::Impl {
   // Roots of p strictly between cur and lim (lim nullopt: ±∞), in walk order.
   std::vector<Root> roots_between(const ZPoly& p, Root& cur, std::optional<Root>& lim, int dir) const {
     std::vector<Root> out;
-    if (zdeg(p) < 1) return out;
-    Exact L, H;
-    if (dir > 0) {
-      L = cur.low();
-      H = lim ? lim->up() : cauchy_bound(p) + 1;
-      if (!(L < H)) H = L + 1;
-    } else {
-      H = cur.up();
-      L = lim ? lim->low() : -(cauchy_bound(p) + 1);
-      if (!(L < H)) L = H - 1;
-    }
-    auto rs = isolate_z(p, L, H);
-    if (dir < 0) std::reverse(rs.begin(), rs.end());
-    for (auto& r : rs) {
-      const int a = compare_roots(r, cur);
-      if ((dir > 0 && a <= 0) || (dir < 0 && a >= 0)) continue;
-      if (lim) {
-        const int b = compare_roots(r, *lim);
-        if ((dir > 0 && b >= 0) || (dir < 0 && b <= 0)) continue;
-      }
+    roots_beyond(p, cur, lim, dir, [&](Root& r) {
       out.push_back(r);
-    }
+      return true;
+    });
     return out;
   }
 

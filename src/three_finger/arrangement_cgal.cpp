@@ -53,16 +53,6 @@ using Point = Traits::Point_2;
 using Alg = Traits::Algebraic_real_1;
 using Bound = Traits::Bound;
 
-// Thread CPU time (the machine is shared: wall time measures the neighbours too).
-struct Clock {
-  using time_point = double;
-  static double now() {
-    timespec ts{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-  }
-};
-double since(double t0) { return Clock::now() - t0; }
 
 [[noreturn]] void unsupported(const std::string& what) {
   throw InputError(InputErrorCode::unsupported, "caging-set arrangement: " + what);
@@ -274,7 +264,7 @@ std::pair<double, double> bounds_of(const Alg& a) {
 
 ArrResult build_arrangement(const std::vector<ArrInput>& inputs, const ArrOptions& options) {
   ArrResult res;
-  const auto t0 = Clock::now();
+  const auto t0 = ThreadCpuClock::now();
   std::vector<XCurve> xcurves;
   std::unordered_map<std::size_t, std::vector<long>> tags_of_curve;  // Curve id -> tags
   std::unordered_map<std::size_t, DPoly> dpoly_of_curve;              // Curve id -> doubles
@@ -320,9 +310,9 @@ ArrResult build_arrangement(const std::vector<ArrInput>& inputs, const ArrOption
   }
   Arr arr;
   CGAL::insert(arr, xcurves.begin(), xcurves.end());
-  res.seconds_build = since(t0);
+  res.seconds_build = cpu_seconds_since(t0);
   res.vertices = arr.number_of_vertices();
-  const auto tp = Clock::now();  // "polylines": vertex approximations, strings, polylines
+  const auto tp = ThreadCpuClock::now();  // "polylines": vertex approximations, strings, polylines
 
   // Faces and edges, indexed.
   std::unordered_map<const void*, std::size_t> face_index;
@@ -489,7 +479,7 @@ ArrResult build_arrangement(const std::vector<ArrInput>& inputs, const ArrOption
                                         : Point2{(E.source_d.x + E.target_d.x) / 2,
                                                  (E.source_d.y + E.target_d.y) / 2};
   }
-  res.seconds_polylines = since(tp);
+  res.seconds_polylines = cpu_seconds_since(tp);
 
   // Face boundaries and areas.
   auto cycle = [&](Arr::Ccb_halfedge_const_circulator c) {
@@ -530,7 +520,7 @@ ArrResult build_arrangement(const std::vector<ArrInput>& inputs, const ArrOption
   // above h at x0 when h runs left to right (below otherwise); between h's point at x0 and the
   // nearest edge point above (below) at x0 a double y* is proposed and then VERIFIED exactly to
   // lie strictly between the two.
-  const auto ts = Clock::now();
+  const auto ts = ThreadCpuClock::now();
   struct Span {
     double lo, hi;
   };
@@ -844,7 +834,7 @@ ArrResult build_arrangement(const std::vector<ArrInput>& inputs, const ArrOption
       }
     }
   }
-  res.seconds_samples = since(ts);
+  res.seconds_samples = cpu_seconds_since(ts);
   return res;
 }
 

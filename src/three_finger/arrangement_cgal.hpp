@@ -14,6 +14,7 @@
 #pragma once
 
 #include <cstddef>
+#include <ctime>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -24,6 +25,17 @@
 #include "cagekit/three_finger/quadratic_number.hpp"
 
 namespace cagekit::three_finger::detail {
+
+/// Thread CPU time in seconds, for the reported phase timings (the machine is shared: wall time
+/// measures the neighbours too).
+struct ThreadCpuClock {
+  static double now() {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+  }
+};
+inline double cpu_seconds_since(double t0) { return ThreadCpuClock::now() - t0; }
 
 /// sum of c x^i y^j over the terms (i, j, c), integer coefficients.
 struct IntPoly2 {

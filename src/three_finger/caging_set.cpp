@@ -19,16 +19,6 @@
 namespace cagekit::three_finger {
 namespace {
 
-// Thread CPU time (the machine is shared: wall time measures the neighbours too).
-struct Clock {
-  using time_point = double;
-  static double now() {
-    timespec ts{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-  }
-};
-double since(double t0) { return Clock::now() - t0; }
 
 // Bivariate rational polynomial, sum c x^i y^j.
 struct RPoly {
@@ -187,11 +177,11 @@ CagingSet caging_set(const Polygon& P, const Point2& a, const Point2& b,
   if (a == b) throw InputError(InputErrorCode::bad_finger, "the base fingers coincide");
   if (P.locate(a) < 0) throw InputError(InputErrorCode::bad_finger, "base finger a is inside the polygon");
   if (P.locate(b) < 0) throw InputError(InputErrorCode::bad_finger, "base finger b is inside the polygon");
-  const auto t_start = Clock::now();
+  const auto t_start = detail::ThreadCpuClock::now();
   CagingSet out;
   EquilibriumCurveStats stats;
   out.curves = equilibrium_curves(P, a, b, options.curves, &stats);
-  out.timings.curves = since(t_start);
+  out.timings.curves = detail::cpu_seconds_since(t_start);
 
   // Scene size: P and the base fingers (the curves stay within a few diameters of it).
   auto bb = P.bbox();
@@ -274,7 +264,7 @@ CagingSet caging_set(const Polygon& P, const Point2& a, const Point2& b,
   }
   out.counts.supports = out.supports.size();
 
-  const auto t_arr = Clock::now();
+  const auto t_arr = detail::ThreadCpuClock::now();
   detail::ArrOptions aopt;
   aopt.polyline_points = options.arrangement_polyline_points;
   aopt.polyline_step = diag / 400;
@@ -398,7 +388,7 @@ CagingSet caging_set(const Polygon& P, const Point2& a, const Point2& b,
   out.counts.regions = out.regions.size();
 
   // Labels.
-  const auto t_lab = Clock::now();
+  const auto t_lab = detail::ThreadCpuClock::now();
   std::unique_ptr<PlacementDecider> decider;
   PlacementOracle oracle = oracle_in;
   if (!oracle) {
@@ -449,7 +439,7 @@ CagingSet caging_set(const Polygon& P, const Point2& a, const Point2& b,
     }
     if (cf.label == PlacementVerdict::undecided) ++out.counts.undecided_faces;
   }
-  out.timings.labels = since(t_lab);
+  out.timings.labels = detail::cpu_seconds_since(t_lab);
 
   // K(a, b): pieces between a caging and a non-caging face (∂P excluded).
   for (std::size_t i = 0; i < out.pieces.size(); ++i) {
@@ -465,7 +455,7 @@ CagingSet caging_set(const Polygon& P, const Point2& a, const Point2& b,
     }
   }
   out.counts.caging_curve_pieces = out.caging_curve.size();
-  out.timings.total = since(t_start);
+  out.timings.total = detail::cpu_seconds_since(t_start);
   return out;
 }
 
