@@ -11,7 +11,7 @@
 //      leaves from the identity to the shell, corner-connected) and on the cheapest escape
 //      candidates (face-connected) are split, and the next round starts.
 #include "adaptive_search.hpp"
-#include "flat_map.hpp"
+#include "search_common.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -64,18 +64,6 @@ struct Node {
   std::uint32_t seen = 0;  // stamp of the last escape search that reached it
 };
 
-enum class Stop { none, budget, time, cancelled, resolution };
-
-const char* stop_reason(Stop s) {
-  switch (s) {
-    case Stop::time: return "time limit";
-    case Stop::cancelled: return "cancelled";
-    case Stop::budget: return "cell budget exhausted";
-    case Stop::resolution: return "resolution limit (cell indices)";
-    case Stop::none: break;
-  }
-  return "undecided at the finest level tried (max_levels)";
-}
 
 class Adaptive {
  public:
@@ -138,16 +126,10 @@ class Adaptive {
     return true;
   }
   bool poll() {
-    const double s = std::chrono::duration<double>(Clock::now() - t0_).count();
-    if (opt_.time_limit_seconds > 0 && s > opt_.time_limit_seconds) {
-      stop_ = Stop::time;
-      return false;
-    }
-    if (opt_.progress && !opt_.progress(SearchProgress{deepest_, cells_, s})) {
-      stop_ = Stop::cancelled;
-      return false;
-    }
-    return true;
+    const Stop s = poll_limits(opt_, t0_, deepest_, cells_);
+    if (s == Stop::none) return true;
+    stop_ = s;
+    return false;
   }
 
   // ---- the hierarchy ----

@@ -16,7 +16,7 @@
 #include "cagekit/geometry/errors.hpp"
 #include "adaptive_search.hpp"
 #include "pose_classifier.hpp"
-#include "flat_map.hpp"
+#include "search_common.hpp"
 
 namespace cagekit::certify {
 
@@ -69,7 +69,7 @@ struct CellKeyHash {
 // Packed cell index -> CellInfo. The key ~0 never occurs: indices are bounded by kIndexLimit.
 using CellMap = detail::FlatMap<std::uint64_t, CellInfo, CellKeyHash>;
 
-enum class Stop { none, budget, time, cancelled, resolution };
+using detail::Stop;
 
 // One resolution level. Cells live in the coordinates (t', theta) of the reference point c
 // (t' = t + R(theta) c): full width w in x and y, centred at c + (i w, j w), and N cells in
@@ -200,13 +200,9 @@ class Level {
       return false;
     }
     if ((cells_ & 0x3fff) == 0) {
-      const double s = std::chrono::duration<double>(Clock::now() - t0_).count();
-      if (opt_.time_limit_seconds > 0 && s > opt_.time_limit_seconds) {
-        stop_ = Stop::time;
-        return false;
-      }
-      if (opt_.progress && !opt_.progress(SearchProgress{level_, cells_, s})) {
-        stop_ = Stop::cancelled;
+      const Stop s = detail::poll_limits(opt_, t0_, level_, cells_);
+      if (s != Stop::none) {
+        stop_ = s;
         return false;
       }
     }
@@ -275,16 +271,7 @@ void validate(const Polygon& polygon, const std::vector<Point2>& fingers, double
   }
 }
 
-const char* stop_reason(Stop s) {
-  switch (s) {
-    case Stop::time: return "time limit";
-    case Stop::cancelled: return "cancelled";
-    case Stop::budget: return "cell budget exhausted";
-    case Stop::resolution: return "resolution limit (cell indices)";
-    case Stop::none: break;
-  }
-  return "undecided at the finest level tried (max_levels)";
-}
+using detail::stop_reason;
 
 double power_of_two_at_most(double v) { return std::exp2(std::floor(std::log2(v))); }
 

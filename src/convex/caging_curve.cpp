@@ -1063,6 +1063,26 @@ struct CagingSolver::Impl {
     return false;
   }
 
+  // The θ-range of segment s on one lap of a walk from t0 in direction dir: the segment's own
+  // bounds, with t0 as the start on the first lap and as the end when the walk is back at s0
+  // (Lemma 7.4.2: the walk goes round the canonical intervals at most once). nullopt: ±inf.
+  struct LapRange {
+    std::optional<Root> start, end;
+    bool last = false;  // the walk ends with this segment
+  };
+  LapRange lap_range(std::size_t s, std::size_t s0, bool first, int dir, const std::optional<Root>& t0,
+                     bool t0_is_inf_after) const {
+    std::optional<Root> lo = segs[s].lo, hi = segs[s].hi;
+    bool last = false;
+    if (!t0_is_inf_after) {
+      if (first) (dir > 0 ? lo : hi) = t0;
+      else if (s == s0) (dir > 0 ? hi : lo) = t0, last = true;
+    } else if (!first && ((dir > 0 && s == s0) || (dir < 0 && s == (s0 + 1) % segs.size()))) {
+      last = true;
+    }
+    return {dir > 0 ? lo : hi, dir > 0 ? hi : lo, last};
+  }
+
   WalkResult walk(int dir, std::size_t s0, const std::optional<Root>& t0, bool t0_is_inf_after,
                   const ExactPoint2& c, long span0, std::vector<EqRoot>& eq) const {
     const std::size_t m = segs.size();
@@ -1074,17 +1094,8 @@ struct CagingSolver::Impl {
     for (std::size_t laps = 0; laps <= 2 * m + 2; ++laps) {
       const Seg& sg = segs[s];
       const std::size_t iv = sg.interval;
-      std::optional<Root> lo = sg.lo, hi = sg.hi;
-      bool last = false;
-      if (!t0_is_inf_after) {
-        if (first) (dir > 0 ? lo : hi) = t0;
-        else if (s == s0) (dir > 0 ? hi : lo) = t0, last = true;
-      } else if (!first && ((dir > 0 && s == s0) || (dir < 0 && s == (s0 + 1) % m))) {
-        last = true;
-      }
-      std::optional<Root> end = dir > 0 ? hi : lo;
-      // the start of this segment as a cursor (±inf: a rational beyond every root)
-      std::optional<Root> start = dir > 0 ? lo : hi;
+      auto [start, end, last] = lap_range(s, s0, first, dir, t0, t0_is_inf_after);
+      // start: the start of this segment as a cursor (nullopt ±inf: a rational beyond every root)
       const LinePolys lp = line_polys(iv, c);
       Root cur;
       if (start) cur = *start;
@@ -1516,16 +1527,7 @@ struct CagingSolver::Impl {
       const Seg& sg = segs[s];
       const std::size_t iv = sg.interval;
       if (vis_iv) vis_iv->push_back(iv);
-      std::optional<Root> lo = sg.lo, hi = sg.hi;
-      bool last = false;
-      if (!t0_is_inf_after) {
-        if (first) (dir > 0 ? lo : hi) = t0;
-        else if (s == s0) (dir > 0 ? hi : lo) = t0, last = true;
-      } else if (!first && ((dir > 0 && s == s0) || (dir < 0 && s == (s0 + 1) % m))) {
-        last = true;
-      }
-      std::optional<Root> end = dir > 0 ? hi : lo;
-      std::optional<Root> start = dir > 0 ? lo : hi;
+      auto [start, end, last] = lap_range(s, s0, first, dir, t0, t0_is_inf_after);
       const LinePolys lp = line_polys(iv, cbig);
       Root cur;
       if (start) cur = *start;

@@ -1097,8 +1097,9 @@ CagingQuery CagingQuery::build(const Polygon& polygon, const TwoFingerOptions& o
         !std::isfinite(options.radius_b))
       throw InputError(InputErrorCode::bad_parameter, "finger radii must be finite and >= 0");
     throw InputError(InputErrorCode::unsupported,
-                     "two-finger caging with disk fingers (radius > 0) is not implemented yet; "
-                     "only point fingers (radius 0) are supported");
+                     "the exact two-finger structure for disk fingers (radius > 0, P ⊕ D_r) is not "
+                     "implemented: this structure is for point fingers only; disk-finger placements are "
+                     "decided by two_finger::DiskFingerDecider (cagekit query --radius)");
   }
   auto impl = std::make_unique<Impl>(polygon);
   Impl& m = *impl;

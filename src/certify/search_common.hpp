@@ -1,16 +1,43 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Open-addressing hash map (linear probing, key and value in one slot: one cache miss per
-// lookup) shared by the uniform and the adaptive certifying searches, whose cell tables are
-// looked up tens of millions of times per decision; std::unordered_map's node allocation
-// dominated their profiles. Internal header of src/certify/.
+// What the uniform and the adaptive certifying searches share (internal header of src/certify/):
+// why a search stopped, the wall-clock and progress polling of SearchOptions, and the
+// open-addressing hash map (linear probing, key and value in one slot: one cache miss per
+// lookup) of their cell tables, which are looked up tens of millions of times per decision;
+// std::unordered_map's node allocation dominated their profiles.
 #pragma once
 
+#include <chrono>
 #include <cstddef>
 #include <cstdint>
 #include <utility>
 #include <vector>
 
+#include "cagekit/certify/escape_search.hpp"
+
 namespace cagekit::certify::detail {
+
+enum class Stop { none, budget, time, cancelled, resolution };
+
+inline const char* stop_reason(Stop s) {
+  switch (s) {
+    case Stop::time: return "time limit";
+    case Stop::cancelled: return "cancelled";
+    case Stop::budget: return "cell budget exhausted";
+    case Stop::resolution: return "resolution limit (cell indices)";
+    case Stop::none: break;
+  }
+  return "undecided at the finest level tried (max_levels)";
+}
+
+/// Stop::time past SearchOptions::time_limit_seconds (0: none), Stop::cancelled when the
+/// progress hook asks to stop, otherwise Stop::none.
+inline Stop poll_limits(const SearchOptions& opt, std::chrono::steady_clock::time_point t0, int level,
+                        std::size_t cells) {
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (opt.time_limit_seconds > 0 && s > opt.time_limit_seconds) return Stop::time;
+  if (opt.progress && !opt.progress(SearchProgress{level, cells, s})) return Stop::cancelled;
+  return Stop::none;
+}
 
 /// Finalizer of splitmix64: spreads packed cell indices over the table.
 inline std::uint64_t mix64(std::uint64_t x) {
