@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // `cagekit two-finger POLYGON [--radius R] [--radius2 S] [--json]`: all two-finger caging
 // arrangements (thesis Theorem 3.3.3), summarized: cageable at all, reported squeezing and
-// stretching nodes, sizes and timings.
+// stretching nodes, sizes and timings. With equal disk fingers (--radius R > 0): the immobilizing
+// grasps of P_R with their capture ranges (two_finger/disk_capture.hpp; exact or certified
+// bounds, labelled) and what the thesis allows concluding about cageability; the caging sets of
+// P_R are not built (docs/two-finger.md, "Capture ranges of disk fingers").
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -9,13 +12,17 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <sstream>
 
+#include "cagekit/geometry/offset.hpp"
 #include "cagekit/geometry/polygon_io.hpp"
 #include "cagekit/geometry/errors.hpp"
 #include "cagekit/grasps/immobilization.hpp"
 #include "cagekit/render/scene.hpp"
 #include "cagekit/two_finger/capture_range.hpp"
 #include "cagekit/two_finger/caging.hpp"
+#include "cagekit/two_finger/disk_capture.hpp"
+#include "cagekit/two_finger/disk_fingers.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
 
@@ -112,6 +119,288 @@ void write_two_finger_svg(const std::string& file, const std::string& path, cons
   write_text_file(file, render::render_scene_svg(scene));
 }
 
+
+// ---- Disk fingers (equal radii) ----------------------------------------------------------
+
+constexpr const char* kDiskCagingSetUnavailable =
+    "the caging sets of disk fingers (cells of F_R x F_R with their critical distances) are not built: there is no "
+    "exact cell structure of P_R = P + D_R (its offset edges are generally irrational, its cells are not convex); "
+    "single placements are decided by `cagekit query --radius R` (docs/two-finger.md, \"Disk fingers\")";
+
+nlohmann::json bounds_json(double lo, double hi) {
+  return {lo, std::isfinite(hi) ? nlohmann::json(hi) : nlohmann::json(nullptr)};
+}
+
+nlohmann::json disk_range_json(const two_finger::DiskCaptureRange& c) {
+  const auto& g = c.grasp;
+  nlohmann::json contacts_a = nlohmann::json::array(), contacts_b = nlohmann::json::array();
+  for (const auto& q : g.finger[0].contacts) contacts_a.push_back({q.x, q.y});
+  for (const auto& q : g.finger[1].contacts) contacts_b.push_back({q.x, q.y});
+  nlohmann::json j = {
+      {"kind", grasps::to_string(g.kind)},
+      {"centre_a", {g.finger[0].centre.x, g.finger[0].centre.y}},
+      {"centre_b", {g.finger[1].centre.x, g.finger[1].centre.y}},
+      {"contacts_a", contacts_a},
+      {"contacts_b", contacts_b},
+      {"grasp_distance", c.grasp_distance},
+      {"grasp_distance_exact", c.grasp_distance_exact.empty() ? nlohmann::json(nullptr) : nlohmann::json(c.grasp_distance_exact)},
+      {"start", {{"a", {c.start_a.x, c.start_a.y}}, {"b", {c.start_b.x, c.start_b.y}}, {"width", c.start_width}}},
+      {"decider", {{"verdict", c.start_verdict == two_finger::DiskVerdict::caging       ? "caging"
+                               : c.start_verdict == two_finger::DiskVerdict::not_caging ? "not-caging"
+                                                                                         : "undecided"},
+                   {"method", c.decider_method}}},
+      {"critical_distance_bounds", c.critical_infinite ? nlohmann::json({nullptr, nullptr}) : bounds_json(c.critical.lo, c.critical.hi)},
+      {"critical_distance_exact", c.critical_exact.empty() ? nlohmann::json(nullptr) : nlohmann::json(c.critical_exact)},
+      {"critical_infinite", c.critical_infinite},
+      {"collision", c.collision ? nlohmann::json({{"width_bounds", {c.collision_lo, c.collision_hi}}, {"exact", c.collision_exact}})
+                                : nlohmann::json(nullptr)},
+      {"end", two_finger::to_string(c.end)},
+      {"limited_by", c.limited_by}};
+  if (c.end != two_finger::RangeEnd::unknown) {
+    // The open interval of centre distances that cage; the far end enclosed by far_bounds.
+    const nlohmann::json far_lo = std::isfinite(c.far_lo) ? nlohmann::json(c.far_lo) : nlohmann::json("inf");
+    const nlohmann::json far_hi = std::isfinite(c.far_hi) ? nlohmann::json(c.far_hi) : nlohmann::json(nullptr);
+    j["range"] = c.squeezing ? nlohmann::json({c.grasp_distance, far_lo}) : nlohmann::json({far_hi, c.grasp_distance});
+    j["far_bounds"] = {far_lo, far_hi};
+    j["far_exact"] = c.far_exact.empty() ? nlohmann::json(nullptr) : nlohmann::json(c.far_exact);
+  } else {
+    j["range"] = nullptr;
+  }
+  if (!c.status.empty()) j["status"] = c.status;
+  return j;
+}
+
+std::vector<Point2> circle_polygon(const Point2& c, double r, int k = 40) {
+  std::vector<Point2> out;
+  for (int i = 0; i < k; ++i) {
+    const double a = 2 * M_PI * i / k;
+    out.push_back({c.x + r * std::cos(a), c.y + r * std::sin(a)});
+  }
+  return out;
+}
+
+struct DiskSliceTally {
+  std::size_t caging = 0, not_caging = 0, undecided = 0, inadmissible = 0;
+};
+
+// The picture for disk fingers: P, ∂P_R (the certified outer 64-gon bound, display), each
+// immobilizing grasp's finger disks and its capture range on the grasp line (centre to the far
+// end's lower enclosure), and with --slice the second-finger centres decided by the
+// DiskFingerDecider at raster cell centres: caging / not caging / undecided (decided verdicts at
+// sample points, never an exact region).
+DiskSliceTally write_disk_svg(const std::string& file, const std::string& path, const Polygon& p, double r,
+                              const two_finger::DiskFingerDecider& decider,
+                              const std::vector<two_finger::DiskCaptureRange>& ranges,
+                              const std::optional<Point2>& slice, int resolution) {
+  DiskSliceTally tally;
+  render::Scene scene;
+  scene.polygon = p.vertices();
+  scene.radius = 0;
+  scene.title = std::filesystem::path(path).stem().string() + " \u2014 two disk fingers, R = " + std::to_string(r);
+  const auto outer = certified_offset(p, r, 64, OffsetSide::outer);
+  if (outer.polygon) {
+    render::CurveLayer pr{"\u2202P_R (certified outer 64-gon bound, display)", {outer.polygon->vertices()}, {}, true,
+                          render::SwatchKind::line};
+    pr.style.stroke = "#555555";
+    pr.style.stroke_px = 1.0;
+    pr.style.dash_px = "4 3";
+    pr.style.fill = "none";
+    scene.curves.push_back(pr);
+  }
+  render::CurveLayer sq{"squeezing capture range (centres)", {}, {}, false, render::SwatchKind::line};
+  sq.style.stroke = "#c0392b";
+  sq.style.stroke_px = 2.5;
+  render::CurveLayer st{"stretching capture range (centres)", {}, {}, false, render::SwatchKind::line};
+  st.style.stroke = "#1e8449";
+  st.style.stroke_px = 2.5;
+  render::CurveLayer disks{"finger disks at the immobilizing grasps", {}, {}, true, render::SwatchKind::area};
+  disks.style.fill = "#34495e";
+  disks.style.fill_opacity = 0.35;
+  disks.style.stroke = "#111111";
+  disks.style.stroke_px = 1.0;
+  for (const auto& c : ranges) {
+    const Point2 u = c.grasp.finger[0].centre, v = c.grasp.finger[1].centre;
+    disks.curves.push_back(circle_polygon(u, r));
+    disks.curves.push_back(circle_polygon(v, r));
+    if (c.end == two_finger::RangeEnd::unknown) continue;
+    auto& layer = c.squeezing ? sq : st;
+    layer.curves.push_back({u, c.far_a});
+    layer.curves.push_back({v, c.far_b});
+  }
+  if (slice) {
+    const Exact r2 = to_exact(r) * to_exact(r);
+    render::CurveLayer lc{"b decided caging with a (decider verdicts at raster cell centres)", {}, {}, true, render::SwatchKind::area};
+    lc.style.fill = "#f1948a";
+    lc.style.fill_opacity = 0.75;
+    lc.style.stroke = "none";
+    render::CurveLayer ln{"b decided not caging", {}, {}, true, render::SwatchKind::area};
+    ln.style.fill = "#d6eaf8";
+    ln.style.fill_opacity = 0.6;
+    ln.style.stroke = "none";
+    render::CurveLayer lu{"b undecided by the decider", {}, {}, true, render::SwatchKind::area};
+    lu.style.fill = "#f7dc6f";
+    lu.style.fill_opacity = 0.9;
+    lu.style.stroke = "none";
+    const auto& bb = p.bbox();
+    const double m = 0.15 * bb.diagonal() + r;
+    const double x0 = bb.xmin - m, y0 = bb.ymin - m, w = bb.xmax - bb.xmin + 2 * m, h = bb.ymax - bb.ymin + 2 * m;
+    const double cell = std::max(w, h) / resolution;
+    const int nx = static_cast<int>(std::ceil(w / cell)), ny = static_cast<int>(std::ceil(h / cell));
+    auto square = [](double xa, double ya, double xb, double yb) {
+      return std::vector<Point2>{{xa, ya}, {xb, ya}, {xb, yb}, {xa, yb}};
+    };
+    for (int j = 0; j < ny; ++j) {
+      int run_start = -1, run_kind = 0;
+      auto flush = [&](int i_end) {
+        if (run_start < 0 || run_kind == 0) return;
+        auto poly = square(x0 + run_start * cell, y0 + j * cell, x0 + i_end * cell, y0 + (j + 1) * cell);
+        (run_kind == 1 ? lc : run_kind == 2 ? ln : lu).curves.push_back(poly);
+      };
+      for (int i = 0; i <= nx; ++i) {
+        int kind = 0;
+        if (i < nx) {
+          const Point2 b{x0 + (i + 0.5) * cell, y0 + (j + 0.5) * cell};
+          if (!p.admits_disk(b, r2) || b == *slice) {
+            ++tally.inadmissible;
+          } else {
+            const auto d = decider.decide({*slice, b});
+            if (d.verdict == two_finger::DiskVerdict::caging) {
+              kind = 1;
+              ++tally.caging;
+            } else if (d.verdict == two_finger::DiskVerdict::not_caging) {
+              kind = 2;
+              ++tally.not_caging;
+            } else {
+              kind = 3;
+              ++tally.undecided;
+            }
+          }
+        }
+        if (kind != run_kind) {
+          flush(i);
+          run_start = i;
+          run_kind = kind;
+        }
+      }
+    }
+    for (auto* layer : {&ln, &lc, &lu})
+      if (!layer->curves.empty()) scene.curves.push_back(*layer);
+    scene.fingers = {*slice};
+    scene.radius = r;
+  }
+  for (auto* layer : {&disks, &sq, &st})
+    if (!layer->curves.empty()) scene.curves.push_back(*layer);
+  write_text_file(file, render::render_scene_svg(scene));
+  return tally;
+}
+
+std::string fmt_end(double v) {
+  if (std::isinf(v)) return "inf";
+  std::ostringstream os;
+  os.precision(10);
+  os << v;
+  return os.str();
+}
+
+void run_two_finger_disks(const std::string& path, const Polygon& p, double r, bool json, const std::string& svg,
+                          const std::optional<Point2>& slice, int resolution) {
+  const auto t0 = std::chrono::steady_clock::now();
+  auto secs = [](std::chrono::steady_clock::time_point a) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count();
+  };
+  const auto equilibrium = grasps::equilibrium_grasps(p, r, r);
+  const auto immobilizing = grasps::immobilizing_grasps(p, r, r);
+  const double t_grasps = secs(t0);
+  for (const auto& why : equilibrium.skipped) std::cerr << "note: grasp enumeration skipped: " << why << "\n";
+  const auto t1 = std::chrono::steady_clock::now();
+  const two_finger::DiskFingerDecider decider(p, r);
+  const auto ranges = two_finger::disk_capture_ranges(p, r, decider, immobilizing);
+  const double t_ranges = secs(t1);
+  const auto t2 = std::chrono::steady_clock::now();
+  const auto cage = two_finger::disk_cageability(p, r, decider, equilibrium, ranges);
+  const double t_cage = secs(t2);
+  const auto t3 = std::chrono::steady_clock::now();
+  DiskSliceTally tally;
+  if (!svg.empty()) tally = write_disk_svg(svg, path, p, r, decider, ranges, slice, resolution);
+  const double t_svg = secs(t3);
+  const double total = secs(t0);
+  std::size_t n_sq = 0, n_st = 0;
+  for (const auto& c : ranges) (c.squeezing ? n_sq : n_st)++;
+  nlohmann::json levels = nlohmann::json::array();
+  for (const auto& L : decider.levels())
+    levels.push_back({{"sides", L.sides},
+                      {"inner_vertices", L.inner_vertices},
+                      {"outer_vertices", L.outer_vertices},
+                      {"inner_gap", L.inner_gap},
+                      {"outer_gap", L.outer_gap}});
+  nlohmann::json jr = nlohmann::json::array();
+  for (const auto& c : ranges) jr.push_back(disk_range_json(c));
+  nlohmann::json j = {
+      {"vertices", p.size()},
+      {"fingers", "disk"},
+      {"radius", r},
+      {"cageable", cage.answer == two_finger::Cageability::unknown ? nlohmann::json(nullptr)
+                                                                     : nlohmann::json(cage.answer == two_finger::Cageability::yes)},
+      {"cageable_status", two_finger::to_string(cage.answer)},
+      {"cageable_reason", cage.reason},
+      {"parallel_edges", cage.parallel_edges},
+      {"immobilizing_grasps", cage.immobilizing},
+      {"immobilizing_squeezing", n_sq},
+      {"immobilizing_stretching", n_st},
+      {"equilibrium_families", cage.families},
+      {"families_certified_caging", cage.family_cages},
+      {"grasp_enumeration_skipped", equilibrium.skipped.size()},
+      {"capture_ranges", jr},
+      {"caging_set", {{"available", false}, {"reason", kDiskCagingSetUnavailable}}},
+      {"decider_levels", levels},
+      {"seconds", {{"grasps", t_grasps}, {"capture_ranges", t_ranges}, {"cageability", t_cage}, {"svg", t_svg}, {"total", total}}}};
+  if (slice)
+    j["slice"] = {{"a", {slice->x, slice->y}},
+                  {"resolution", resolution},
+                  {"caging", tally.caging},
+                  {"not_caging", tally.not_caging},
+                  {"undecided", tally.undecided},
+                  {"inadmissible", tally.inadmissible},
+                  {"note", "decider verdicts at raster cell centres (display), not an exact region"}};
+  if (json) {
+    std::cout << j.dump() << "\n";
+    return;
+  }
+  std::cout << "two disk fingers of radius " << r << " (points against P_R = P + D_R)\n"
+            << "cageable by two disk fingers: " << two_finger::to_string(cage.answer) << " (" << cage.reason << ")\n"
+            << "immobilizing grasps of P_R: " << cage.immobilizing << " (" << n_sq << " squeezing, " << n_st
+            << " stretching); equilibrium families on parallel sides: " << cage.families << "\n"
+            << "caging sets: not available for disk fingers (no exact cell structure of P_R; use `cagekit query "
+               "--radius R` for placements)\n"
+            << "time: " << total << " s (grasps " << t_grasps << " s, capture ranges " << t_ranges << " s)\n";
+  if (slice)
+    std::cout << "slice at (" << slice->x << ", " << slice->y << "): " << tally.caging << " cells decided caging, "
+              << tally.not_caging << " not caging, " << tally.undecided << " undecided (decider verdicts at cell "
+              << "centres, not an exact region)\n";
+  std::cout << "capture ranges (finger centre distances w; 'exact' = an exact number, 'bounds' = a certified "
+               "enclosure of the far end):\n";
+  for (const auto& c : ranges) {
+    const auto& g = c.grasp;
+    std::cout << "  " << grasps::to_string(g.kind) << " at centres (" << g.finger[0].centre.x << ", "
+              << g.finger[0].centre.y << ") | (" << g.finger[1].centre.x << ", " << g.finger[1].centre.y
+              << "), distance " << c.grasp_distance
+              << (c.grasp_distance_exact.empty() ? "" : " = " + c.grasp_distance_exact) << ": ";
+    if (c.end == two_finger::RangeEnd::unknown) {
+      std::cout << "range unknown (" << c.status << ")\n";
+      continue;
+    }
+    // Exact: the exact number; bounds: its certified enclosure [lo, hi].
+    const std::string far = c.end == two_finger::RangeEnd::exact && !c.far_exact.empty() ? c.far_exact
+                            : c.far_lo == c.far_hi ? fmt_end(c.far_lo)
+                                                   : "[" + fmt_end(c.far_lo) + ", " + fmt_end(c.far_hi) + "]";
+    if (c.squeezing)
+      std::cout << "caged for w in (" << c.grasp_distance << ", " << far << ")";
+    else
+      std::cout << "caged for w in (" << far << ", " << c.grasp_distance << ")";
+    std::cout << " [" << two_finger::to_string(c.end) << "; ends at the " << c.limited_by << "]\n";
+  }
+}
+
 }  // namespace
 
 void add_two_finger_command(CLI::App& app) {
@@ -130,21 +419,36 @@ void add_two_finger_command(CLI::App& app) {
   sub->add_option("--svg", *svg, "draw P, the immobilizing grasps with their capture ranges (and the --slice region)");
   sub->add_option("--slice", *slice, "with --svg: first finger at (ax, ay); shade the second-finger positions that cage")
       ->expected(2);
-  sub->add_option("--slice-resolution", *resolution, "raster cells across the --slice picture")
+  auto* res_opt = sub->add_option("--slice-resolution", *resolution,
+                                  "raster cells across the --slice picture (disk fingers: default 60)")
       ->check(CLI::Range(10, 1000))->capture_default_str();
   set_example(sub, "cagekit two-finger examples/hourglass.json --json");
-  sub->callback([path, r, s, s_opt, json, svg, slice, resolution] {
+  sub->callback([path, r, s, s_opt, res_opt, json, svg, slice, resolution] {
     const Polygon p = read_polygon(*path);
     parse_radius(*r, "--radius");
     const double s_val = s_opt->count() > 0 ? *s : *r;
     parse_radius(s_val, "--radius2");
-    if (*r > 0 || s_val > 0)
-      // The exact structure of P ⊕ D_r is not built (docs/two-finger.md, "Disk fingers"); single
-      // placements are decided exactly by the certified sandwich of `query --radius`.
+    if (s_opt->count() > 0 && s_val != *r)
+      // Unequal radii: the certified sandwich (DiskFingerDecider) offsets P by one radius; with
+      // r != s the two fingers see different generalized polygons P_r and P_s, which it does not
+      // model (docs/two-finger.md, "Capture ranges of disk fingers").
       throw InputError(InputErrorCode::unsupported,
-                       "two-finger with disk fingers (--radius/--radius2 > 0): the caging structure of P ⊕ D_R is not "
-                       "built; `cagekit query POLYGON --radius R` decides disk-finger placements exactly (certified "
-                       "sandwich, docs/two-finger.md \"Disk fingers\")");
+                       "two-finger with unequal radii (--radius2 S != --radius R): the disk-finger decider and the "
+                       "capture ranges need equal radii (one generalized polygon P_R = P + D_R for both fingers)");
+    std::optional<Point2> slice_at;
+    if (!slice->empty()) {
+      slice_at = Point2{(*slice)[0], (*slice)[1]};
+      const Exact r2 = to_exact(*r) * to_exact(*r);
+      if (!std::isfinite(slice_at->x) || !std::isfinite(slice_at->y) || !p.admits_disk(*slice_at, r2))
+        throw InputError(InputErrorCode::bad_finger,
+                         *r > 0 ? "--slice finger must be a finite point whose disk of radius R does not overlap the polygon"
+                                : "--slice finger must be a finite point outside the polygon");
+    }
+    if (*r > 0) {
+      run_two_finger_disks(*path, p, *r, *json, *svg, slice_at, res_opt->count() > 0 ? *resolution : 60);
+      exit_code_slot() = kExitOk;
+      return;
+    }
     two_finger::TwoFingerOptions opt;
     opt.radius_a = *r;
     opt.radius_b = s_val;
@@ -186,12 +490,6 @@ void add_two_finger_command(CLI::App& app) {
     nlohmann::json jr = nlohmann::json::array();
     for (const auto& c : ranges) jr.push_back(range_json(c));
     j["capture_ranges"] = jr;
-    std::optional<Point2> slice_at;
-    if (!slice->empty()) {
-      slice_at = Point2{(*slice)[0], (*slice)[1]};
-      if (!std::isfinite(slice_at->x) || !std::isfinite(slice_at->y) || p.locate(*slice_at) < 0)
-        throw InputError(InputErrorCode::bad_finger, "--slice finger must be a finite point outside the polygon");
-    }
     if (!svg->empty()) write_two_finger_svg(*svg, *path, p, query, ranges, slice_at, *resolution);
     if (*json) {
       std::cout << j.dump() << "\n";
