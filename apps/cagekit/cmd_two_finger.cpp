@@ -390,14 +390,23 @@ void run_two_finger_disks(const std::string& path, const Polygon& p, double r, b
       continue;
     }
     // Exact: the exact number; bounds: its certified enclosure [lo, hi].
-    const std::string far = c.end == two_finger::RangeEnd::exact && !c.far_exact.empty() ? c.far_exact
-                            : c.far_lo == c.far_hi ? fmt_end(c.far_lo)
-                                                   : "[" + fmt_end(c.far_lo) + ", " + fmt_end(c.far_hi) + "]";
+    // ("algebraic": a snapped equilibrium-grasp distance with a finger at a concave vertex of
+    // P_R, identified exactly but without a closed form here: shown with its enclosure).
+    const std::string encl = c.far_lo == c.far_hi ? fmt_end(c.far_lo)
+                                                  : "[" + fmt_end(c.far_lo) + ", " + fmt_end(c.far_hi) + "]";
+    // A collision end is shown by its (tight) enclosure, its exact form after the range.
+    const bool snapped_end = c.limited_by == "critical distance";
+    const std::string far = c.end != two_finger::RangeEnd::exact || c.far_exact.empty() ? encl
+                            : !snapped_end ? fmt_end(c.far_lo)
+                            : c.far_exact == "algebraic" ? "an algebraic number in " + encl
+                                                         : c.far_exact;
     if (c.squeezing)
       std::cout << "caged for w in (" << c.grasp_distance << ", " << far << ")";
     else
       std::cout << "caged for w in (" << far << ", " << c.grasp_distance << ")";
-    std::cout << " [" << two_finger::to_string(c.end) << "; ends at the " << c.limited_by << "]\n";
+    std::cout << " [" << two_finger::to_string(c.end)
+              << (c.end == two_finger::RangeEnd::exact && !snapped_end ? ": " + c.far_exact : std::string())
+              << "; ends at the " << c.limited_by << "]\n";
   }
 }
 

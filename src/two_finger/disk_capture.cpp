@@ -170,6 +170,7 @@ struct CriticalEnclosure {
   double lo = 0, hi = std::numeric_limits<double>::infinity();
   std::string exact;
   int samples = 0;
+  bool certified = false;  // some sample was caging of the grasp's kind
 };
 
 void refine_by_samples(const Polygon& P, double r, const Exact& r2, const DiskFingerDecider& decider,
@@ -179,7 +180,7 @@ void refine_by_samples(const Polygon& P, double r, const Exact& r2, const DiskFi
   const double ex = a0.x - b0.x, ey = a0.y - b0.y, e = std::hypot(ex, ey);
   if (!(e > 0)) return;
   const Exact Ex = Exact(a0.x) - Exact(b0.x), Ey = Exact(a0.y) - Exact(b0.y);
-  for (double rel : {1e-4, 1e-3, 1e-2, 0.1, 0.5, 2.0, 8.0}) {
+  for (double rel : {3e-5, 1e-4, 1e-3, 1e-2, 0.1, 0.5, 2.0, 8.0}) {
     const double t = rel * r / e;
     if (!squeezing && t >= 0.5) break;
     if (t_block && to_x(t) >= *t_block) break;
@@ -208,6 +209,7 @@ void refine_by_samples(const Polygon& P, double r, const Exact& r2, const DiskFi
     const std::string& cx = squeezing ? d.critical_max_exact : d.critical_min_exact;
     const bool same_kind = squeezing ? cb.lo > w.second : (std::isfinite(cb.hi) && cb.hi < w.first);
     if (!same_kind) continue;
+    enc.certified = true;
     if (squeezing) enc.lo = std::max(enc.lo, w.second);
     else enc.hi = std::min(enc.hi, w.first);
     enc.lo = std::max(enc.lo, cb.lo);
@@ -307,43 +309,28 @@ std::vector<DiskCaptureRange> disk_capture_ranges(const Polygon& polygon, double
     std::optional<Root> tb = first_block(polygon, s.b, -Dx, -Dy, r);
     std::optional<Root> t = ta;
     if (tb && (!t || tb->value < t->value)) t = tb;
+    bool meet = false;
     if (!c.squeezing) {
       // The centres meet at t = 1/2 (width 0): the end of any stretching range.
       const Root half = make_rational(Exact(1, 2));
-      if (!t || half.value < t->value) t = half;
+      if (!t || half.value < t->value) {
+        t = half;
+        meet = true;
+      }
     }
     std::optional<XT> W;
     if (t) {
       W = (XT(1) + XT(2 * sigma) * t->value) * E;
       c.collision = true;
-      c.collision_exact = std::string("(1 ") + (c.squeezing ? "+" : "-") + " 2t)*sqrt(" + rat_text(E2) +
-                          "), t = " + t->text;
+      c.collision_exact = meet ? std::string("0")
+                               : std::string("(1 ") + (c.squeezing ? "+" : "-") + " 2t)*sqrt(" + rat_text(E2) +
+                                     "), t = " + t->text;
       const auto iv = interval_of(*W);
       c.collision_lo = iv.first;
       c.collision_hi = iv.second;
     }
 
-    // Is the start certified caging of the grasp's kind?
-    bool certified = false;
-    if (pocket) {
-      certified = true;
-    } else if (d.verdict == DiskVerdict::caging) {
-      if (c.squeezing)
-        certified = to_x(c.critical.lo) > E;  // crit_max >= lo > |e|: squeezing caging
-      else
-        certified = std::isfinite(c.critical.hi) && to_x(c.critical.hi) < E;  // crit_min <= hi < |e|
-    }
-    if (!certified) {
-      c.end = RangeEnd::unknown;
-      c.status = d.verdict == DiskVerdict::not_caging
-                     ? "the decider finds the pulled-back start NOT caging (" + d.method + ")"
-                     : d.verdict == DiskVerdict::undecided
-                           ? "the decider left the pulled-back start undecided (" + d.method + ")"
-                           : "the start cages but its " + std::string(c.squeezing ? "squeezing" : "stretching") +
-                                 " critical distance is not certified beyond the start (" + d.method + ")";
-      out.push_back(std::move(c));
-      continue;
-    }
+    bool sample_certified = false;
     if (!pocket) {
       // The start's fingers touch P_r within rounding, so they lie inside the outer bounds of the
       // sandwich and its upper (squeezing) / lower (stretching) end is unknown there: ask the
@@ -359,6 +346,31 @@ std::vector<DiskCaptureRange> disk_capture_ranges(const Polygon& polygon, double
       c.critical.hi = enc.hi;
       c.critical_exact = enc.exact;
       c.samples = enc.samples;
+      sample_certified = enc.certified;
+    }
+    // Is the start certified caging of the grasp's kind?
+    bool certified = false;
+    if (pocket) {
+      certified = true;
+    } else if (d.verdict == DiskVerdict::caging) {
+      if (c.squeezing)
+        certified = to_x(c.critical.lo) > E;  // crit_max >= lo > |e|: squeezing caging
+      else
+        certified = std::isfinite(c.critical.hi) && to_x(c.critical.hi) < E;  // crit_min <= hi < |e|
+    }
+    // A sample farther along the pull certified caging of the same kind: it lies in the start's
+    // component with the same critical distance, beyond which the start lies (refine_by_samples).
+    if (sample_certified) certified = true;
+    if (!certified) {
+      c.end = RangeEnd::unknown;
+      c.status = d.verdict == DiskVerdict::not_caging
+                     ? "the decider finds the pulled-back start NOT caging (" + d.method + ")"
+                     : d.verdict == DiskVerdict::undecided
+                           ? "the decider left the pulled-back start undecided (" + d.method + ")"
+                           : "the start cages but its " + std::string(c.squeezing ? "squeezing" : "stretching") +
+                                 " critical distance is not certified beyond the start (" + d.method + ")";
+      out.push_back(std::move(c));
+      continue;
     }
     const double inf = std::numeric_limits<double>::infinity();
     auto set_exact_collision = [&] {
@@ -366,7 +378,7 @@ std::vector<DiskCaptureRange> disk_capture_ranges(const Polygon& polygon, double
       c.far_exact = c.collision_exact;
       c.far_lo = c.collision_lo;
       c.far_hi = c.collision_hi;
-      c.limited_by = "collision";
+      c.limited_by = meet ? "centres meeting (width 0)" : "collision";
     };
     auto set_critical = [&] {
       c.limited_by = "critical distance";
