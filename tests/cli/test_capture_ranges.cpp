@@ -4,6 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
 
 #include "cagekit/certify/escape_search.hpp"
 #include "cagekit/geometry/polygon_io.hpp"
@@ -73,4 +77,94 @@ TEST(CaptureRanges, GlyphsAgreeWithQueryAndSearch) {
     const Polygon p = test::load_shape("glyphs", f);
     check_ranges(p, f);
   }
+}
+
+// ---- Disk fingers: `two-finger --radius R` ------------------------------------------------
+
+namespace {
+std::string hourglass_path() { return std::string(CAGEKIT_SOURCE_DIR) + "/examples/hourglass.json"; }
+}  // namespace
+
+TEST(CaptureRangesDisks, HourglassJsonAndCheckAgree) {
+  const auto res = test::run_cli({"two-finger", hourglass_path(), "--radius", "0.375", "--json"});
+  ASSERT_EQ(res.exit_code, 0) << res.err;
+  const auto j = nlohmann::json::parse(res.out);
+  EXPECT_EQ(j["fingers"], "disk");
+  EXPECT_EQ(j["cageable"], true);
+  EXPECT_EQ(j["cageable_status"], "yes");
+  EXPECT_EQ(j["immobilizing_grasps"], 1);
+  EXPECT_EQ(j["caging_set"]["available"], false);
+  ASSERT_EQ(j["capture_ranges"].size(), 1u);
+  const auto& c = j["capture_ranges"][0];
+  EXPECT_EQ(c["kind"], "squeezing");
+  EXPECT_EQ(c["end"], "exact");
+  EXPECT_EQ(c["far_exact"], "6 + 3/4");
+  EXPECT_EQ(c["limited_by"], "critical distance");
+  EXPECT_DOUBLE_EQ(c["range"][0].get<double>(), 3.25);
+  // `check --radius` on the grasp line: inside the range never not-caging, beyond 6.75 never
+  // caging (the waist line y = 4.5, centres symmetric about x = 3).
+  std::ostringstream in, out;
+  for (double w : {4.0, 6.0, 6.6}) in << 3 - w / 2 << " 4.5 " << 3 + w / 2 << " 4.5\n";
+  for (double w : {6.9, 7.5}) out << 3 - w / 2 << " 4.5 " << 3 + w / 2 << " 4.5\n";
+  const auto ci = test::run_cli({"check", hourglass_path(), "--radius", "0.375", "--budget", "2"}, in.str());
+  const auto co = test::run_cli({"check", hourglass_path(), "--radius", "0.375", "--budget", "2"}, out.str());
+  std::istringstream li(ci.out), lo(co.out);
+  std::string line;
+  int n = 0;
+  while (std::getline(li, line)) {
+    EXPECT_NE(line, "not-caging") << ci.err;
+    ++n;
+  }
+  while (std::getline(lo, line)) {
+    EXPECT_NE(line, "caging") << co.err;
+    ++n;
+  }
+  EXPECT_EQ(n, 5) << ci.err << co.err;
+  // And `query --radius` says caging inside, not caging outside.
+  const auto qi = test::run_cli({"query", hourglass_path(), "--radius", "0.375"}, in.str());
+  const auto qo = test::run_cli({"query", hourglass_path(), "--radius", "0.375"}, out.str());
+  EXPECT_EQ(qi.out, "caging\ncaging\ncaging\n") << qi.err;
+  EXPECT_EQ(qo.out, "not-caging\nnot-caging\n") << qo.err;
+}
+
+TEST(CaptureRangesDisks, TextSvgAndSlice) {
+  const std::string svg = test::temp_file("", ".svg");
+  const auto res = test::run_cli({"two-finger", hourglass_path(), "--radius", "0.375", "--svg", svg, "--slice", "-0.5",
+                                  "4.5", "--slice-resolution", "24"});
+  ASSERT_EQ(res.exit_code, 0) << res.err;
+  EXPECT_NE(res.out.find("cageable by two disk fingers: yes"), std::string::npos) << res.out;
+  EXPECT_NE(res.out.find("caging sets: not available"), std::string::npos);
+  EXPECT_NE(res.out.find("6 + 3/4"), std::string::npos) << res.out;
+  EXPECT_NE(res.out.find("not an exact region"), std::string::npos) << res.out;
+  std::ifstream f(svg);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  EXPECT_NE(ss.str().find("<svg"), std::string::npos);
+  EXPECT_NE(ss.str().find("decider verdicts"), std::string::npos);
+  // JSON slice tally.
+  const auto rj = test::run_cli({"two-finger", hourglass_path(), "--radius", "0.375", "--json", "--svg", svg, "--slice",
+                                 "-0.5", "4.5", "--slice-resolution", "20"});
+  ASSERT_EQ(rj.exit_code, 0) << rj.err;
+  const auto j = nlohmann::json::parse(rj.out);
+  EXPECT_GT(j["slice"]["caging"].get<int>() + j["slice"]["not_caging"].get<int>(), 0);
+  // A slice finger whose disk overlaps P is refused.
+  EXPECT_EQ(test::run_cli({"two-finger", hourglass_path(), "--radius", "0.375", "--svg", svg, "--slice", "3", "1"})
+                .exit_code,
+            2);
+}
+
+TEST(CaptureRangesDisks, BadRadiiExitTwo) {
+  for (const std::vector<std::string>& extra :
+       {std::vector<std::string>{"--radius", "-1"}, {"--radius", "nan"}, {"--radius", "1e200"},
+        {"--radius", "inf"}, {"--radius", "0.3", "--radius2", "0.2"}, {"--radius", "0", "--radius2", "0.2"}}) {
+    std::vector<std::string> args = {"two-finger", hourglass_path()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const auto res = test::run_cli(args);
+    EXPECT_EQ(res.exit_code, 2) << extra[1] << ": " << res.out << res.err;
+    EXPECT_EQ(res.err.rfind("error:", 0), 0u) << res.err;
+  }
+  const auto unequal = test::run_cli({"two-finger", hourglass_path(), "--radius", "0.3", "--radius2", "0.2"});
+  EXPECT_NE(unequal.err.find("equal radii"), std::string::npos) << unequal.err;
+  // Equal radii given twice are accepted.
+  EXPECT_EQ(test::run_cli({"two-finger", hourglass_path(), "--radius", "0.3", "--radius2", "0.3"}).exit_code, 0);
 }

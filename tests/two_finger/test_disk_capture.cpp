@@ -11,6 +11,7 @@
 
 #include "cagekit/certify/escape_search.hpp"
 #include "cagekit/geometry/errors.hpp"
+#include "cagekit/geometry/predicates.hpp"
 #include "cagekit/geometry/polygon_io.hpp"
 #include "cagekit/grasps/immobilization.hpp"
 #include "cagekit/two_finger/capture_range.hpp"
@@ -122,8 +123,14 @@ TEST(DiskCaptureRanges, AgreeWithDeciderAndCertifierAtTheEnds) {
       }
       if (c.limited_by == "collision") {
         ++collision_ends;
-        // At the collision the moving disk touches P: the far placement is admissible (closed
-        // free space) and within rounding of touching.
+        // At the collision a moving disk touches P: at the far placement (display doubles) one
+        // finger's distance to P is r up to rounding.
+        const auto [a, b] = at_width(c, c.squeezing ? c.far_lo : c.far_hi);
+        double dmin = INFINITY;
+        for (std::size_t i = 0; i < P.size(); ++i)
+          for (const Point2& f : {a, b})
+            dmin = std::min(dmin, std::sqrt(squared_distance_point_segment(f, P.vertex(i), P.vertex(i + 1)).get_d()));
+        EXPECT_NEAR(dmin, r, 1e-7 * (r + P.bbox().diagonal())) << cs.name;
         continue;
       }
       if (c.limited_by != "critical distance" || !std::isfinite(far_end) || far_end <= 0) continue;
@@ -191,7 +198,7 @@ TEST(DiskCaptureRanges, SmallRadiusApproachesPointFingerRanges) {
       }
     }
     std::cout << "[disk capture R->0] " << name << ": " << pr.size() << " point ranges, " << dr.size()
-              << " disk ranges\n";
+              << " disk ranges, matched so far " << matched << "\n";
   }
   EXPECT_GE(matched, 3u);
 }
