@@ -303,7 +303,7 @@ std::string fmt_end(double v) {
 }
 
 void run_two_finger_disks(const std::string& path, const Polygon& p, double r, bool json, const std::string& svg,
-                          const std::optional<Point2>& slice, int resolution) {
+                          const std::optional<Point2>& slice, int resolution, const std::vector<int>& sides) {
   const auto t0 = std::chrono::steady_clock::now();
   auto secs = [](std::chrono::steady_clock::time_point a) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count();
@@ -313,7 +313,9 @@ void run_two_finger_disks(const std::string& path, const Polygon& p, double r, b
   const double t_grasps = secs(t0);
   for (const auto& why : equilibrium.skipped) std::cerr << "note: grasp enumeration skipped: " << why << "\n";
   const auto t1 = std::chrono::steady_clock::now();
-  const two_finger::DiskFingerDecider decider(p, r);
+  two_finger::DiskFingerOptions dopt;
+  if (!sides.empty()) dopt.sides = sides;
+  const two_finger::DiskFingerDecider decider(p, r, dopt);
   const auto ranges = two_finger::disk_capture_ranges(p, r, decider, immobilizing);
   const double t_ranges = secs(t1);
   const auto t2 = std::chrono::steady_clock::now();
@@ -431,8 +433,13 @@ void add_two_finger_command(CLI::App& app) {
   auto* res_opt = sub->add_option("--slice-resolution", *resolution,
                                   "raster cells across the --slice picture (disk fingers: default 60)")
       ->check(CLI::Range(10, 1000))->capture_default_str();
-  set_example(sub, "cagekit two-finger examples/hourglass.json --json");
-  sub->callback([path, r, s, s_opt, res_opt, json, svg, slice, resolution] {
+  auto sides = std::make_shared<std::vector<int>>();
+  sub->add_option("--disk-sides", *sides,
+                  "disk fingers: sides k of the sandwich levels tried in order (default 32 128 512; the k = 512 level "
+                  "of a polygon with a few hundred vertices costs minutes and GBs, see docs/performance.md)")
+      ->check(CLI::Range(8, 4096));
+  set_example(sub, "cagekit two-finger examples/hourglass.json --radius 0.375 --json");
+  sub->callback([path, r, s, s_opt, res_opt, json, svg, slice, resolution, sides] {
     const Polygon p = read_polygon(*path);
     parse_radius(*r, "--radius");
     const double s_val = s_opt->count() > 0 ? *s : *r;
@@ -454,7 +461,7 @@ void add_two_finger_command(CLI::App& app) {
                                 : "--slice finger must be a finite point outside the polygon");
     }
     if (*r > 0) {
-      run_two_finger_disks(*path, p, *r, *json, *svg, slice_at, res_opt->count() > 0 ? *resolution : 60);
+      run_two_finger_disks(*path, p, *r, *json, *svg, slice_at, res_opt->count() > 0 ? *resolution : 60, *sides);
       exit_code_slot() = kExitOk;
       return;
     }
