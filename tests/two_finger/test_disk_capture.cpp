@@ -267,3 +267,36 @@ TEST(DiskCaptureRanges, CageabilityWithoutImmobilizingGrasps) {
   EXPECT_THROW(two_finger::disk_capture_ranges(L, -1, Dl, eql), InputError);
   EXPECT_THROW(two_finger::disk_capture_ranges(L, std::nan(""), Dl, eql), InputError);
 }
+
+TEST(DiskCaptureRanges, FlaskSlotHalfWidthMatters) {
+  // The flask's slot is 1 wide. At R = 0.55 a disk in the cavity cannot leave it (a bounded
+  // pocket of F_R): the squeezing grasp through the slot (inner centre touching both slot
+  // corners from below) cages for every admissible pull, and its range ends exactly where the
+  // inner disk reaches the cavity floor: width 1.458... + 2·(8.77 - 1.55) ≈ 15.9. At R = 0.45
+  // the disk passes the slot and no such grasp exists.
+  const Polygon P = example("flask");
+  {
+    const double r = 0.55;
+    const two_finger::DiskFingerDecider D(P, r);
+    const auto ranges = two_finger::disk_capture_ranges(P, r, D, grasps::immobilizing_grasps(P, r, r));
+    int pocket = 0;
+    for (const auto& c : ranges) {
+      if (!c.critical_infinite) continue;
+      ++pocket;
+      if (!c.squeezing || c.grasp_distance > 2) continue;
+      EXPECT_EQ(c.end, two_finger::RangeEnd::exact);
+      EXPECT_EQ(c.limited_by, "collision");
+      const double below = std::min(c.grasp.finger[0].centre.y, c.grasp.finger[1].centre.y);
+      EXPECT_NEAR(c.far_lo, c.grasp_distance + 2 * (below - 1.55), 1e-6);
+      EXPECT_LE(c.far_lo, c.far_hi);
+    }
+    EXPECT_GE(pocket, 1);
+  }
+  {
+    const double r = 0.45;
+    const two_finger::DiskFingerDecider D(P, r);
+    const auto ranges = two_finger::disk_capture_ranges(P, r, D, grasps::immobilizing_grasps(P, r, r));
+    for (const auto& c : ranges) EXPECT_FALSE(c.critical_infinite);
+    for (const auto& c : ranges) EXPECT_FALSE(c.squeezing && c.grasp_distance < 2);
+  }
+}
