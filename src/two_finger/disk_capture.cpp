@@ -210,8 +210,9 @@ void refine_by_samples(const Polygon& P, double r, const Exact& r2, const DiskFi
     const bool same_kind = squeezing ? cb.lo > w.second : (std::isfinite(cb.hi) && cb.hi < w.first);
     if (!same_kind) continue;
     enc.certified = true;
-    if (squeezing) enc.lo = std::max(enc.lo, w.second);
-    else enc.hi = std::min(enc.hi, w.first);
+    // crit > |g'| >= w.first (squeezing); crit < |g'| <= w.second (stretching).
+    if (squeezing) enc.lo = std::max(enc.lo, w.first);
+    else enc.hi = std::min(enc.hi, w.second);
     enc.lo = std::max(enc.lo, cb.lo);
     enc.hi = std::min(enc.hi, cb.hi);
     if (!cx.empty()) enc.exact = cx;
