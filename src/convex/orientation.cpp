@@ -99,9 +99,19 @@ namespace {
 // double, the square root, the product and the sum each add at most one rounding relative to
 // their operands, and no cancellation bound is needed because the bound is on |p| + |q|√D).
 // The exact comparison runs only when the two error intervals overlap.
+// A rational as a double with relative error below eps: exactly zero, or a finite normal double.
+// A value that underflows (|x| < DBL_MIN) has no relative bound — its square root or a product
+// with a huge factor would make the absolute slack below meaningless (found by the review of the
+// fixed-distance structure at scale 2^-300) — so the filters refuse it and the exact path runs.
+bool relative_double(const Exact& x, double& out) {
+  out = x.get_d();
+  if (sgn(x) == 0) return true;
+  return std::isfinite(out) && std::fabs(out) >= std::numeric_limits<double>::min();
+}
+
 bool approx_root(const OrientationRoot& r, double& v, double& e) {
-  const double p = r.p.get_d(), q = r.q.get_d(), D = r.D.get_d();
-  if (!std::isfinite(p) || !std::isfinite(q) || !std::isfinite(D) || D < 0) return false;
+  double p, q, D;
+  if (!relative_double(r.p, p) || !relative_double(r.q, q) || !relative_double(r.D, D) || D < 0) return false;
   const double sq = std::sqrt(D);
   v = p + q * sq;
   e = 16 * std::numeric_limits<double>::epsilon() * (std::fabs(p) + std::fabs(q) * sq) +
@@ -128,8 +138,8 @@ int compare(const OrientationRoot& x, const Exact& r) {
   if (x.infinite) return 1;
   {
     double vx, ex;
-    const double vr = r.get_d();
-    if (approx_root(x, vx, ex) && std::isfinite(vr)) {
+    double vr;
+    if (relative_double(r, vr) && approx_root(x, vx, ex)) {
       const double er = std::numeric_limits<double>::epsilon() * std::fabs(vr) + 8 * std::numeric_limits<double>::min();
       if (vx + ex < vr - er) return -1;
       if (vx - ex > vr + er) return 1;
@@ -174,8 +184,8 @@ int sign_trig_at(const OrientationRoot& r, const Exact& A, const Exact& B, const
     // coefficients (one truncation each) and of Horner's scheme (a few eps of the absolute
     // terms): bounded by 16 eps sum |k_i| |t~|^i; the exact evaluation runs otherwise.
     double t, et;
-    const double a = A.get_d(), b = B.get_d(), c = C.get_d();
-    if (approx_root(r, t, et) && std::isfinite(a) && std::isfinite(b) && std::isfinite(c)) {
+    double a, b, c;
+    if (relative_double(A, a) && relative_double(B, b) && relative_double(C, c) && approx_root(r, t, et)) {
       const double k2 = c - a, k1 = 2 * b, k0 = a + c;
       const double v = (k2 * t + k1) * t + k0;
       const double at = std::fabs(t);
