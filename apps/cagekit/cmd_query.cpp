@@ -11,6 +11,7 @@
 // equilibrium-grasp distances of P_R), and only for lines it leaves undecided the sound
 // certifying search, whose verdicts are proofs; an undecided line stops the run (exit 1).
 #include <cmath>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -18,6 +19,7 @@
 #include <string>
 
 #include "cagekit/certify/escape_search.hpp"
+#include "cagekit/convex/fixed_distance.hpp"
 #include "cagekit/geometry/errors.hpp"
 #include "cagekit/geometry/polygon_io.hpp"
 #include "cagekit/three_finger/placement.hpp"
@@ -66,9 +68,25 @@ void add_query_command(CLI::App& app) {
                   "polygons of P ⊕ D_R, the certifying search only inside the gap) or 'certify' (the search alone)")
       ->check(CLI::IsMember({"sandwich", "certify"}))
       ->capture_default_str();
+  auto structure_path = std::make_shared<std::string>();
+  sub->add_option("--structure", *structure_path,
+                  "convex polygon, point fingers: a structure file of `cagekit preprocess`; three-finger lines "
+                  "with two fingers at exactly its distance d use it, all other lines the direct path");
   set_example(sub, "echo '0 0 10 0' | cagekit query examples/hourglass.json --json");
-  sub->callback([path, radius, json, budget, method3, disk_method] {
+  sub->callback([path, radius, json, budget, method3, disk_method, structure_path] {
     const Polygon p = read_polygon(*path);
+    // Fixed base distance (thesis ch. 8): loaded and validated against the polygon up front.
+    std::optional<convex::FixedDistanceStructure> fixed;
+    if (!structure_path->empty()) {
+      if (!p.is_convex())
+        throw InputError(InputErrorCode::bad_parameter,
+                         "--structure: the polygon is not convex (the fixed-distance structure is for convex polygons)");
+      if (*radius > 0)
+        throw InputError(InputErrorCode::bad_parameter, "--structure: point fingers only (--radius 0)");
+      std::ifstream sf(*structure_path);
+      if (!sf) throw InputError(InputErrorCode::unreadable_file, "cannot read structure file " + *structure_path);
+      fixed = convex::FixedDistanceStructure::load(sf, p);
+    }
     const Exact r2 = parse_radius(*radius);
     const bool want_json = *json;
     const bool disks = *radius > 0;
@@ -148,6 +166,20 @@ void add_query_command(CLI::App& app) {
       ++line;
       if (disks) return decide_disks(f);
       if (f.size() == 3) {
+        std::string structure_note;
+        if (fixed) {
+          const auto a = fixed->query(f[0], f[1], f[2]);
+          if (a.verdict != convex::FixedDistanceVerdict::not_applicable) {
+            Verdict v;
+            v.verdict = a.verdict == convex::FixedDistanceVerdict::caging ? "caging" : "not-caging";
+            if (want_json) {
+              v.detail["method"] = "structure";
+              v.detail["structure_method"] = a.method;
+            }
+            return v;
+          }
+          structure_note = a.method;
+        }
         if (!three) {
           three_finger::PlacementOptions po;
           po.time_limit_seconds = *budget;
@@ -165,6 +197,7 @@ void add_query_command(CLI::App& app) {
         if (want_json) {
           v.detail["method"] = d.method;
           v.detail["seconds"] = d.seconds;
+          if (fixed) v.detail["structure"] = structure_note;
         }
         return v;
       }

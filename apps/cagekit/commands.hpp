@@ -15,5 +15,6 @@ void add_canonical_command(CLI::App& app);  // cmd_canonical.cpp
 void add_free_space_command(CLI::App& app);  // cmd_free_space.cpp
 void add_grasps_command(CLI::App& app);  // cmd_grasps.cpp
 void add_caging_set_command(CLI::App& app);  // cmd_caging_set.cpp
+void add_preprocess_command(CLI::App& app);  // cmd_preprocess.cpp
 
 }  // namespace cagekit::cli

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   cli::add_free_space_command(app);
   cli::add_grasps_command(app);
   cli::add_caging_set_command(app);
+  cli::add_preprocess_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,122 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Three-finger caging queries of a convex polygon at a FIXED base distance d (thesis chapter 8,
+// section 8.4.1), with a structure built once per (P, d) and a versioned file format
+// (docs/convex.md, "Fixed base distance (chapter 8)"; docs/formats.md).
+//
+// Query (a, b, c) in P's own frame with |ab| = d exactly: the thesis frame puts a at (0, 0) and
+// b at (d, 0) by the rotation with cos = (b - a)_x / d, sin = -(b - a)_y / d (rational, since d
+// is), so the placement q of P has a rational rotation and the exact decision of Theorem 6.3.4
+// applies: (q, c) must vertically enclose P[q] (Lemma 6.3.1), then c ∈ C(q) iff c ∈ C(q') for
+// the canonical placement q' (Lemma 6.3.2, Theorem 6.3.3), decided by the exact θ-walk of
+// Corollary 7.4.3 (caging_curve.hpp, CagingSolver::decide).
+//
+// What is preprocessed and what is filtered: the canonical space (events, intervals, triangular
+// edges) and the two-finger equilibrium curves of (P, d) are built once. A query first runs
+// floating-point filters with certified error bounds (Shewchuk's static bound for 2x2
+// determinants of double inputs; every comparison whose sign is not certain counts as "not
+// decided by the filter"), which prove NOT caging without any exact arithmetic when one of the
+// necessary conditions of Lemma 6.3.1 certainly fails:
+//   - one of the three segments ab, bc, ca misses the interior of P (P must meet all three sides
+//     of the triangle of the fingers: a separating line among P's edge lines and the segment's
+//     own line, by the separating axis theorem for convex sets);
+//   - the line through c perpendicular to ab misses P (c is then not vertically above P[q] in
+//     the thesis frame, whichever of the two base fingers is b1).
+// Every other query runs the exact decision. The verdict is therefore always exactly the one of
+// CagingSolver::decide; the filters only make the rejections cheap. The caging side and the
+// placements near the caging curve K are NOT sped up: their cost is the exact θ-walk (ms), not
+// the thesis's O(log n) point location in the caging regions of 𝒦, which is not built.
+#pragma once
+
+#include <cstddef>
+#include <iosfwd>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cagekit/geometry/kernel.hpp"
+#include "cagekit/geometry/polygon.hpp"
+
+namespace cagekit::convex {
+
+struct FixedDistanceOptions {
+  bool filters = true;  // the certified floating-point rejection filters (off: every query exact)
+};
+
+enum class FixedDistanceVerdict {
+  caging,
+  not_caging,
+  /// The structure does not answer: no pair of fingers is at distance exactly d, or the exact
+  /// decision met a critical arrangement (CageVerdict::boundary: c on K, on ∂P, at an event) or
+  /// an unsupported case (degenerate equilibrium families, ...). The caller uses the direct
+  /// path (three_finger::PlacementDecider); `reason` says why.
+  not_applicable,
+};
+const char* to_string(FixedDistanceVerdict v);
+
+struct FixedDistanceAnswer {
+  FixedDistanceVerdict verdict = FixedDistanceVerdict::not_applicable;
+  /// "filter: ..." (certified rejection) or "exact: theta-walk (Cor. 7.4.3)" or the reason for
+  /// not_applicable.
+  std::string method;
+  std::string reason;       // the exact decision's reason (walk ends), when it ran
+  bool exact = false;       // the exact decision ran
+  /// The base pair used: 0 = (a, b), 1 = (b, c) with a as third finger, 2 = (c, a) with b as
+  /// third (the verdict of three fingers does not depend on their names); -1: none at distance d.
+  int base_pair = -1;
+};
+
+/// Counters of one structure (reports; not thread-safe to read while querying concurrently).
+struct FixedDistanceStats {
+  std::size_t queries = 0, filtered = 0, exact = 0, not_applicable = 0;
+};
+
+/// The preprocessed structure for (P, d). P convex (InputError bad_parameter otherwise), d > 0
+/// finite; the general-position checks of CanonicalSpace apply (InputError unsupported).
+/// Build: O(n^2) event candidates sorted exactly + the equilibrium curves (see docs/convex.md,
+/// "Cost"). Query: O(n) certified filter operations; when they do not reject, the exact θ-walk
+/// (CagingSolver::decide: O(n^2) exact arithmetic for the base-line normalization and the
+/// enclosure plus the walk, about 1-6 ms at n = 8..64). Not thread-safe (counters).
+class FixedDistanceStructure {
+ public:
+  FixedDistanceStructure(const Polygon& polygon, double d, const FixedDistanceOptions& options = {});
+  ~FixedDistanceStructure();
+  FixedDistanceStructure(FixedDistanceStructure&&) noexcept;
+  FixedDistanceStructure& operator=(FixedDistanceStructure&&) noexcept;
+
+  const Polygon& polygon() const;
+  double distance() const;
+  std::size_t event_count() const;
+  std::size_t interval_count() const;
+  std::size_t equilibrium_curve_count() const;
+  /// Degenerate two-finger equilibrium families left out (non-empty: every query that reaches
+  /// the exact path is not_applicable, see CagingSolver::skipped).
+  const std::vector<std::string>& skipped() const;
+
+  /// Is |q - p|^2 == d^2 exactly (in rationals)?
+  bool at_distance(const Point2& p, const Point2& q) const;
+
+  /// Does (a, b, c) cage P? Fingers in P's frame, admissible (not in int P: InputError
+  /// bad_finger otherwise). Tries the base pairs (a, b), (b, c), (c, a) in this order and uses
+  /// the first at distance exactly d; none: not_applicable.
+  FixedDistanceAnswer query(const Point2& a, const Point2& b, const Point2& c) const;
+
+  const FixedDistanceStats& stats() const;
+  void reset_stats() const;
+
+  /// Writes the structure as JSON (format "cagekit-fixed-distance", version 1; docs/formats.md).
+  void save(std::ostream& out) const;
+  /// Reads a structure written by save() for `polygon`: the format name and version, the
+  /// polygon (must equal `polygon` exactly, vertex by vertex), d, and the sizes and sortedness of
+  /// the tables are validated; the exact data are rebuilt from (polygon, d) and the stored
+  /// tables must equal the rebuilt ones. Any mismatch or malformed input: InputError
+  /// (parse_error or bad_parameter) with a message naming it.
+  static FixedDistanceStructure load(std::istream& in, const Polygon& polygon,
+                                     const FixedDistanceOptions& options = {});
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  explicit FixedDistanceStructure(std::unique_ptr<Impl> impl);
+};
+
+}  // namespace cagekit::convex

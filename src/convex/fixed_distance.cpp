@@ -1,0 +1,384 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// FixedDistanceStructure: preprocessed three-finger caging queries at a fixed base distance d
+// (thesis section 8.4.1; docs/convex.md, "Fixed base distance (chapter 8)").
+#include "cagekit/convex/fixed_distance.hpp"
+
+#include <cmath>
+#include <istream>
+#include <limits>
+#include <ostream>
+#include <sstream>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+#include "cagekit/convex/caging_curve.hpp"
+#include "cagekit/convex/canonical.hpp"
+#include "cagekit/geometry/errors.hpp"
+
+namespace cagekit::convex {
+
+const char* to_string(FixedDistanceVerdict v) {
+  switch (v) {
+    case FixedDistanceVerdict::caging: return "caging";
+    case FixedDistanceVerdict::not_caging: return "not-caging";
+    case FixedDistanceVerdict::not_applicable: return "not-applicable";
+  }
+  return "?";
+}
+
+namespace {
+
+constexpr const char* kFormat = "cagekit-fixed-distance";
+constexpr int kVersion = 1;
+
+// Sign of l - r (minus = true) or l + r (minus = false) with l = (p1 - p0)(q1 - q0),
+// r = (p2 - p3)(q2 - q3) over double inputs, certified by Shewchuk's static bound for orient2d
+// (ccwerrboundA = (3 + 16 eps) eps, eps = 2^-53: the two differences of each product, the two
+// products and the final sum each round once; the bound covers |det - computed| for
+// either sign of the second term). The build uses -ffp-contract=off, so no fused multiply-add
+// changes the rounding sequence. Returns 0 when the sign is not certain (including the
+// underflow range, where the relative bound does not hold, and overflow).
+inline int certified_sign(double l, double r, bool minus) {
+  const double det = minus ? l - r : l + r;
+  const double sum = std::fabs(l) + std::fabs(r);
+  if (!std::isfinite(det) || !std::isfinite(sum) || sum < 1e-280) return 0;
+  const double err = 3.3306690738754716e-16 * sum;
+  if (det > err) return 1;
+  if (det < -err) return -1;
+  return 0;
+}
+// orientation of (a, b, p): > 0 when p is left of a -> b.
+inline int orient_f(const Point2& a, const Point2& b, const Point2& p) {
+  return certified_sign((b.x - a.x) * (p.y - a.y), (b.y - a.y) * (p.x - a.x), true);
+}
+// sign of (p - v) . (b - a)
+inline int dot_f(const Point2& v, const Point2& p, const Point2& a, const Point2& b) {
+  return certified_sign((p.x - v.x) * (b.x - a.x), (p.y - v.y) * (b.y - a.y), false);
+}
+
+std::string rational_string(const Exact& v) {
+  Exact w = v;
+  w.canonicalize();
+  return w.get_str();
+}
+
+[[noreturn]] void bad_file(const std::string& what) {
+  throw InputError(InputErrorCode::parse_error, "structure file: " + what);
+}
+[[noreturn]] void mismatch(const std::string& what) {
+  throw InputError(InputErrorCode::bad_parameter, "structure file does not match: " + what);
+}
+
+}  // namespace
+
+struct FixedDistanceStructure::Impl {
+  Polygon polygon;
+  double d_double;
+  Exact d, d2;
+  FixedDistanceOptions options;
+  CagingSolver solver;
+  mutable FixedDistanceStats stats;
+
+  Impl(const Polygon& P, double dd, const FixedDistanceOptions& opt)
+      : polygon(P), d_double(dd), d(dd), d2(Exact(dd) * Exact(dd)), options(opt), solver(P, dd) {}
+
+  bool at_distance(const Point2& p, const Point2& q) const {
+    // double filter: |dx^2 + dy^2 - d^2| beyond a generous relative bound means "not equal"
+    const double dx = q.x - p.x, dy = q.y - p.y;
+    const double s = dx * dx + dy * dy, t = d_double * d_double;
+    if (std::isfinite(s) && std::isfinite(t) && std::fabs(s - t) > 1e-12 * (s + t) + 1e-300) return false;
+    const Exact ex = Exact(q.x) - Exact(p.x), ey = Exact(q.y) - Exact(p.y);
+    return ex * ex + ey * ey == d2;
+  }
+
+  // Is the finger certainly outside int P (some edge line strictly separates it)? Otherwise
+  // the exact location decides; int P: InputError bad_finger.
+  void require_admissible(const Point2& f, const char* name) const {
+    const auto& v = polygon.vertices();
+    const std::size_t n = v.size();
+    for (std::size_t i = 0; i < n; ++i)
+      if (orient_f(v[i], v[(i + 1) % n], f) < 0) return;
+    if (polygon.locate(f) < 0)
+      throw InputError(InputErrorCode::bad_finger, std::string("finger ") + name + " lies inside the polygon");
+  }
+
+  // Lemma 6.3.1 (vertical enclosure) needs int P to meet the segment [p, q]: certified miss?
+  // Separating axis theorem for the convex sets int P and [p, q]: a separating line is parallel
+  // to an edge of P or to the segment.
+  bool segment_certainly_misses(const Point2& p, const Point2& q) const {
+    const auto& v = polygon.vertices();
+    const std::size_t n = v.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const Point2& a = v[i];
+      const Point2& b = v[(i + 1) % n];
+      if (orient_f(a, b, p) < 0 && orient_f(a, b, q) < 0) return true;
+    }
+    int first = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const int s = orient_f(p, q, v[i]);
+      if (s == 0) return false;
+      if (i == 0) first = s;
+      else if (s != first) return false;
+    }
+    return true;
+  }
+
+  // c vertically above P[q] (Lemma 6.3.1) needs the projection of c on the base direction
+  // b - a to lie in P's projection (closed): certified outside?
+  bool projection_certainly_outside(const Point2& a, const Point2& b, const Point2& c) const {
+    const auto& v = polygon.vertices();
+    int first = 0;
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const int s = dot_f(v[i], c, a, b);
+      if (s == 0) return false;
+      if (i == 0) first = s;
+      else if (s != first) return false;
+    }
+    return true;
+  }
+
+  FixedDistanceAnswer decide(const Point2& a, const Point2& b, const Point2& c, int pair) const {
+    FixedDistanceAnswer out;
+    out.base_pair = pair;
+    if (options.filters) {
+      const char* miss = nullptr;
+      if (segment_certainly_misses(a, b)) miss = "the base segment misses int P";
+      else if (segment_certainly_misses(b, c) || segment_certainly_misses(c, a))
+        miss = "a side of the finger triangle misses int P";
+      else if (projection_certainly_outside(a, b, c))
+        miss = "c is not vertically above or below P (outside its projection on the base line)";
+      if (miss) {
+        out.verdict = FixedDistanceVerdict::not_caging;
+        out.method = std::string("filter (certified, Lemma 6.3.1): ") + miss;
+        ++stats.filtered;
+        return out;
+      }
+    }
+    // The thesis frame: thesis = R(-phi) (p - a), cos phi = (b - a)_x / d, sin phi = (b - a)_y / d.
+    const Exact ux = Exact(b.x) - Exact(a.x), uy = Exact(b.y) - Exact(a.y);
+    const Exact cph = ux / d, sph = uy / d;
+    ExactPlacement q;
+    q.cos = cph;
+    q.sin = -sph;
+    const Exact ax(a.x), ay(a.y);
+    q.translation = {Exact(-(cph * ax + sph * ay)), Exact(sph * ax - cph * ay)};
+    const Exact cx = Exact(c.x) - ax, cy = Exact(c.y) - ay;
+    const ExactPoint2 ct{Exact(cph * cx + sph * cy), Exact(cph * cy - sph * cx)};
+    ++stats.exact;
+    out.exact = true;
+    try {
+      const CanonicalDecision r = solver.decide(q, ct);
+      out.reason = r.reason;
+      if (r.verdict == CageVerdict::boundary) {
+        out.verdict = FixedDistanceVerdict::not_applicable;
+        out.method = "critical arrangement (exact): " + r.reason;
+        ++stats.not_applicable;
+        return out;
+      }
+      out.verdict = r.verdict == CageVerdict::caging ? FixedDistanceVerdict::caging
+                                                     : FixedDistanceVerdict::not_caging;
+      out.method = "exact: theta-walk (Thm 6.3.4, Cor. 7.4.3)";
+      return out;
+    } catch (const InputError& e) {
+      if (e.code() == InputErrorCode::bad_finger) throw;
+      out.verdict = FixedDistanceVerdict::not_applicable;
+      out.method = std::string("exact path unsupported: ") + e.what();
+      ++stats.not_applicable;
+      return out;
+    }
+  }
+};
+
+FixedDistanceStructure::FixedDistanceStructure(const Polygon& polygon, double d, const FixedDistanceOptions& options) {
+  if (!polygon.is_convex())
+    throw InputError(InputErrorCode::bad_parameter, "fixed-distance structure: the polygon is not convex");
+  if (!std::isfinite(d) || !(d > 0))
+    throw InputError(InputErrorCode::bad_parameter, "fixed-distance structure: d must be finite and > 0");
+  impl_ = std::make_unique<Impl>(polygon, d, options);
+}
+FixedDistanceStructure::FixedDistanceStructure(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+FixedDistanceStructure::~FixedDistanceStructure() = default;
+FixedDistanceStructure::FixedDistanceStructure(FixedDistanceStructure&&) noexcept = default;
+FixedDistanceStructure& FixedDistanceStructure::operator=(FixedDistanceStructure&&) noexcept = default;
+
+const Polygon& FixedDistanceStructure::polygon() const { return impl_->polygon; }
+double FixedDistanceStructure::distance() const { return impl_->d_double; }
+std::size_t FixedDistanceStructure::event_count() const { return impl_->solver.space().events().size(); }
+std::size_t FixedDistanceStructure::interval_count() const { return impl_->solver.space().intervals().size(); }
+std::size_t FixedDistanceStructure::equilibrium_curve_count() const {
+  return two_finger_equilibrium_curves(impl_->solver.space(), EquilibriumOptions{true}).size();
+}
+const std::vector<std::string>& FixedDistanceStructure::skipped() const { return impl_->solver.skipped(); }
+bool FixedDistanceStructure::at_distance(const Point2& p, const Point2& q) const { return impl_->at_distance(p, q); }
+const FixedDistanceStats& FixedDistanceStructure::stats() const { return impl_->stats; }
+void FixedDistanceStructure::reset_stats() const { impl_->stats = {}; }
+
+FixedDistanceAnswer FixedDistanceStructure::query(const Point2& a, const Point2& b, const Point2& c) const {
+  ++impl_->stats.queries;
+  impl_->require_admissible(a, "a");
+  impl_->require_admissible(b, "b");
+  impl_->require_admissible(c, "c");
+  // The verdict of three fingers does not depend on their names: any pair at distance d may
+  // serve as the base pair.
+  if (impl_->at_distance(a, b)) return impl_->decide(a, b, c, 0);
+  if (impl_->at_distance(b, c)) return impl_->decide(b, c, a, 1);
+  if (impl_->at_distance(c, a)) return impl_->decide(c, a, b, 2);
+  ++impl_->stats.not_applicable;
+  FixedDistanceAnswer out;
+  out.method = "no pair of fingers at distance exactly d";
+  return out;
+}
+
+// ---- file format (docs/formats.md, "Fixed-distance structure") ----
+
+namespace {
+
+nlohmann::json tables_json(const CanonicalSpace& s) {
+  nlohmann::json ev = nlohmann::json::array();
+  for (const auto& e : s.events()) {
+    nlohmann::json j;
+    j["infinite"] = e.angle.infinite;
+    j["t"] = e.angle.infinite ? nlohmann::json(nullptr) : nlohmann::json(e.angle.t_double());
+    j["exact"] = e.angle.describe();
+    nlohmann::json kinds = nlohmann::json::array();
+    for (auto k : e.kinds) kinds.push_back(to_string(k));
+    j["kinds"] = kinds;
+    ev.push_back(j);
+  }
+  nlohmann::json iv = nlohmann::json::array();
+  for (const auto& i : s.intervals()) {
+    nlohmann::json j;
+    j["from_event"] = i.from_event;
+    j["to_event"] = i.to_event;
+    j["sample_t"] = rational_string(i.sample_t);
+    j["defined"] = i.defined;
+    j["e1"] = i.e1;
+    j["e2"] = i.e2;
+    j["upper_edges"] = i.upper_edges;
+    j["triangular_edges"] = i.triangular_edges;
+    iv.push_back(j);
+  }
+  return {{"events", ev}, {"intervals", iv}};
+}
+
+}  // namespace
+
+void FixedDistanceStructure::save(std::ostream& out) const {
+  nlohmann::json j;
+  j["format"] = kFormat;
+  j["version"] = kVersion;
+  nlohmann::json vs = nlohmann::json::array();
+  for (const auto& v : impl_->polygon.vertices()) vs.push_back({v.x, v.y});
+  j["polygon"] = vs;
+  j["d"] = impl_->d_double;
+  j["d_exact"] = rational_string(impl_->d);
+  const CanonicalSpace& s = impl_->solver.space();
+  const nlohmann::json t = tables_json(s);
+  j["events"] = t["events"];
+  j["intervals"] = t["intervals"];
+  j["equilibrium_curves"] = equilibrium_curve_count();
+  j["skipped_degenerate"] = impl_->solver.skipped();
+  out << j.dump() << '\n';
+}
+
+FixedDistanceStructure FixedDistanceStructure::load(std::istream& in, const Polygon& polygon,
+                                                    const FixedDistanceOptions& options) {
+  nlohmann::json j;
+  try {
+    in >> j;
+  } catch (const std::exception& e) {
+    bad_file(std::string("not valid JSON (") + e.what() + ")");
+  }
+  if (!j.is_object()) bad_file("not a JSON object");
+  if (!j.contains("format") || !j["format"].is_string() || j["format"].get<std::string>() != kFormat)
+    bad_file(std::string("format must be \"") + kFormat + "\"");
+  if (!j.contains("version") || !j["version"].is_number_integer())
+    bad_file("missing integer \"version\"");
+  if (j["version"].get<long>() != kVersion)
+    bad_file("unsupported version " + std::to_string(j["version"].get<long>()) + " (this build reads version " +
+             std::to_string(kVersion) + ")");
+  for (const char* k : {"polygon", "events", "intervals"})
+    if (!j.contains(k) || !j[k].is_array()) bad_file(std::string("missing array \"") + k + "\"");
+  if (!j.contains("d") || !j["d"].is_number()) bad_file("missing number \"d\"");
+  if (!j.contains("d_exact") || !j["d_exact"].is_string()) bad_file("missing string \"d_exact\"");
+  // the polygon must be the one given, exactly
+  const auto& pv = polygon.vertices();
+  const auto& fv = j["polygon"];
+  if (fv.size() != pv.size())
+    mismatch("the file's polygon has " + std::to_string(fv.size()) + " vertices, the given one " +
+             std::to_string(pv.size()));
+  for (std::size_t i = 0; i < pv.size(); ++i) {
+    const auto& p = fv[i];
+    if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number())
+      bad_file("polygon vertex " + std::to_string(i) + " is not [x, y]");
+    if (p[0].get<double>() != pv[i].x || p[1].get<double>() != pv[i].y)
+      mismatch("polygon vertex " + std::to_string(i) + " differs from the given polygon");
+  }
+  const double d = j["d"].get<double>();
+  if (!std::isfinite(d) || !(d > 0)) bad_file("d must be finite and > 0");
+  if (j["d_exact"].get<std::string>() != rational_string(Exact(d))) bad_file("d and d_exact disagree");
+  // table sanity before the (expensive) rebuild
+  const auto& ev = j["events"];
+  const auto& iv = j["intervals"];
+  if (ev.empty()) bad_file("no events");
+  if (iv.size() != ev.size()) bad_file("the numbers of events and intervals differ");
+  double prev = -std::numeric_limits<double>::infinity();
+  bool seen_inf = false;
+  for (std::size_t i = 0; i < ev.size(); ++i) {
+    const auto& e = ev[i];
+    if (!e.is_object() || !e.contains("infinite") || !e["infinite"].is_boolean() || !e.contains("t") ||
+        !e.contains("exact") || !e["exact"].is_string())
+      bad_file("event " + std::to_string(i) + " is malformed");
+    if (e["infinite"].get<bool>()) {
+      if (seen_inf || i + 1 != ev.size()) bad_file("event " + std::to_string(i) + ": t = inf must be last");
+      seen_inf = true;
+      continue;
+    }
+    if (!e["t"].is_number()) bad_file("event " + std::to_string(i) + ": t is not a number");
+    const double t = e["t"].get<double>();
+    if (!(t >= prev)) bad_file("events are not sorted by t (event " + std::to_string(i) + ")");
+    prev = t;
+  }
+  const std::size_t n = pv.size();
+  for (std::size_t i = 0; i < iv.size(); ++i) {
+    const auto& x = iv[i];
+    auto idx = [&](const char* k, std::size_t bound) {
+      if (!x.is_object() || !x.contains(k) || !x[k].is_number_unsigned() || x[k].get<std::size_t>() >= bound)
+        bad_file("interval " + std::to_string(i) + ": \"" + k + "\" missing or out of range");
+    };
+    idx("from_event", ev.size());
+    idx("to_event", ev.size());
+    idx("e1", n);
+    idx("e2", n);
+    if (!x.contains("defined") || !x["defined"].is_boolean()) bad_file("interval " + std::to_string(i) + ": \"defined\"");
+    for (const char* k : {"upper_edges", "triangular_edges"}) {
+      if (!x.contains(k) || !x[k].is_array()) bad_file("interval " + std::to_string(i) + ": \"" + k + "\"");
+      for (const auto& e : x[k])
+        if (!e.is_number_unsigned() || e.get<std::size_t>() >= n)
+          bad_file("interval " + std::to_string(i) + ": edge index out of range in \"" + k + "\"");
+    }
+  }
+  std::unique_ptr<Impl> impl;
+  try {
+    impl = std::make_unique<Impl>(polygon, d, options);
+  } catch (const InputError& e) {
+    mismatch(std::string("rebuilding the structure failed: ") + e.what());
+  }
+  const nlohmann::json t = tables_json(impl->solver.space());
+  if (t["events"].size() != ev.size())
+    mismatch("the file has " + std::to_string(ev.size()) + " events, the rebuilt structure " +
+             std::to_string(t["events"].size()));
+  for (std::size_t i = 0; i < ev.size(); ++i) {
+    if (t["events"][i]["exact"] != ev[i]["exact"] || t["events"][i]["infinite"] != ev[i]["infinite"] ||
+        t["events"][i]["t"] != ev[i]["t"])
+      mismatch("event " + std::to_string(i) + " differs from the rebuilt one");
+  }
+  for (std::size_t i = 0; i < iv.size(); ++i)
+    for (const char* k : {"from_event", "to_event", "sample_t", "defined", "e1", "e2", "upper_edges", "triangular_edges"})
+      if (!iv[i].contains(k) || t["intervals"][i][k] != iv[i][k])
+        mismatch("interval " + std::to_string(i) + " (\"" + k + "\") differs from the rebuilt one");
+  return FixedDistanceStructure(std::move(impl));
+}
+
+}  // namespace cagekit::convex
