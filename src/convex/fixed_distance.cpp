@@ -138,6 +138,103 @@ struct FixedDistanceStructure::Impl {
     return true;
   }
 
+  // Section 6.1 + Lemma 6.3.1 (vertical enclosure) in P's frame, certified. The thesis frame has
+  // x along u = b - a and y along n = u turned by +90°; CagingSolver::decide renames the base
+  // fingers (turns the scene by π: x along -u, y along -n) unless the base line (the longest
+  // chord parallel to u) lies on the +n side of the line ab. The chord length L(y) is concave;
+  // with the line ab crossing the edges e (upwards: the right side of the CCW polygon) and e'
+  // (downwards) and no vertex on it, L is linear there with slope sign -sign(cross(e, e')):
+  // > 0 puts the base line on the +n side (sigma = +1), < 0 on the -n side (sigma = -1).
+  // In the normalized frame ("up" = sigma n, "right" = sigma u) Lemma 6.3.1 needs c on or above
+  // the upper chain, and the outward normals of the vertically adjacent features of b1, b2, c
+  // (the edge met by the vertical line, or the vertical half-plane when the line misses P) to
+  // positively span the plane (a triangle). Any uncertain sign (e.g. a vertical line through a
+  // vertex, where the thesis allows either edge): false, and the exact path decides.
+  struct Feat {
+    long edge = -1;  // >= 0: an edge of P
+    int side = 0;    // edge < 0: the vertical half-plane with outward normal side * sigma * u
+  };
+  // sign of cross(D(f), D(g)), D = the outward normal turned by +90° (an edge: its direction;
+  // a half-plane with normal N: (-N_y, N_x)), so that cross(D_f, D_g) = cross(N_f, N_g).
+  int cross_sign(const Feat& f, const Feat& g, int sigma, const Point2& a, const Point2& b) const {
+    const auto& v = polygon.vertices();
+    const std::size_t n = v.size();
+    if (f.edge >= 0 && g.edge >= 0) {
+      const Point2 &p0 = v[f.edge], &p1 = v[(f.edge + 1) % n], &q0 = v[g.edge], &q1 = v[(g.edge + 1) % n];
+      return certified_sign((p1.x - p0.x) * (q1.y - q0.y), (p1.y - p0.y) * (q1.x - q0.x), true);
+    }
+    if (f.edge < 0 && g.edge < 0) return 2;  // two parallel normals: exactly 0, never spanning
+    // cross(e, (-N_y, N_x)) = e . N with N = side sigma u
+    const Feat& e = f.edge >= 0 ? f : g;
+    const Feat& h = f.edge >= 0 ? g : f;
+    const int s = h.side * sigma * dot_f(v[e.edge], v[(e.edge + 1) % n], a, b);
+    return f.edge >= 0 ? s : -s;
+  }
+  // The feature of P vertically adjacent to p (normalized frame), and whether p is below P.
+  // false: not certain.
+  bool adjacent(const Point2& p, int sigma, const Point2& a, const Point2& b, Feat& f, int& where) const {
+    const auto& v = polygon.vertices();
+    const std::size_t n = v.size();
+    long lower = -1, upper = -1;
+    int left = 0, right = 0;  // vertices left / right of p's column (certified)
+    for (std::size_t i = 0; i < n; ++i) {
+      const int s0 = sigma * dot_f(v[i], p, a, b), s1 = sigma * dot_f(v[(i + 1) % n], p, a, b);
+      if (s0 == 0) return false;
+      (s0 > 0 ? left : right)++;
+      if (s0 > 0 && s1 < 0) lower = static_cast<long>(i);  // runs to the right: lower chain
+      if (s0 < 0 && s1 > 0) upper = static_cast<long>(i);
+    }
+    if (left == 0 || right == 0) {  // the vertical line misses P
+      f.edge = -1;
+      f.side = left == 0 ? -1 : 1;  // p left of P: outward normal -x
+      where = 0;
+      return true;
+    }
+    if (lower < 0 || upper < 0) return false;
+    const Point2 &l0 = v[lower], &l1 = v[(lower + 1) % n], &u0 = v[upper], &u1 = v[(upper + 1) % n];
+    if (orient_f(l0, l1, p) < 0) {
+      f.edge = lower, where = -1;  // below P
+      return true;
+    }
+    const int ou = orient_f(u0, u1, p);
+    if (ou < 0) {
+      f.edge = upper, where = 1;  // above P
+      return true;
+    }
+    if (ou > 0 && orient_f(l0, l1, p) > 0) return false;  // inside P: not for a filter
+    return false;
+  }
+  const char* certainly_not_enclosing(const Point2& a, const Point2& b, const Point2& c) const {
+    const auto& v = polygon.vertices();
+    const std::size_t n = v.size();
+    long up = -1, down = -1;  // the edges crossing the line ab upwards / downwards
+    int s0 = orient_f(a, b, v[0]);
+    if (s0 == 0) return nullptr;
+    for (std::size_t i = 0; i < n; ++i) {
+      const int s1 = orient_f(a, b, v[(i + 1) % n]);
+      if (s1 == 0) return nullptr;
+      if (s0 < 0 && s1 > 0) up = static_cast<long>(i);
+      if (s0 > 0 && s1 < 0) down = static_cast<long>(i);
+      s0 = s1;
+    }
+    if (up < 0 || down < 0) return nullptr;
+    const int cr = cross_sign(Feat{up, 0}, Feat{down, 0}, 1, a, b);
+    if (cr == 0) return nullptr;
+    const int sigma = -cr;
+    Feat fa, fb, fc;
+    int wa, wb, wc;
+    if (!adjacent(c, sigma, a, b, fc, wc)) return nullptr;
+    if (wc == 0) return "c is not vertically above P (outside its projection on the base line)";
+    if (wc < 0) return "c is below P in the normalized thesis frame (section 6.1)";
+    if (!adjacent(a, sigma, a, b, fa, wa) || !adjacent(b, sigma, a, b, fb, wb)) return nullptr;
+    const int x1 = cross_sign(fa, fb, sigma, a, b), x2 = cross_sign(fb, fc, sigma, a, b),
+              x3 = cross_sign(fc, fa, sigma, a, b);
+    if (x1 == 0 || x2 == 0 || x3 == 0) return nullptr;
+    if (x1 == 2 || !(x1 == x2 && x2 == x3))
+      return "the vertically adjacent half-planes of the fingers bound no triangle (Lemma 6.3.1)";
+    return nullptr;
+  }
+
   FixedDistanceAnswer decide(const Point2& a, const Point2& b, const Point2& c, int pair) const {
     FixedDistanceAnswer out;
     out.base_pair = pair;
@@ -148,6 +245,8 @@ struct FixedDistanceStructure::Impl {
         miss = "a side of the finger triangle misses int P";
       else if (projection_certainly_outside(a, b, c))
         miss = "c is not vertically above or below P (outside its projection on the base line)";
+      else if (const char* why = certainly_not_enclosing(a, b, c))
+        miss = why;
       if (miss) {
         out.verdict = FixedDistanceVerdict::not_caging;
         out.method = std::string("filter (certified, Lemma 6.3.1): ") + miss;

@@ -1,0 +1,180 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// FixedDistanceStructure (thesis chapter 8; docs/performance.md, "Fixed base distance"):
+// preprocessing time and file size vs n, query time vs n on a random and a near-boundary set of
+// placements (median per query, and how often the exact path ran), and the direct decisions
+// (CagingSolver::decide, three_finger::PlacementDecider = G_δ) on the same placements in the same
+// run. Random convex n-gons (tests/support), seed 8100 + n; d = 5 j / 16 at about 0.65 of P's
+// smallest extent; base fingers at distance exactly d in axis and 3-4-5 directions.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <map>
+#include <memory>
+#include <random>
+#include <sstream>
+
+#include "cagekit/convex/caging_curve.hpp"
+#include "cagekit/convex/fixed_distance.hpp"
+#include "cagekit/three_finger/placement.hpp"
+#include "convex/fixed_distance_support.hpp"
+#include "support/test_support.hpp"
+
+using namespace cagekit;
+using namespace cagekit::convex;
+using namespace cagekit::fixed_test;
+
+namespace {
+
+struct Placement {
+  Point2 a, b, c;
+};
+
+struct Scene {
+  Polygon P;
+  double d = 0;
+  std::unique_ptr<FixedDistanceStructure> S;
+  std::unique_ptr<CagingSolver> solver;
+  std::vector<Placement> random, near;
+};
+
+Scene& scene(std::size_t n) {
+  static std::map<std::size_t, std::unique_ptr<Scene>> cache;
+  auto& s = cache[n];
+  if (s) return *s;
+  std::mt19937_64 rng(8100 + n);
+  for (;;) {
+    auto sc = std::make_unique<Scene>(Scene{test::random_convex_polygon(rng, n)});
+    sc->d = pick_distance(sc->P, 0.65);
+    try {
+      sc->S = std::make_unique<FixedDistanceStructure>(sc->P, sc->d);
+      sc->solver = std::make_unique<CagingSolver>(sc->P, sc->d);
+      if (!sc->solver->skipped().empty()) continue;
+    } catch (const InputError&) {
+      continue;
+    }
+    std::uniform_real_distribution<double> U(0, 1);
+    double xmin = 1e300, xmax = -1e300, ymin = 1e300, ymax = -1e300;
+    for (const auto& v : sc->P.vertices())
+      xmin = std::min(xmin, v.x), xmax = std::max(xmax, v.x), ymin = std::min(ymin, v.y), ymax = std::max(ymax, v.y);
+    const double size = std::max(xmax - xmin, ymax - ymin);
+    const Exact de(sc->d);
+    for (int k = 0; k < 400 && (sc->random.size() < 200 || sc->near.size() < 40); ++k) {
+      const auto B = random_base(sc->P, sc->d, rng);
+      if (!B) continue;
+      // random set: half just above P (where caging placements are), half anywhere in the box
+      for (int j = 0; j < 4 && sc->random.size() < 200; ++j) {
+        std::optional<Point2> c;
+        if (j < 2) c = third_above(sc->P, *B, 0.05 + 0.9 * U(rng), size * 0.05 * U(rng));
+        else c = Point2{xmin - 0.3 * size + 1.6 * size * U(rng), ymin - 0.3 * size + 1.6 * size * U(rng)};
+        if (c && sc->P.locate(*c) >= 0) sc->random.push_back({B->a, B->b, *c});
+      }
+      if (sc->near.size() < 40) {
+        const auto hb = boundary_heights(sc->P, *sc->solver, *B, 0.2 + 0.6 * U(rng), de, 1e-9 * size);
+        if (hb)
+          for (double off : {-1e-9, 1e-9}) {
+            const auto c = third_above(sc->P, *B, 0.5, 0.5 * (hb->first + hb->second) + off * size);
+            if (c && sc->P.locate(*c) >= 0) sc->near.push_back({B->a, B->b, *c});
+          }
+      }
+    }
+    s = std::move(sc);
+    return *s;
+  }
+}
+
+double median_us(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+void BM_Preprocess(benchmark::State& st) {
+  const std::size_t n = static_cast<std::size_t>(st.range(0));
+  const Scene& s = scene(n);
+  std::size_t bytes = 0;
+  for (auto _ : st) {
+    FixedDistanceStructure S(s.P, s.d);
+    std::ostringstream out;
+    S.save(out);
+    bytes = out.str().size();
+    benchmark::DoNotOptimize(bytes);
+  }
+  st.counters["events"] = static_cast<double>(s.S->event_count());
+  st.counters["file_bytes"] = static_cast<double>(bytes);
+  st.counters["d"] = s.d;
+}
+
+template <class F>
+void run_set(benchmark::State& st, const std::vector<Placement>& set, F&& one) {
+  if (set.empty()) {
+    st.SkipWithError("no placements");
+    return;
+  }
+  std::vector<double> us;
+  for (const auto& p : set) {
+    const auto t0 = std::chrono::steady_clock::now();
+    one(p);
+    us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+  }
+  std::size_t i = 0;
+  for (auto _ : st) {
+    one(set[i]);
+    i = (i + 1) % set.size();
+  }
+  st.counters["median_us"] = median_us(us);
+  st.counters["placements"] = static_cast<double>(set.size());
+}
+
+void structure_set(benchmark::State& st, bool near) {
+  const Scene& s = scene(static_cast<std::size_t>(st.range(0)));
+  const auto& set = near ? s.near : s.random;
+  s.S->reset_stats();
+  std::size_t caging = 0;
+  run_set(st, set, [&](const Placement& p) {
+    const auto a = s.S->query(p.a, p.b, p.c);
+    caging += a.verdict == FixedDistanceVerdict::caging;
+    benchmark::DoNotOptimize(a);
+  });
+  const auto& k = s.S->stats();
+  st.counters["exact_fraction"] = k.queries ? static_cast<double>(k.exact) / static_cast<double>(k.queries) : 0;
+  st.counters["caging_fraction"] = static_cast<double>(caging) / static_cast<double>(std::max<std::size_t>(1, k.queries));
+}
+void BM_StructureRandom(benchmark::State& st) { structure_set(st, false); }
+void BM_StructureNear(benchmark::State& st) { structure_set(st, true); }
+
+void direct_set(benchmark::State& st, bool near) {
+  const Scene& s = scene(static_cast<std::size_t>(st.range(0)));
+  const Exact de(s.d);
+  run_set(st, near ? s.near : s.random, [&](const Placement& p) {
+    try {
+      benchmark::DoNotOptimize(direct_decide(*s.solver, p.a, p.b, p.c, de));
+    } catch (const InputError&) {
+    }
+  });
+}
+void BM_DirectRandom(benchmark::State& st) { direct_set(st, false); }
+void BM_DirectNear(benchmark::State& st) { direct_set(st, true); }
+
+void gdelta_set(benchmark::State& st, bool near) {
+  const Scene& s = scene(static_cast<std::size_t>(st.range(0)));
+  static std::map<std::size_t, std::unique_ptr<three_finger::PlacementDecider>> deciders;
+  auto& g = deciders[s.P.size()];
+  if (!g) g = std::make_unique<three_finger::PlacementDecider>(s.P);
+  run_set(st, near ? s.near : s.random, [&](const Placement& p) { benchmark::DoNotOptimize(g->decide(p.a, p.b, p.c)); });
+}
+void BM_GDeltaRandom(benchmark::State& st) { gdelta_set(st, false); }
+void BM_GDeltaNear(benchmark::State& st) { gdelta_set(st, true); }
+
+#define SIZES ->Arg(8)->Arg(16)->Arg(32)->Arg(64)->Arg(128)->Unit(benchmark::kMicrosecond)->MeasureProcessCPUTime()
+BENCHMARK(BM_Preprocess) SIZES->Iterations(1);
+BENCHMARK(BM_StructureRandom) SIZES;
+BENCHMARK(BM_StructureNear) SIZES;
+BENCHMARK(BM_DirectRandom) SIZES;
+BENCHMARK(BM_DirectNear) SIZES;
+BENCHMARK(BM_GDeltaRandom) SIZES;
+BENCHMARK(BM_GDeltaNear) SIZES;
+
+}  // namespace
+
+BENCHMARK_MAIN();
