@@ -3,6 +3,7 @@
 // (thesis section 8.4.1; docs/convex.md, "Fixed base distance (chapter 8)").
 #include "cagekit/convex/fixed_distance.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <istream>
 #include <limits>
@@ -15,6 +16,7 @@
 #include "cagekit/convex/caging_curve.hpp"
 #include "cagekit/convex/canonical.hpp"
 #include "cagekit/geometry/errors.hpp"
+#include "convex/fixed_distance_walk.hpp"
 
 namespace cagekit::convex {
 
@@ -78,10 +80,18 @@ struct FixedDistanceStructure::Impl {
   Exact d, d2;
   FixedDistanceOptions options;
   CagingSolver solver;
+  std::size_t curve_count = 0;
+  // the interval-arithmetic θ-walk over per-interval polynomial data (absent when the polygon
+  // has degenerate equilibrium families: the exact path refuses those too)
+  std::unique_ptr<detail::FloatWalker> walker;
   mutable FixedDistanceStats stats;
 
   Impl(const Polygon& P, double dd, const FixedDistanceOptions& opt)
-      : polygon(P), d_double(dd), d(dd), d2(Exact(dd) * Exact(dd)), options(opt), solver(P, dd) {}
+      : polygon(P), d_double(dd), d(dd), d2(Exact(dd) * Exact(dd)), options(opt), solver(P, dd) {
+    const auto curves = two_finger_equilibrium_curves(solver.space(), EquilibriumOptions{true});
+    curve_count = curves.size();
+    if (solver.skipped().empty()) walker = std::make_unique<detail::FloatWalker>(solver.space(), curves);
+  }
 
   bool at_distance(const Point2& p, const Point2& q) const {
     // double filter: |dx^2 + dy^2 - d^2| beyond a generous relative bound means "not equal"
@@ -106,6 +116,23 @@ struct FixedDistanceStructure::Impl {
   // Lemma 6.3.1 (vertical enclosure) needs int P to meet the segment [p, q]: certified miss?
   // Separating axis theorem for the convex sets int P and [p, q]: a separating line is parallel
   // to an edge of P or to the segment.
+  bool segment_certainly_meets(const Point2& p, const Point2& q) const {
+    const auto& v = polygon.vertices();
+    const std::size_t n = v.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const Point2& a = v[i];
+      const Point2& b = v[(i + 1) % n];
+      if (!(orient_f(a, b, p) > 0 || orient_f(a, b, q) > 0)) return false;
+    }
+    bool pos = false, negv = false;
+    for (std::size_t i = 0; i < n; ++i) {
+      const int s = orient_f(p, q, v[i]);
+      pos = pos || s > 0;
+      negv = negv || s < 0;
+    }
+    return pos && negv;
+  }
+
   bool segment_certainly_misses(const Point2& p, const Point2& q) const {
     const auto& v = polygon.vertices();
     const std::size_t n = v.size();
@@ -204,7 +231,10 @@ struct FixedDistanceStructure::Impl {
     if (ou > 0 && orient_f(l0, l1, p) > 0) return false;  // inside P: not for a filter
     return false;
   }
-  const char* certainly_not_enclosing(const Point2& a, const Point2& b, const Point2& c) const {
+  // nullptr and `sure` = true: the arrangement certainly encloses P[q] (with `sigma` the
+  // normalization); nullptr and sure = false: not certain either way.
+  const char* certainly_not_enclosing(const Point2& a, const Point2& b, const Point2& c, bool& sure, int& sigma_out) const {
+    sure = false;
     const auto& v = polygon.vertices();
     const std::size_t n = v.size();
     long up = -1, down = -1;  // the edges crossing the line ab upwards / downwards
@@ -232,6 +262,8 @@ struct FixedDistanceStructure::Impl {
     if (x1 == 0 || x2 == 0 || x3 == 0) return nullptr;
     if (x1 == 2 || !(x1 == x2 && x2 == x3))
       return "the vertically adjacent half-planes of the fingers bound no triangle (Lemma 6.3.1)";
+    sure = segment_certainly_meets(a, b) && segment_certainly_meets(b, c) && segment_certainly_meets(c, a);
+    sigma_out = sigma;
     return nullptr;
   }
 
@@ -240,18 +272,59 @@ struct FixedDistanceStructure::Impl {
     out.base_pair = pair;
     if (options.filters) {
       const char* miss = nullptr;
+      bool sure = false;
+      int sigma = 0;
       if (segment_certainly_misses(a, b)) miss = "the base segment misses int P";
       else if (segment_certainly_misses(b, c) || segment_certainly_misses(c, a))
         miss = "a side of the finger triangle misses int P";
       else if (projection_certainly_outside(a, b, c))
         miss = "c is not vertically above or below P (outside its projection on the base line)";
-      else if (const char* why = certainly_not_enclosing(a, b, c))
+      else if (const char* why = certainly_not_enclosing(a, b, c, sure, sigma))
         miss = why;
       if (miss) {
         out.verdict = FixedDistanceVerdict::not_caging;
         out.method = std::string("filter (certified, Lemma 6.3.1): ") + miss;
         ++stats.filtered;
         return out;
+      }
+      if (sure && walker) {
+        // the canonical decision (Theorem 6.3.4): the θ-walk in interval arithmetic at the
+        // normalized orientation t = sin / (1 + cos), c in the thesis frame
+        using detail::Iv;
+        auto dn = [](double x) { return std::nextafter(x, -INFINITY); };
+        auto up = [](double x) { return std::nextafter(x, INFINITY); };
+        auto sub = [&](double x, double y) { return Iv{dn(x - y), up(x - y)}; };
+        auto mul = [&](const Iv& x, const Iv& y) {
+          const double p[4] = {x.lo * y.lo, x.lo * y.hi, x.hi * y.lo, x.hi * y.hi};
+          return Iv{dn(*std::min_element(p, p + 4)), up(*std::max_element(p, p + 4))};
+        };
+        auto add = [&](const Iv& x, const Iv& y) { return Iv{dn(x.lo + y.lo), up(x.hi + y.hi)}; };
+        auto neg = [](const Iv& x) { return Iv{-x.hi, -x.lo}; };
+        auto divd = [&](const Iv& x, double k) {  // k > 0
+          return Iv{dn(std::min(x.lo / k, x.hi / k)), up(std::max(x.lo / k, x.hi / k))};
+        };
+        const Iv cph = divd(sub(b.x, a.x), d_double), sph = divd(sub(b.y, a.y), d_double);
+        const Iv dx = sub(c.x, a.x), dy = sub(c.y, a.y);
+        Iv tx = add(mul(cph, dx), mul(sph, dy)), ty = add(mul(cph, dy), neg(mul(sph, dx)));
+        Iv cs = cph, sn = neg(sph);
+        if (sigma < 0) {
+          cs = neg(cs), sn = neg(sn);
+          tx = add(Iv{d_double, d_double}, neg(tx)), ty = neg(ty);
+        }
+        const Iv den = add(Iv{1, 1}, cs);
+        if (den.lo > 0 && std::isfinite(tx.lo + tx.hi + ty.lo + ty.hi)) {
+          const double q[4] = {sn.lo / den.lo, sn.lo / den.hi, sn.hi / den.lo, sn.hi / den.hi};
+          const Iv t{dn(*std::min_element(q, q + 4)), up(*std::max_element(q, q + 4))};
+          std::string why;
+          const int r = walker->decide(t, tx, ty, &why);
+          if (r != 0) {
+            out.verdict = r > 0 ? FixedDistanceVerdict::caging : FixedDistanceVerdict::not_caging;
+            out.method = "interval theta-walk (certified, Cor. 7.4.3)";
+            out.reason = why;
+            ++stats.walked;
+            return out;
+          }
+        }
       }
     }
     // The thesis frame: thesis = R(-phi) (p - a), cos phi = (b - a)_x / d, sin phi = (b - a)_y / d.
@@ -306,7 +379,7 @@ double FixedDistanceStructure::distance() const { return impl_->d_double; }
 std::size_t FixedDistanceStructure::event_count() const { return impl_->solver.space().events().size(); }
 std::size_t FixedDistanceStructure::interval_count() const { return impl_->solver.space().intervals().size(); }
 std::size_t FixedDistanceStructure::equilibrium_curve_count() const {
-  return two_finger_equilibrium_curves(impl_->solver.space(), EquilibriumOptions{true}).size();
+  return impl_->curve_count;
 }
 const std::vector<std::string>& FixedDistanceStructure::skipped() const { return impl_->solver.skipped(); }
 bool FixedDistanceStructure::at_distance(const Point2& p, const Point2& q) const { return impl_->at_distance(p, q); }

@@ -67,7 +67,7 @@ struct FixedDistanceAnswer {
 
 /// Counters of one structure (reports; not thread-safe to read while querying concurrently).
 struct FixedDistanceStats {
-  std::size_t queries = 0, filtered = 0, exact = 0, not_applicable = 0;
+  std::size_t queries = 0, filtered = 0, walked = 0, exact = 0, not_applicable = 0;  // walked: interval θ-walk
 };
 
 /// The preprocessed structure for (P, d). P convex (InputError bad_parameter otherwise), d > 0

@@ -1,0 +1,629 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The θ-walk of Corollary 7.4.3 in interval arithmetic (fixed_distance_walk.hpp). It mirrors
+// CagingSolver::Impl::walk step by step (caging_curve.cpp; docs/convex.md, "The caging set"):
+// along the θ-line of c only the edge j of P[θ] below c and its two end vertices matter, through
+// g_j(t) (c against the line of edge j: a sign change blocks) and f_v(t) (a vertex passes
+// x = c_x: the edge below c changes); two-finger equilibrium walls are the roots of c_x(t) = x
+// on the equilibrium circles. Here every polynomial has interval coefficients enclosing the
+// exact rational ones (world vertices of P[θ] per canonical interval, built once exactly and
+// rounded outwards), roots are bracketed by bisection with interval Horner evaluation and
+// accepted only where the function is certified monotone with certified opposite end signs,
+// and two brackets must be certified disjoint to be ordered. Anything not certain (two events
+// too close to separate, a tangency, a root near an event, t = ∞ near the walk): undecided.
+#include "convex/fixed_distance_walk.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace cagekit::convex::detail {
+
+int g_bail_site = 0;
+#define BAIL(v) do { g_bail_site = __LINE__; return v; } while (0)
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+inline double dn(double x) { return std::nextafter(x, -kInf); }
+inline double upr(double x) { return std::nextafter(x, kInf); }
+inline Iv whole() { return {-kInf, kInf}; }
+inline Iv pt(double x) { return {x, x}; }
+inline Iv fix(double lo, double hi) {
+  if (std::isnan(lo) || std::isnan(hi)) return whole();
+  return {lo, hi};
+}
+inline Iv add(const Iv& a, const Iv& b) { return fix(dn(a.lo + b.lo), upr(a.hi + b.hi)); }
+inline Iv sub(const Iv& a, const Iv& b) { return fix(dn(a.lo - b.hi), upr(a.hi - b.lo)); }
+inline Iv neg(const Iv& a) { return {-a.hi, -a.lo}; }
+inline Iv mul(const Iv& a, const Iv& b) {
+  const double p1 = a.lo * b.lo, p2 = a.lo * b.hi, p3 = a.hi * b.lo, p4 = a.hi * b.hi;
+  if (std::isnan(p1) || std::isnan(p2) || std::isnan(p3) || std::isnan(p4)) return whole();
+  return {dn(std::min(std::min(p1, p2), std::min(p3, p4))), upr(std::max(std::max(p1, p2), std::max(p3, p4)))};
+}
+inline Iv sqr(const Iv& a) {
+  if (a.lo >= 0) return fix(dn(a.lo * a.lo), upr(a.hi * a.hi));
+  if (a.hi <= 0) return fix(dn(a.hi * a.hi), upr(a.lo * a.lo));
+  return fix(0.0, upr(std::max(a.lo * a.lo, a.hi * a.hi)));
+}
+inline Iv div(const Iv& a, const Iv& b) {
+  if (b.lo <= 0 && b.hi >= 0) return whole();
+  const double p1 = a.lo / b.lo, p2 = a.lo / b.hi, p3 = a.hi / b.lo, p4 = a.hi / b.hi;
+  if (std::isnan(p1) || std::isnan(p2) || std::isnan(p3) || std::isnan(p4)) return whole();
+  return {dn(std::min(std::min(p1, p2), std::min(p3, p4))), upr(std::max(std::max(p1, p2), std::max(p3, p4)))};
+}
+inline Iv sqrt_iv(const Iv& a) {
+  if (a.hi < 0) return whole();
+  return {a.lo <= 0 ? 0.0 : dn(std::sqrt(a.lo)), upr(std::sqrt(a.hi))};
+}
+inline Iv hull(const Iv& a, const Iv& b) { return {std::min(a.lo, b.lo), std::max(a.hi, b.hi)}; }
+inline int sgn(const Iv& a) { return a.lo > 0 ? 1 : (a.hi < 0 ? -1 : 0); }
+// mpq_get_d truncates towards zero: the exact value lies within one ulp of it.
+inline Iv ex(const Exact& q) {
+  const double v = q.get_d();
+  if (!std::isfinite(v)) return whole();
+  return {dn(v), upr(v)};
+}
+Iv root_iv(const OrientationRoot& r) {
+  if (sgn(r.q) == 0) return ex(r.p);
+  return add(ex(r.p), mul(ex(r.q), sqrt_iv(ex(r.D))));
+}
+
+// exact polynomials (coefficients of t^0, t^1, ...)
+using QP = std::vector<Exact>;
+QP qadd(const QP& a, const QP& b) {
+  QP r(std::max(a.size(), b.size()), Exact(0));
+  for (std::size_t i = 0; i < a.size(); ++i) r[i] += a[i];
+  for (std::size_t i = 0; i < b.size(); ++i) r[i] += b[i];
+  return r;
+}
+QP qscale(const QP& a, const Exact& k) {
+  QP r = a;
+  for (auto& c : r) c *= k;
+  return r;
+}
+QP qmul(const QP& a, const QP& b) {
+  QP r(a.size() + b.size() - 1, Exact(0));
+  for (std::size_t i = 0; i < a.size(); ++i)
+    for (std::size_t j = 0; j < b.size(); ++j) r[i + j] += a[i] * b[j];
+  return r;
+}
+
+}  // namespace
+
+// ---- polynomials with interval coefficients ----
+namespace {
+struct IP {
+  std::vector<Iv> a;
+};
+IP ip_add(const IP& x, const IP& y) {
+  IP r;
+  r.a.assign(std::max(x.a.size(), y.a.size()), pt(0));
+  for (std::size_t i = 0; i < x.a.size(); ++i) r.a[i] = add(r.a[i], x.a[i]);
+  for (std::size_t i = 0; i < y.a.size(); ++i) r.a[i] = add(r.a[i], y.a[i]);
+  return r;
+}
+IP ip_scale(const IP& x, const Iv& k) {
+  IP r = x;
+  for (auto& c : r.a) c = mul(c, k);
+  return r;
+}
+IP ip_mul(const IP& x, const IP& y) {
+  IP r;
+  r.a.assign(x.a.size() + y.a.size() - 1, pt(0));
+  for (std::size_t i = 0; i < x.a.size(); ++i)
+    for (std::size_t j = 0; j < y.a.size(); ++j) r.a[i + j] = add(r.a[i + j], mul(x.a[i], y.a[j]));
+  return r;
+}
+IP ip_deriv(const IP& x) {
+  IP r;
+  for (std::size_t i = 1; i < x.a.size(); ++i) r.a.push_back(mul(x.a[i], pt(static_cast<double>(i))));
+  if (r.a.empty()) r.a.push_back(pt(0));
+  return r;
+}
+Iv ip_eval(const IP& p, const Iv& t) {
+  Iv r = p.a.back();
+  for (std::size_t i = p.a.size() - 1; i-- > 0;) r = add(mul(r, t), p.a[i]);
+  return r;
+}
+// Cauchy bound on the roots (leading coefficient certified nonzero), or -1.
+double cauchy(const IP& p) {
+  const Iv& L = p.a.back();
+  if (sgn(L) == 0) return -1;
+  const double lm = std::min(std::fabs(L.lo), std::fabs(L.hi));
+  double m = 0;
+  for (std::size_t i = 0; i + 1 < p.a.size(); ++i) m = std::max(m, upr(std::max(std::fabs(p.a[i].lo), std::fabs(p.a[i].hi)) / lm));
+  const double r = upr(1 + m);
+  return std::isfinite(r) ? r : -1;
+}
+const IP& w2_ip() {
+  static const IP w{{pt(1), pt(0), pt(2), pt(0), pt(1)}};
+  return w;
+}
+}  // namespace
+
+// One walk function: its polynomial and derivative.
+struct Fn {
+  IP p, dp;
+};
+
+struct WalkCtx {
+  const FloatWalker& W;
+  Iv cx, cy;
+  struct EqR {
+    std::size_t curve;
+    Iv t;
+    int in_piece;  // 1, 0 (not), -1 (unknown)
+  };
+  std::vector<EqR> eq;
+  std::string why;
+
+  // g_j, f_right = f_j, f_left = f_{j+1} for interval iv
+  void line(std::size_t iv, std::size_t j, Fn f[3]) const {
+    const auto& D = W.ivs_[iv];
+    const std::size_t k = (j + 1) % W.n_;
+    auto P = [](const FloatWalker::Poly& q) {
+      IP r;
+      r.a = q.a;
+      return r;
+    };
+    const IP w2 = w2_ip();
+    const IP cyw = ip_scale(w2, cy), cxw = ip_scale(w2, cx);
+    const IP a1 = ip_add(cyw, ip_scale(P(D.vy[j]), pt(-1)));
+    const IP a2 = ip_add(cxw, ip_scale(P(D.vx[j]), pt(-1)));
+    f[0].p = ip_add(ip_mul(P(D.nx[j]), a1), ip_scale(ip_mul(P(D.ny[j]), a2), pt(-1)));
+    f[1].p = ip_add(P(D.vx[k]), ip_scale(cxw, pt(-1)));  // left end vertex
+    f[2].p = ip_add(P(D.vx[j]), ip_scale(cxw, pt(-1)));  // right end vertex
+    for (int i = 0; i < 3; ++i) f[i].dp = ip_deriv(f[i].p);
+  }
+
+  // First certified sign change in [a, b] (walk direction dir): 0 none, 1 found (k, [lo, hi]),
+  // -1 undecided.
+  int search(const Fn f[3], double a, double b, int dir, int depth, int& k, double& lo, double& hi) const {
+    const Iv T{a, b};
+    int zero = -1, nz = 0;
+    for (int i = 0; i < 3; ++i)
+      if (sgn(ip_eval(f[i].p, T)) == 0) zero = i, ++nz;
+    if (nz == 0) return 0;
+    if (nz == 1 && sgn(ip_eval(f[zero].dp, T)) != 0) {
+      const int sa = sgn(ip_eval(f[zero].p, pt(a))), sb = sgn(ip_eval(f[zero].p, pt(b)));
+      if (sa != 0 && sb != 0) {
+        if (sa == sb) return 0;  // monotone without a sign change
+        k = zero, lo = a, hi = b;
+        return 1;
+      }
+    }
+    if (depth > 200 || !(b - a > 1e-15 * std::max(1.0, std::fabs(a) + std::fabs(b)))) return -1;
+    const double m = 0.5 * (a + b);
+    if (!(m > a && m < b)) return -1;
+    if (dir > 0) {
+      const int r = search(f, a, m, dir, depth + 1, k, lo, hi);
+      if (r != 0) return r;
+      return search(f, m, b, dir, depth + 1, k, lo, hi);
+    }
+    const int r = search(f, m, b, dir, depth + 1, k, lo, hi);
+    if (r != 0) return r;
+    return search(f, a, m, dir, depth + 1, k, lo, hi);
+  }
+
+  bool nonzero_on(const Fn f[3], const Iv& T) const {
+    for (int i = 0; i < 3; ++i)
+      if (sgn(ip_eval(f[i].p, T)) == 0) return false;
+    return true;
+  }
+
+  // piece membership of a root (1 in, 0 out, -1 unknown)
+  int in_piece(const FloatWalker::Curve& cv, const Iv& r) const {
+    auto cmpv = [&](bool inf, const Iv& b) {
+      if (inf) return -1;  // r finite < ∞
+      if (r.lo > b.hi) return 1;
+      if (r.hi < b.lo) return -1;
+      return 0;
+    };
+    bool unknown = false;
+    for (const auto& p : cv.pieces) {
+      const int cf = cmpv(p.from_inf, p.from), ct = cmpv(p.to_inf, p.to);
+      if (cf == 0 || ct == 0 || p.order == 0) {
+        unknown = true;
+        continue;
+      }
+      const bool in = p.order < 0 ? (cf > 0 && ct < 0) : (cf > 0 || ct < 0);
+      if (in) return 1;
+    }
+    return unknown ? -1 : 0;
+  }
+
+  // the two-finger equilibrium wall of curve ci at root r (span j of interval iv):
+  // 1 seen, 0 not, -1 undecided (CagingSolver::Impl::wall_at).
+  int wall(std::size_t ci, const Iv& r, std::size_t iv, std::size_t j) const {
+    const auto& cv = W.curves_[ci];
+    const Iv r2 = sqr(r), w = add(pt(1), r2);
+    const Iv cs = div(sub(pt(1), r2), w), sn = div(mul(pt(2), r), w);
+    const int ce = sgn(add(mul(sn, cv.wx), mul(cs, cv.wy)));
+    if (ce == 0) return -1;
+    if (ce < 0) return 0;
+    const int scy = sgn(cy);
+    if (scy == 0) return -1;
+    if (scy < 0) return 0;
+    const Iv S = sub(cv.r2, sqr(sub(cx, cv.bx)));
+    const int c2 = sgn(sub(sqr(cy), S));
+    if (c2 == 0) return -1;
+    if (c2 < 0) return 0;
+    const auto& D = W.ivs_[iv];
+    const std::size_t k = (j + 1) % W.n_;
+    auto P = [](const FloatWalker::Poly& q) {
+      IP x;
+      x.a = q.a;
+      return x;
+    };
+    const Iv W2 = ip_eval(w2_ip(), r);
+    const Iv xj = div(ip_eval(P(D.vx[j]), r), W2), yj = div(ip_eval(P(D.vy[j]), r), W2);
+    const Iv xk = div(ip_eval(P(D.vx[k]), r), W2), yk = div(ip_eval(P(D.vy[k]), r), W2);
+    const Iv U = add(yj, div(mul(sub(cx, xj), sub(yk, yj)), sub(xk, xj)));
+    const int su = sgn(U);
+    if (su < 0) return 1;
+    const int sa = sgn(sub(S, sqr(U)));
+    if (sa > 0) return 1;
+    if (sa < 0 && su > 0) return 0;
+    return -1;
+  }
+
+  // 1 blocked, 0 wall (not caging), -1 undecided
+  int walk(int dir, std::size_t s0, const Iv& t0, std::size_t span0) {
+    const auto& segs = W.segs_;
+    const std::size_t m = segs.size();
+    std::size_t span = span0, s = s0;
+    bool first = true;
+    Fn f[3];
+    for (std::size_t laps = 0; laps <= 2 * m + 2; ++laps) {
+      const auto& sg = segs[s];
+      const std::size_t iv = sg.interval;
+      // lap range
+      FloatWalker::Bound lo = sg.lo, hi = sg.hi;
+      bool lo_t0 = false, hi_t0 = false, last = false;
+      if (first) (dir > 0 ? lo_t0 : hi_t0) = true;
+      else if (s == s0) (dir > 0 ? hi_t0 : lo_t0) = true, last = true;
+      if (lo_t0) lo = {false, t0};
+      if (hi_t0) hi = {false, t0};
+      const FloatWalker::Bound& start = dir > 0 ? lo : hi;
+      const FloatWalker::Bound& end = dir > 0 ? hi : lo;
+      line(iv, span, f);
+      auto bound_R = [&]() -> double {
+        double R = 1;
+        for (int i = 0; i < 3; ++i) {
+          const double c = cauchy(f[i].p);
+          if (c < 0) BAIL(-1);
+          R = std::max(R, c);
+        }
+        for (const auto& e : eq) R = std::max(R, std::max(std::fabs(e.t.lo), std::fabs(e.t.hi)));
+        R = upr(R * 2 + 1);
+        return std::isfinite(R) && R < 1e150 ? R : -1;
+      };
+      double cur;
+      if (start.infinite) {
+        const double R = bound_R();
+        if (R < 0) BAIL(-1);
+        cur = dir > 0 ? -R : R;
+      } else {
+        if (!nonzero_on(f, start.t)) BAIL(-1);
+        cur = dir > 0 ? start.t.hi : start.t.lo;
+      }
+      for (;;) {
+        double end_near;
+        if (end.infinite) {
+          const double R = bound_R();
+          if (R < 0) BAIL(-1);
+          end_near = dir > 0 ? R : -R;
+        } else {
+          end_near = dir > 0 ? end.t.lo : end.t.hi;
+        }
+        if (dir > 0 ? !(cur < end_near) : !(cur > end_near)) BAIL(-1);
+        int k = -1;
+        double elo = 0, ehi = 0;
+        const int r = dir > 0 ? search(f, cur, end_near, dir, 0, k, elo, ehi) : search(f, end_near, cur, dir, 0, k, elo, ehi);
+        if (r < 0) BAIL(-1);
+        if (r > 0) {
+          // narrow the bracket of the (certified monotone) crossing function by bisection
+          const int sl = sgn(ip_eval(f[k].p, pt(elo)));
+          for (int it = 0; it < 80 && ehi - elo > 1e-13 * std::max(1.0, std::fabs(elo)); ++it) {
+            const double mid = 0.5 * (elo + ehi);
+            const int sm = sgn(ip_eval(f[k].p, pt(mid)));
+            if (sm == 0) break;
+            (sm == sl ? elo : ehi) = mid;
+          }
+        }
+        // the near edge of what ends this step: the event bracket or the segment end
+        const Iv stop = r > 0 ? Iv{elo, ehi} : (end.infinite ? pt(end_near) : end.t);
+        // equilibrium walls strictly between cur and stop, in walk order
+        std::vector<std::pair<double, std::size_t>> hits;
+        for (std::size_t q = 0; q < eq.size(); ++q) {
+          const auto& e = eq[q];
+          if (e.in_piece == 0) continue;
+          const bool beyond_cur = dir > 0 ? e.t.lo > cur : e.t.hi < cur;
+          const bool before_cur = dir > 0 ? e.t.hi < cur : e.t.lo > cur;
+          if (before_cur) continue;
+          if (!beyond_cur) BAIL(-1);  // overlaps the cursor
+          const bool before_stop = dir > 0 ? e.t.hi < stop.lo : e.t.lo > stop.hi;
+          const bool after_stop = dir > 0 ? e.t.lo > stop.hi : e.t.hi < stop.lo;
+          if (after_stop) continue;
+          if (!before_stop) BAIL(-1);  // overlaps the event or the segment end
+          if (e.in_piece < 0) BAIL(-1);
+          hits.push_back({dir > 0 ? e.t.lo : -e.t.hi, q});
+        }
+        std::sort(hits.begin(), hits.end());
+        for (std::size_t h = 1; h < hits.size(); ++h) {
+          const Iv& a = eq[hits[h - 1].second].t;
+          const Iv& b = eq[hits[h].second].t;
+          if (!(dir > 0 ? a.hi < b.lo : b.hi < a.lo)) BAIL(-1);  // not certainly ordered
+        }
+        for (const auto& h : hits) {
+          const int wv = wall(eq[h.second].curve, eq[h.second].t, iv, span);
+          if (wv < 0) BAIL(-1);
+          if (wv > 0) {
+            why = "two-finger equilibrium wall";
+            return 0;
+          }
+        }
+        if (r == 0) {
+          if (!end.infinite && !nonzero_on(f, end.t)) BAIL(-1);
+          break;
+        }
+        if (k == 0) return 1;  // c enters P[θ]
+        const std::size_t nj = k == 1 ? (span + 1) % W.n_ : (span + W.n_ - 1) % W.n_;
+        if (!W.ivs_[iv].leftward[nj]) {
+          why = "c leaves the x-range of P[theta]";
+          return 0;
+        }
+        if (!W.ivs_[iv].triangular[nj]) {
+          why = "triangular border";
+          return 0;
+        }
+        span = nj;
+        line(iv, span, f);
+        // the new edge's g and its far vertex must not vanish in the bracket
+        const Iv B{elo, ehi};
+        if (sgn(ip_eval(f[0].p, B)) == 0) BAIL(-1);
+        if (sgn(ip_eval(f[k == 1 ? 1 : 2].p, B)) == 0) BAIL(-1);
+        if (sgn(ip_eval(f[k == 1 ? 2 : 1].p, pt(dir > 0 ? ehi : elo))) == 0) BAIL(-1);
+        cur = dir > 0 ? ehi : elo;
+      }
+      if (last) return 1;  // full turn without walls
+      first = false;
+      const std::size_t ns = dir > 0 ? (s + 1) % m : (s + m - 1) % m;
+      const auto& jseg = dir > 0 ? sg : segs[ns];
+      if (jseg.next_infinity) {
+        for (int i = 0; i < 3; ++i)
+          if (sgn(f[i].p.a.back()) == 0) BAIL(-1);  // a relevant polynomial may vanish at α = π
+        for (const auto& cv : W.curves_)
+          if (sgn(sub(sub(cv.bx, cv.wx), cx)) == 0) BAIL(-1);  // an equilibrium wall at α = π
+      } else {
+        const std::size_t niv = segs[ns].interval;
+        if (!W.ivs_[niv].defined) {
+          why = "critical angle";
+          return 0;
+        }
+        if (!W.ivs_[niv].leftward[span]) BAIL(-1);  // exact: a tie (boundary)
+        if (!W.ivs_[niv].triangular[span]) {
+          why = "triangular border at an event";
+          return 0;
+        }
+      }
+      s = ns;
+    }
+    return 1;
+  }
+};
+
+FloatWalker::FloatWalker(const CanonicalSpace& space, const std::vector<EquilibriumCurve>& curves) {
+  const Polygon& P = space.polygon();
+  n_ = P.size();
+  const Exact& d = space.distance();
+  d_ = ex(d);
+  struct E {
+    Exact ax, ay, ux, uy;
+  };
+  std::vector<E> edges;
+  for (std::size_t i = 0; i < n_; ++i) {
+    const Point2 a = P.edge_source(i), b = P.edge_target(i);
+    edges.push_back({Exact(a.x), Exact(a.y), Exact(b.x) - Exact(a.x), Exact(b.y) - Exact(a.y)});
+  }
+  const QP cN{Exact(1), Exact(0), Exact(-1)}, sN{Exact(0), Exact(2)}, w{Exact(1), Exact(0), Exact(1)};
+  auto rot = [&](const Exact& ux, const Exact& uy, QP& rx, QP& ry) {
+    rx = qadd(qscale(cN, ux), qscale(sN, Exact(-uy)));
+    ry = qadd(qscale(sN, ux), qscale(cN, uy));
+  };
+  auto to_poly = [](const QP& q) {
+    Poly p;
+    for (const auto& c : q) p.a.push_back(ex(c));
+    return p;
+  };
+  for (const auto& iv : space.intervals()) {
+    IntervalData D;
+    D.defined = iv.defined;
+    D.triangular.assign(n_, 0);
+    for (auto e : iv.triangular_edges) D.triangular[e] = 1;
+    D.leftward.assign(n_, 0);
+    if (iv.defined) {
+      // the canonical placement as polynomials in t (CagingSolver's poly_world): b1 on the line
+      // of e1, b2 on the line of e2; world = V / (1 + t^2)^2
+      const E& A = edges[iv.e1];
+      const E& B = edges[iv.e2];
+      QP n1x, n1y, n2x, n2y;
+      rot(A.ux, A.uy, n1x, n1y);
+      rot(B.ux, B.uy, n2x, n2y);
+      const Exact k1 = -(A.ux * A.ay - A.uy * A.ax);
+      const Exact kap2 = B.ux * B.ay - B.uy * B.ax;
+      const Exact delta = A.ux * B.uy - A.uy * B.ux;
+      const QP mm = qadd(qscale(n2y, d), qscale(w, kap2));
+      const Exact inv = 1 / delta;
+      const QP tx = qscale(qadd(qscale(qmul(n2x, w), k1), qmul(n1x, mm)), inv);
+      const QP ty = qscale(qadd(qscale(qmul(n2y, w), k1), qmul(n1y, mm)), inv);
+      for (std::size_t v = 0; v < n_; ++v) {
+        QP vx, vy, dx, dy;
+        rot(edges[v].ax, edges[v].ay, vx, vy);
+        D.vx.push_back(to_poly(qadd(qmul(vx, w), tx)));
+        D.vy.push_back(to_poly(qadd(qmul(vy, w), ty)));
+        rot(edges[v].ux, edges[v].uy, dx, dy);
+        D.nx.push_back(to_poly(dx));
+        D.ny.push_back(to_poly(dy));
+        // leftward: sign of the rotated x-direction at the interval's sample (constant inside)
+        Exact val = 0;
+        for (std::size_t i = dx.size(); i-- > 0;) val = val * iv.sample_t + dx[i];
+        D.leftward[v] = sgn(val) < 0;
+      }
+    }
+    ivs_.push_back(std::move(D));
+  }
+  // events and segments (CagingSolver::Impl::build_segments)
+  const auto& ev = space.events();
+  for (const auto& e : ev) {
+    event_inf_.push_back(e.angle.infinite);
+    events_.push_back(e.angle.infinite ? Iv{kInf, kInf} : root_iv(e.angle));
+  }
+  const auto& ivs = space.intervals();
+  const std::size_t m = ivs.size();
+  auto bound_of = [&](std::size_t e) {
+    Bound b;
+    b.infinite = ev[e].angle.infinite;
+    if (!b.infinite) b.t = events_[e];
+    return b;
+  };
+  const Bound minf{true, {}}, pinf{true, {}};
+  for (std::size_t i = 0; i < m; ++i) {
+    from_event_.push_back(ivs[i].from_event);
+    to_event_.push_back(ivs[i].to_event);
+    const OrientationRoot& A = ev[ivs[i].from_event].angle;
+    const OrientationRoot& B = ev[ivs[i].to_event].angle;
+    const bool wraps = (m == 1) ? !A.infinite : (!A.infinite && !B.infinite && compare(A, B) >= 0);
+    if (A.infinite) {
+      segs_.push_back({i, minf, bound_of(ivs[i].to_event), false});
+    } else if (B.infinite && m > 1) {
+      segs_.push_back({i, bound_of(ivs[i].from_event), pinf, false});
+    } else if (wraps) {
+      segs_.push_back({i, bound_of(ivs[i].from_event), pinf, true});
+      segs_.push_back({i, minf, bound_of(ivs[i].to_event), false});
+    } else {
+      segs_.push_back({i, bound_of(ivs[i].from_event), bound_of(ivs[i].to_event), false});
+    }
+  }
+  for (const auto& cv : curves) {
+    Curve c;
+    c.base_finger = cv.base_finger;
+    c.bx = cv.base_finger == 1 ? pt(0) : d_;
+    c.wx = ex(Exact(cv.third_point.x - cv.base_point.x));
+    c.wy = ex(Exact(cv.third_point.y - cv.base_point.y));
+    c.r2 = ex(cv.radius_squared);
+    for (const auto& p : cv.pieces) {
+      Curve::Piece q;
+      q.from_inf = p.from.infinite;
+      q.to_inf = p.to.infinite;
+      if (!q.from_inf) q.from = root_iv(p.from);
+      if (!q.to_inf) q.to = root_iv(p.to);
+      q.order = compare(p.from, p.to);
+      c.pieces.push_back(q);
+    }
+    curves_.push_back(std::move(c));
+  }
+}
+
+std::optional<std::size_t> FloatWalker::locate(const Iv& t) const {
+  // the finite events are sorted; count those certainly below t
+  std::size_t nf = 0;
+  while (nf < events_.size() && !event_inf_[nf]) ++nf;
+  std::size_t lo = 0, hi = nf;  // first finite event with lo > t.hi ... binary search
+  while (lo < hi) {
+    const std::size_t mid = (lo + hi) / 2;
+    if (events_[mid].hi < t.lo) lo = mid + 1;
+    else hi = mid;
+  }
+  const std::size_t below = lo;  // events [0, below) are certainly below t
+  if (below < nf && !(t.hi < events_[below].lo)) return std::nullopt;
+  // the interval whose from_event is below - 1 (or whose to_event is 0 when below == 0)
+  for (std::size_t i = 0; i < from_event_.size(); ++i) {
+    if (below == 0 ? (to_event_[i] == 0) : (from_event_[i] == below - 1)) return i;
+  }
+  return std::nullopt;
+}
+
+int FloatWalker::decide(const Iv& t, const Iv& cx, const Iv& cy, std::string* why) const {
+  if (!(std::fabs(t.lo) < 1e8 && std::fabs(t.hi) < 1e8)) BAIL(0);
+  const auto k = locate(t);
+  if (!k) BAIL(0);
+  const IntervalData& D = ivs_[*k];
+  if (!D.defined) BAIL(0);  // the exact path reports this (bad_parameter)
+  // status of c at t (CagingSolver::Impl::status_exact)
+  const Iv W2 = ip_eval(IP{w2_ip().a}, t);
+  long span = -1;
+  bool all_in = true;
+  auto P = [](const Poly& q) {
+    IP x;
+    x.a = q.a;
+    return x;
+  };
+  std::vector<int> f(n_);
+  for (std::size_t v = 0; v < n_; ++v) {
+    f[v] = sgn(sub(ip_eval(P(D.vx[v]), t), mul(cx, W2)));
+    if (f[v] == 0) BAIL(0);  // c's column passes through a vertex (near)
+  }
+  for (std::size_t j = 0; j < n_; ++j) {
+    const std::size_t kk = (j + 1) % n_;
+    const Iv nx = ip_eval(P(D.nx[j]), t), ny = ip_eval(P(D.ny[j]), t);
+    const Iv g = sub(mul(nx, sub(mul(cy, W2), ip_eval(P(D.vy[j]), t))), mul(ny, sub(mul(cx, W2), ip_eval(P(D.vx[j]), t))));
+    const int sg = sgn(g);
+    if (sg == 0) BAIL(0);
+    if (sg < 0) all_in = false;
+    if (D.leftward[j] && f[kk] < 0 && f[j] > 0 && sg < 0) span = static_cast<long>(j);
+  }
+  if (all_in) {
+    if (why) *why = "c inside P[alpha]";
+    return -1;
+  }
+  if (span < 0) BAIL(0);  // not vertically above: the exact path names it
+  if (!D.triangular[span]) {
+    if (why) *why = "not enclosing (triangular border)";
+    return -1;
+  }
+  WalkCtx ctx{*this, cx, cy, {}, {}};
+  // equilibrium walls exactly at alpha: only when c_x(alpha) = x is certainly false
+  {
+    const Iv r2 = sqr(t), w = add(pt(1), r2);
+    const Iv cs = div(sub(pt(1), r2), w), sn = div(mul(pt(2), t), w);
+    for (const auto& cv : curves_)
+      if (sgn(sub(add(cv.bx, sub(mul(cs, cv.wx), mul(sn, cv.wy))), cx)) == 0) BAIL(0);
+  }
+  // roots of c_x(t) = x on every equilibrium circle: A cos + B sin + C = 0, A = wx, B = -wy,
+  // C = bx - x; (C - A) t^2 + 2 B t + (A + C) = 0, discriminant/4 = r^2 - (x - bx)^2.
+  for (std::size_t ci = 0; ci < curves_.size(); ++ci) {
+    const auto& cv = curves_[ci];
+    const Iv C = sub(cv.bx, cx);
+    const Iv disc = sub(cv.r2, sqr(C));
+    const int sd = sgn(disc);
+    if (sd < 0) continue;
+    if (sd == 0) BAIL(0);
+    const Iv a = sub(C, cv.wx), B = neg(cv.wy);
+    if (sgn(a) == 0) BAIL(0);  // a root near t = ∞
+    const Iv sq = sqrt_iv(disc);
+    for (const Iv& root : {div(sub(neg(B), sq), a), div(add(neg(B), sq), a)}) {
+      if (!std::isfinite(root.lo) || !std::isfinite(root.hi)) BAIL(0);
+      ctx.eq.push_back({ci, root, ctx.in_piece(cv, root)});
+    }
+  }
+  // the segment of t
+  std::size_t s0 = segs_.size();
+  for (std::size_t s = 0; s < segs_.size(); ++s) {
+    if (segs_[s].interval != *k) continue;
+    const bool above_lo = segs_[s].lo.infinite || segs_[s].lo.t.hi < t.lo;
+    const bool below_hi = segs_[s].hi.infinite || t.hi < segs_[s].hi.t.lo;
+    if (above_lo && below_hi) s0 = s;
+  }
+  if (s0 == segs_.size()) BAIL(0);
+  const int up = ctx.walk(+1, s0, t, static_cast<std::size_t>(span));
+  if (up < 0) return 0;
+  const std::string wu = ctx.why;
+  const int dn2 = ctx.walk(-1, s0, t, static_cast<std::size_t>(span));
+  if (dn2 < 0) return 0;
+  if (why) *why = "increasing: " + (up ? std::string("blocked") : wu) + "; decreasing: " + (dn2 ? std::string("blocked") : ctx.why);
+  return (up > 0 && dn2 > 0) ? 1 : -1;
+}
+
+}  // namespace cagekit::convex::detail
