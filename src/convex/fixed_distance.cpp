@@ -312,11 +312,16 @@ struct FixedDistanceStructure::Impl {
           tx = add(Iv{d_double, d_double}, neg(tx)), ty = neg(ty);
         }
         const Iv den = add(Iv{1, 1}, cs);
-        if (den.lo > 0 && std::isfinite(tx.lo + tx.hi + ty.lo + ty.hi)) {
-          const double q[4] = {sn.lo / den.lo, sn.lo / den.hi, sn.hi / den.lo, sn.hi / den.hi};
-          const Iv t{dn(*std::min_element(q, q + 4)), up(*std::max_element(q, q + 4))};
+        // α = π exactly: b - a = -sigma d (1, 0)
+        const bool at_pi = b.y == a.y && (sigma > 0 ? b.x < a.x : b.x > a.x);
+        if ((at_pi || den.lo > 0) && std::isfinite(tx.lo + tx.hi + ty.lo + ty.hi)) {
+          Iv t{0, 0};
+          if (!at_pi) {
+            const double q[4] = {sn.lo / den.lo, sn.lo / den.hi, sn.hi / den.lo, sn.hi / den.hi};
+            t = Iv{dn(*std::min_element(q, q + 4)), up(*std::max_element(q, q + 4))};
+          }
           std::string why;
-          const int r = walker->decide(t, tx, ty, &why);
+          const int r = walker->decide(t, tx, ty, &why, at_pi);
           if (r != 0) {
             out.verdict = r > 0 ? FixedDistanceVerdict::caging : FixedDistanceVerdict::not_caging;
             out.method = "interval theta-walk (certified, Cor. 7.4.3)";

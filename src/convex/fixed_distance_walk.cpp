@@ -13,20 +13,33 @@
 #include "convex/fixed_distance_walk.hpp"
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <limits>
 
 namespace cagekit::convex::detail {
 
-int g_bail_site = 0;
-#define BAIL(v) do { g_bail_site = __LINE__; return v; } while (0)
-
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-inline double dn(double x) { return std::nextafter(x, -kInf); }
-inline double upr(double x) { return std::nextafter(x, kInf); }
+// The neighbouring doubles (std::nextafter without the library call): a round-to-nearest result
+// is within half a spacing of the exact value, so one step outwards bounds it.
+inline double dn(double x) {
+  if (std::isnan(x) || x == -kInf) return x;
+  if (x == 0) return -std::numeric_limits<double>::denorm_min();
+  std::int64_t i = std::bit_cast<std::int64_t>(x);
+  i += x > 0 ? -1 : 1;
+  return std::bit_cast<double>(i);
+}
+inline double upr(double x) {
+  if (std::isnan(x) || x == kInf) return x;
+  if (x == 0) return std::numeric_limits<double>::denorm_min();
+  std::int64_t i = std::bit_cast<std::int64_t>(x);
+  i += x > 0 ? 1 : -1;
+  return std::bit_cast<double>(i);
+}
 inline Iv whole() { return {-kInf, kInf}; }
 inline Iv pt(double x) { return {x, x}; }
 inline Iv fix(double lo, double hi) {
@@ -93,8 +106,22 @@ QP qmul(const QP& a, const QP& b) {
 
 // ---- polynomials with interval coefficients ----
 namespace {
+// at most degree 7 here (g_j: degree 6)
 struct IP {
-  std::vector<Iv> a;
+  struct Coeffs {
+    Iv c[8];
+    int n = 0;
+    std::size_t size() const { return static_cast<std::size_t>(n); }
+    bool empty() const { return n == 0; }
+    Iv& operator[](std::size_t i) { return c[i]; }
+    const Iv& operator[](std::size_t i) const { return c[i]; }
+    const Iv& back() const { return c[n - 1]; }
+    void push_back(const Iv& v) { c[n++] = v; }
+    void assign(std::size_t k, const Iv& v) {
+      n = static_cast<int>(k);
+      for (int i = 0; i < n; ++i) c[i] = v;
+    }
+  } a;
 };
 IP ip_add(const IP& x, const IP& y) {
   IP r;
@@ -105,7 +132,7 @@ IP ip_add(const IP& x, const IP& y) {
 }
 IP ip_scale(const IP& x, const Iv& k) {
   IP r = x;
-  for (auto& c : r.a) c = mul(c, k);
+  for (int i = 0; i < r.a.n; ++i) r.a.c[i] = mul(r.a.c[i], k);
   return r;
 }
 IP ip_mul(const IP& x, const IP& y) {
@@ -137,7 +164,11 @@ double cauchy(const IP& p) {
   return std::isfinite(r) ? r : -1;
 }
 const IP& w2_ip() {
-  static const IP w{{pt(1), pt(0), pt(2), pt(0), pt(1)}};
+  static const IP w = [] {
+    IP x;
+    for (double v : {1.0, 0.0, 2.0, 0.0, 1.0}) x.a.push_back(pt(v));
+    return x;
+  }();
   return w;
 }
 }  // namespace
@@ -164,7 +195,7 @@ struct WalkCtx {
     const std::size_t k = (j + 1) % W.n_;
     auto P = [](const FloatWalker::Poly& q) {
       IP r;
-      r.a = q.a;
+      for (const auto& c : q.a) r.a.push_back(c);
       return r;
     };
     const IP w2 = w2_ip();
@@ -179,13 +210,29 @@ struct WalkCtx {
 
   // First certified sign change in [a, b] (walk direction dir): 0 none, 1 found (k, [lo, hi]),
   // -1 undecided.
+  // Range of f over T: where f' has a certified sign f is monotone and its range is the hull of
+  // the end values; otherwise the naive interval Horner value intersected with the mean value
+  // form f(m) + f'(T) (T - m).
+  static Iv range(const Fn& f, const Iv& T, int* dsign = nullptr) {
+    const Iv d = ip_eval(f.dp, T);
+    const int sd = sgn(d);
+    if (dsign) *dsign = sd;
+    if (sd != 0) return hull(ip_eval(f.p, pt(T.lo)), ip_eval(f.p, pt(T.hi)));
+    const double m = 0.5 * (T.lo + T.hi);
+    const Iv mv = add(ip_eval(f.p, pt(m)), mul(d, sub(T, pt(m))));
+    const Iv nv = ip_eval(f.p, T);
+    return {std::max(mv.lo, nv.lo), std::min(mv.hi, nv.hi)};
+  }
+
   int search(const Fn f[3], double a, double b, int dir, int depth, int& k, double& lo, double& hi) const {
     const Iv T{a, b};
-    int zero = -1, nz = 0;
-    for (int i = 0; i < 3; ++i)
-      if (sgn(ip_eval(f[i].p, T)) == 0) zero = i, ++nz;
+    int zero = -1, nz = 0, zd = 0;
+    for (int i = 0; i < 3; ++i) {
+      int sd = 0;
+      if (sgn(range(f[i], T, &sd)) == 0) zero = i, ++nz, zd = sd;
+    }
     if (nz == 0) return 0;
-    if (nz == 1 && sgn(ip_eval(f[zero].dp, T)) != 0) {
+    if (nz == 1 && zd != 0) {
       const int sa = sgn(ip_eval(f[zero].p, pt(a))), sb = sgn(ip_eval(f[zero].p, pt(b)));
       if (sa != 0 && sb != 0) {
         if (sa == sb) return 0;  // monotone without a sign change
@@ -208,7 +255,7 @@ struct WalkCtx {
 
   bool nonzero_on(const Fn f[3], const Iv& T) const {
     for (int i = 0; i < 3; ++i)
-      if (sgn(ip_eval(f[i].p, T)) == 0) return false;
+      if (sgn(range(f[i], T)) == 0) return false;
     return true;
   }
 
@@ -253,7 +300,7 @@ struct WalkCtx {
     const std::size_t k = (j + 1) % W.n_;
     auto P = [](const FloatWalker::Poly& q) {
       IP x;
-      x.a = q.a;
+      for (const auto& c : q.a) x.a.push_back(c);
       return x;
     };
     const Iv W2 = ip_eval(w2_ip(), r);
@@ -269,10 +316,12 @@ struct WalkCtx {
   }
 
   // 1 blocked, 0 wall (not caging), -1 undecided
-  int walk(int dir, std::size_t s0, const Iv& t0, std::size_t span0) {
+  // inf_after: t0 = ∞ (α = π) at the junction after segment s0 (CagingSolver's lap_range).
+  int walk(int dir, std::size_t s0, const Iv& t0, bool inf_after, std::size_t span0) {
     const auto& segs = W.segs_;
     const std::size_t m = segs.size();
     std::size_t span = span0, s = s0;
+    if (inf_after && dir > 0) s = (s0 + 1) % m;
     bool first = true;
     Fn f[3];
     for (std::size_t laps = 0; laps <= 2 * m + 2; ++laps) {
@@ -281,8 +330,12 @@ struct WalkCtx {
       // lap range
       FloatWalker::Bound lo = sg.lo, hi = sg.hi;
       bool lo_t0 = false, hi_t0 = false, last = false;
-      if (first) (dir > 0 ? lo_t0 : hi_t0) = true;
-      else if (s == s0) (dir > 0 ? hi_t0 : lo_t0) = true, last = true;
+      if (!inf_after) {
+        if (first) (dir > 0 ? lo_t0 : hi_t0) = true;
+        else if (s == s0) (dir > 0 ? hi_t0 : lo_t0) = true, last = true;
+      } else if (!first && ((dir > 0 && s == s0) || (dir < 0 && s == (s0 + 1) % m))) {
+        last = true;
+      }
       if (lo_t0) lo = {false, t0};
       if (hi_t0) hi = {false, t0};
       const FloatWalker::Bound& start = dir > 0 ? lo : hi;
@@ -292,7 +345,7 @@ struct WalkCtx {
         double R = 1;
         for (int i = 0; i < 3; ++i) {
           const double c = cauchy(f[i].p);
-          if (c < 0) BAIL(-1);
+          if (c < 0) return -1;
           R = std::max(R, c);
         }
         for (const auto& e : eq) R = std::max(R, std::max(std::fabs(e.t.lo), std::fabs(e.t.hi)));
@@ -302,26 +355,26 @@ struct WalkCtx {
       double cur;
       if (start.infinite) {
         const double R = bound_R();
-        if (R < 0) BAIL(-1);
+        if (R < 0) return -1;
         cur = dir > 0 ? -R : R;
       } else {
-        if (!nonzero_on(f, start.t)) BAIL(-1);
+        if (!nonzero_on(f, start.t)) return -1;
         cur = dir > 0 ? start.t.hi : start.t.lo;
       }
       for (;;) {
         double end_near;
         if (end.infinite) {
           const double R = bound_R();
-          if (R < 0) BAIL(-1);
+          if (R < 0) return -1;
           end_near = dir > 0 ? R : -R;
         } else {
           end_near = dir > 0 ? end.t.lo : end.t.hi;
         }
-        if (dir > 0 ? !(cur < end_near) : !(cur > end_near)) BAIL(-1);
+        if (dir > 0 ? !(cur < end_near) : !(cur > end_near)) return -1;
         int k = -1;
         double elo = 0, ehi = 0;
         const int r = dir > 0 ? search(f, cur, end_near, dir, 0, k, elo, ehi) : search(f, end_near, cur, dir, 0, k, elo, ehi);
-        if (r < 0) BAIL(-1);
+        if (r < 0) return -1;
         if (r > 0) {
           // narrow the bracket of the (certified monotone) crossing function by bisection
           const int sl = sgn(ip_eval(f[k].p, pt(elo)));
@@ -342,30 +395,30 @@ struct WalkCtx {
           const bool beyond_cur = dir > 0 ? e.t.lo > cur : e.t.hi < cur;
           const bool before_cur = dir > 0 ? e.t.hi < cur : e.t.lo > cur;
           if (before_cur) continue;
-          if (!beyond_cur) BAIL(-1);  // overlaps the cursor
+          if (!beyond_cur) return -1;  // overlaps the cursor
           const bool before_stop = dir > 0 ? e.t.hi < stop.lo : e.t.lo > stop.hi;
           const bool after_stop = dir > 0 ? e.t.lo > stop.hi : e.t.hi < stop.lo;
           if (after_stop) continue;
-          if (!before_stop) BAIL(-1);  // overlaps the event or the segment end
-          if (e.in_piece < 0) BAIL(-1);
+          if (!before_stop) return -1;  // overlaps the event or the segment end
+          if (e.in_piece < 0) return -1;
           hits.push_back({dir > 0 ? e.t.lo : -e.t.hi, q});
         }
         std::sort(hits.begin(), hits.end());
         for (std::size_t h = 1; h < hits.size(); ++h) {
           const Iv& a = eq[hits[h - 1].second].t;
           const Iv& b = eq[hits[h].second].t;
-          if (!(dir > 0 ? a.hi < b.lo : b.hi < a.lo)) BAIL(-1);  // not certainly ordered
+          if (!(dir > 0 ? a.hi < b.lo : b.hi < a.lo)) return -1;  // not certainly ordered
         }
         for (const auto& h : hits) {
           const int wv = wall(eq[h.second].curve, eq[h.second].t, iv, span);
-          if (wv < 0) BAIL(-1);
+          if (wv < 0) return -1;
           if (wv > 0) {
             why = "two-finger equilibrium wall";
             return 0;
           }
         }
         if (r == 0) {
-          if (!end.infinite && !nonzero_on(f, end.t)) BAIL(-1);
+          if (!end.infinite && !nonzero_on(f, end.t)) return -1;
           break;
         }
         if (k == 0) return 1;  // c enters P[θ]
@@ -382,9 +435,9 @@ struct WalkCtx {
         line(iv, span, f);
         // the new edge's g and its far vertex must not vanish in the bracket
         const Iv B{elo, ehi};
-        if (sgn(ip_eval(f[0].p, B)) == 0) BAIL(-1);
-        if (sgn(ip_eval(f[k == 1 ? 1 : 2].p, B)) == 0) BAIL(-1);
-        if (sgn(ip_eval(f[k == 1 ? 2 : 1].p, pt(dir > 0 ? ehi : elo))) == 0) BAIL(-1);
+        if (sgn(ip_eval(f[0].p, B)) == 0) return -1;
+        if (sgn(ip_eval(f[k == 1 ? 1 : 2].p, B)) == 0) return -1;
+        if (sgn(ip_eval(f[k == 1 ? 2 : 1].p, pt(dir > 0 ? ehi : elo))) == 0) return -1;
         cur = dir > 0 ? ehi : elo;
       }
       if (last) return 1;  // full turn without walls
@@ -393,16 +446,16 @@ struct WalkCtx {
       const auto& jseg = dir > 0 ? sg : segs[ns];
       if (jseg.next_infinity) {
         for (int i = 0; i < 3; ++i)
-          if (sgn(f[i].p.a.back()) == 0) BAIL(-1);  // a relevant polynomial may vanish at α = π
+          if (sgn(f[i].p.a.back()) == 0) return -1;  // a relevant polynomial may vanish at α = π
         for (const auto& cv : W.curves_)
-          if (sgn(sub(sub(cv.bx, cv.wx), cx)) == 0) BAIL(-1);  // an equilibrium wall at α = π
+          if (sgn(sub(sub(cv.bx, cv.wx), cx)) == 0) return -1;  // an equilibrium wall at α = π
       } else {
         const std::size_t niv = segs[ns].interval;
         if (!W.ivs_[niv].defined) {
           why = "critical angle";
           return 0;
         }
-        if (!W.ivs_[niv].leftward[span]) BAIL(-1);  // exact: a tie (boundary)
+        if (!W.ivs_[niv].leftward[span]) return -1;  // exact: a tie (boundary)
         if (!W.ivs_[niv].triangular[span]) {
           why = "triangular border at an event";
           return 0;
@@ -545,32 +598,42 @@ std::optional<std::size_t> FloatWalker::locate(const Iv& t) const {
   return std::nullopt;
 }
 
-int FloatWalker::decide(const Iv& t, const Iv& cx, const Iv& cy, std::string* why) const {
-  if (!(std::fabs(t.lo) < 1e8 && std::fabs(t.hi) < 1e8)) BAIL(0);
-  const auto k = locate(t);
-  if (!k) BAIL(0);
+int FloatWalker::decide(const Iv& t, const Iv& cx, const Iv& cy, std::string* why, bool at_pi) const {
+  if (!at_pi && !(std::fabs(t.lo) < 1e8 && std::fabs(t.hi) < 1e8)) return 0;
+  std::optional<std::size_t> k;
+  if (at_pi) {
+    // α = π lies inside the interval that wraps from the last finite event (unless ∞ is an event)
+    if (!events_.empty() && event_inf_.back()) return 0;
+    for (std::size_t i = 0; i < segs_.size(); ++i)
+      if (segs_[i].next_infinity) k = segs_[i].interval;
+  } else {
+    k = locate(t);
+  }
+  if (!k) return 0;
   const IntervalData& D = ivs_[*k];
-  if (!D.defined) BAIL(0);  // the exact path reports this (bad_parameter)
+  if (!D.defined) return 0;  // the exact path reports this (bad_parameter)
   // status of c at t (CagingSolver::Impl::status_exact)
-  const Iv W2 = ip_eval(IP{w2_ip().a}, t);
-  long span = -1;
-  bool all_in = true;
   auto P = [](const Poly& q) {
     IP x;
-    x.a = q.a;
+    for (const auto& c : q.a) x.a.push_back(c);
     return x;
   };
+  // at α = π every polynomial is read off its nominal leading coefficient (t -> ∞, W2 ~ t^4)
+  auto at = [&](const Poly& q) { return at_pi ? q.a.back() : ip_eval(P(q), t); };
+  const Iv W2 = at_pi ? pt(1) : ip_eval(w2_ip(), t);
+  long span = -1;
+  bool all_in = true;
   std::vector<int> f(n_);
   for (std::size_t v = 0; v < n_; ++v) {
-    f[v] = sgn(sub(ip_eval(P(D.vx[v]), t), mul(cx, W2)));
-    if (f[v] == 0) BAIL(0);  // c's column passes through a vertex (near)
+    f[v] = sgn(sub(at(D.vx[v]), mul(cx, W2)));
+    if (f[v] == 0) return 0;  // c's column passes through a vertex (near)
   }
   for (std::size_t j = 0; j < n_; ++j) {
     const std::size_t kk = (j + 1) % n_;
-    const Iv nx = ip_eval(P(D.nx[j]), t), ny = ip_eval(P(D.ny[j]), t);
-    const Iv g = sub(mul(nx, sub(mul(cy, W2), ip_eval(P(D.vy[j]), t))), mul(ny, sub(mul(cx, W2), ip_eval(P(D.vx[j]), t))));
+    const Iv nx = at(D.nx[j]), ny = at(D.ny[j]);
+    const Iv g = sub(mul(nx, sub(mul(cy, W2), at(D.vy[j]))), mul(ny, sub(mul(cx, W2), at(D.vx[j]))));
     const int sg = sgn(g);
-    if (sg == 0) BAIL(0);
+    if (sg == 0) return 0;
     if (sg < 0) all_in = false;
     if (D.leftward[j] && f[kk] < 0 && f[j] > 0 && sg < 0) span = static_cast<long>(j);
   }
@@ -578,7 +641,7 @@ int FloatWalker::decide(const Iv& t, const Iv& cx, const Iv& cy, std::string* wh
     if (why) *why = "c inside P[alpha]";
     return -1;
   }
-  if (span < 0) BAIL(0);  // not vertically above: the exact path names it
+  if (span < 0) return 0;  // not vertically above: the exact path names it
   if (!D.triangular[span]) {
     if (why) *why = "not enclosing (triangular border)";
     return -1;
@@ -587,9 +650,9 @@ int FloatWalker::decide(const Iv& t, const Iv& cx, const Iv& cy, std::string* wh
   // equilibrium walls exactly at alpha: only when c_x(alpha) = x is certainly false
   {
     const Iv r2 = sqr(t), w = add(pt(1), r2);
-    const Iv cs = div(sub(pt(1), r2), w), sn = div(mul(pt(2), t), w);
+    const Iv cs = at_pi ? pt(-1) : div(sub(pt(1), r2), w), sn = at_pi ? pt(0) : div(mul(pt(2), t), w);
     for (const auto& cv : curves_)
-      if (sgn(sub(add(cv.bx, sub(mul(cs, cv.wx), mul(sn, cv.wy))), cx)) == 0) BAIL(0);
+      if (sgn(sub(add(cv.bx, sub(mul(cs, cv.wx), mul(sn, cv.wy))), cx)) == 0) return 0;
   }
   // roots of c_x(t) = x on every equilibrium circle: A cos + B sin + C = 0, A = wx, B = -wy,
   // C = bx - x; (C - A) t^2 + 2 B t + (A + C) = 0, discriminant/4 = r^2 - (x - bx)^2.
@@ -599,12 +662,12 @@ int FloatWalker::decide(const Iv& t, const Iv& cx, const Iv& cy, std::string* wh
     const Iv disc = sub(cv.r2, sqr(C));
     const int sd = sgn(disc);
     if (sd < 0) continue;
-    if (sd == 0) BAIL(0);
+    if (sd == 0) return 0;
     const Iv a = sub(C, cv.wx), B = neg(cv.wy);
-    if (sgn(a) == 0) BAIL(0);  // a root near t = ∞
+    if (sgn(a) == 0) return 0;  // a root near t = ∞
     const Iv sq = sqrt_iv(disc);
     for (const Iv& root : {div(sub(neg(B), sq), a), div(add(neg(B), sq), a)}) {
-      if (!std::isfinite(root.lo) || !std::isfinite(root.hi)) BAIL(0);
+      if (!std::isfinite(root.lo) || !std::isfinite(root.hi)) return 0;
       ctx.eq.push_back({ci, root, ctx.in_piece(cv, root)});
     }
   }
@@ -612,15 +675,19 @@ int FloatWalker::decide(const Iv& t, const Iv& cx, const Iv& cy, std::string* wh
   std::size_t s0 = segs_.size();
   for (std::size_t s = 0; s < segs_.size(); ++s) {
     if (segs_[s].interval != *k) continue;
+    if (at_pi) {
+      if (segs_[s].next_infinity) s0 = s;
+      continue;
+    }
     const bool above_lo = segs_[s].lo.infinite || segs_[s].lo.t.hi < t.lo;
     const bool below_hi = segs_[s].hi.infinite || t.hi < segs_[s].hi.t.lo;
     if (above_lo && below_hi) s0 = s;
   }
-  if (s0 == segs_.size()) BAIL(0);
-  const int up = ctx.walk(+1, s0, t, static_cast<std::size_t>(span));
+  if (s0 == segs_.size()) return 0;
+  const int up = ctx.walk(+1, s0, t, at_pi, static_cast<std::size_t>(span));
   if (up < 0) return 0;
   const std::string wu = ctx.why;
-  const int dn2 = ctx.walk(-1, s0, t, static_cast<std::size_t>(span));
+  const int dn2 = ctx.walk(-1, s0, t, at_pi, static_cast<std::size_t>(span));
   if (dn2 < 0) return 0;
   if (why) *why = "increasing: " + (up ? std::string("blocked") : wu) + "; decreasing: " + (dn2 ? std::string("blocked") : ctx.why);
   return (up > 0 && dn2 > 0) ? 1 : -1;

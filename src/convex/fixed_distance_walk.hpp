@@ -28,7 +28,8 @@ class FloatWalker {
   /// c ∈ C(α)? `t` encloses tan(α/2) of the (normalized) canonical orientation, (cx, cy) the
   /// third finger in the thesis frame. +1 caging, -1 not caging (both certified to equal
   /// CagingSolver::decide_canonical), 0 undecided (the caller runs the exact walk).
-  int decide(const Iv& t, const Iv& cx, const Iv& cy, std::string* why = nullptr) const;
+  /// at_pi: α = π exactly (t = ∞; `t` is then ignored).
+  int decide(const Iv& t, const Iv& cx, const Iv& cy, std::string* why = nullptr, bool at_pi = false) const;
 
   std::size_t interval_count() const { return ivs_.size(); }
   /// Locates t among the events by binary search: the interval index, or nullopt when t is not
