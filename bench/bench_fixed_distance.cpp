@@ -137,7 +137,10 @@ void structure_set(benchmark::State& st, bool near) {
     benchmark::DoNotOptimize(a);
   });
   const auto& k = s.S->stats();
-  st.counters["exact_fraction"] = k.queries ? static_cast<double>(k.exact) / static_cast<double>(k.queries) : 0;
+  const double q = static_cast<double>(std::max<std::size_t>(1, k.queries));
+  st.counters["exact_fraction"] = static_cast<double>(k.exact) / q;        // the exact walk ran
+  st.counters["walk_fraction"] = static_cast<double>(k.walked) / q;        // interval θ-walk
+  st.counters["filter_fraction"] = static_cast<double>(k.filtered) / q;    // certified rejection
   st.counters["caging_fraction"] = static_cast<double>(caging) / static_cast<double>(std::max<std::size_t>(1, k.queries));
 }
 void BM_StructureRandom(benchmark::State& st) { structure_set(st, false); }
