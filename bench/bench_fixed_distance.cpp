@@ -3,7 +3,7 @@
 // preprocessing time and file size vs n, query time vs n on a random and a near-boundary set of
 // placements (median per query, and how often the exact path ran), and the direct decisions
 // (CagingSolver::decide, three_finger::PlacementDecider = G_δ) on the same placements in the same
-// run. Random convex n-gons (tests/support), seed 8100 + n; d = 5 j / 16 at about 0.65 of P's
+// run. Random convex n-gons (tests/support), seed 8100 + n; d = 5 j / 16 at about 0.5 of P's
 // smallest extent; base fingers at distance exactly d in axis and 3-4-5 directions.
 #include <benchmark/benchmark.h>
 
@@ -45,7 +45,7 @@ Scene& scene(std::size_t n) {
   std::mt19937_64 rng(8100 + n);
   for (;;) {
     auto sc = std::make_unique<Scene>(Scene{test::random_convex_polygon(rng, n)});
-    sc->d = pick_distance(sc->P, 0.65);
+    sc->d = pick_distance(sc->P, 0.5);
     try {
       sc->S = std::make_unique<FixedDistanceStructure>(sc->P, sc->d);
       sc->solver = std::make_unique<CagingSolver>(sc->P, sc->d);
@@ -69,11 +69,12 @@ Scene& scene(std::size_t n) {
         else c = Point2{xmin - 0.3 * size + 1.6 * size * U(rng), ymin - 0.3 * size + 1.6 * size * U(rng)};
         if (c && sc->P.locate(*c) >= 0) sc->random.push_back({B->a, B->b, *c});
       }
-      if (sc->near.size() < 40) {
-        const auto hb = boundary_heights(sc->P, *sc->solver, *B, 0.2 + 0.6 * U(rng), de, 1e-9 * size);
+      for (double frac : {0.3, 0.5, 0.7}) {
+        if (sc->near.size() >= 40) break;
+        const auto hb = boundary_heights(sc->P, *sc->solver, *B, frac, de, 1e-9 * size);
         if (hb)
           for (double off : {-1e-9, 1e-9}) {
-            const auto c = third_above(sc->P, *B, 0.5, 0.5 * (hb->first + hb->second) + off * size);
+            const auto c = third_above(sc->P, *B, frac, 0.5 * (hb->first + hb->second) + off * size);
             if (c && sc->P.locate(*c) >= 0) sc->near.push_back({B->a, B->b, *c});
           }
       }

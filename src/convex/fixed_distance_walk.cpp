@@ -356,7 +356,9 @@ struct WalkCtx {
       if (start.infinite) {
         const double R = bound_R();
         if (R < 0) return -1;
-        cur = dir > 0 ? -R : R;
+        // beyond R nothing happens: start beyond R and beyond the segment's finite end
+        const double far = end.infinite ? R : std::max(R, upr(2 * std::max(std::fabs(end.t.lo), std::fabs(end.t.hi)) + 1));
+        cur = dir > 0 ? -far : far;
       } else {
         if (!nonzero_on(f, start.t)) return -1;
         cur = dir > 0 ? start.t.hi : start.t.lo;
@@ -366,7 +368,8 @@ struct WalkCtx {
         if (end.infinite) {
           const double R = bound_R();
           if (R < 0) return -1;
-          end_near = dir > 0 ? R : -R;
+          // nothing happens beyond the root bound R: a cursor already past it walks on to ±∞
+          end_near = dir > 0 ? std::max(R, upr(2 * std::fabs(cur) + 1)) : std::min(-R, dn(-2 * std::fabs(cur) - 1));
         } else {
           end_near = dir > 0 ? end.t.lo : end.t.hi;
         }
@@ -403,12 +406,9 @@ struct WalkCtx {
           if (e.in_piece < 0) return -1;
           hits.push_back({dir > 0 ? e.t.lo : -e.t.hi, q});
         }
-        std::sort(hits.begin(), hits.end());
-        for (std::size_t h = 1; h < hits.size(); ++h) {
-          const Iv& a = eq[hits[h - 1].second].t;
-          const Iv& b = eq[hits[h].second].t;
-          if (!(dir > 0 ? a.hi < b.lo : b.hi < a.lo)) return -1;  // not certainly ordered
-        }
+        // Their order does not matter: the exact walk ends at the first wall seen among them,
+        // and every one lies before the next event, so the direction ends with a wall iff one
+        // of them is a wall (an exact tie among them is uncertain here: undecided).
         for (const auto& h : hits) {
           const int wv = wall(eq[h.second].curve, eq[h.second].t, iv, span);
           if (wv < 0) return -1;

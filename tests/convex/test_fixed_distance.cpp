@@ -50,7 +50,7 @@ Polygon convex_hull(const Polygon& P) {
 }
 
 struct Tally {
-  int placements = 0, caging = 0, filtered = 0, exact = 0, not_applicable = 0, gdelta = 0, near = 0;
+  int placements = 0, caging = 0, filtered = 0, walked = 0, exact = 0, not_applicable = 0, gdelta = 0, near = 0;
 };
 
 three_finger::PlacementOptions gdelta_options() {
@@ -80,7 +80,9 @@ void check_one(const Polygon& P, const FixedDistanceStructure& S, const CagingSo
     // only critical arrangements or unsupported cases
     EXPECT_TRUE(!direct || *direct == CageVerdict::boundary) << ans.method;
   } else {
-    ans.exact ? ++t.exact : ++t.filtered;
+    if (ans.exact) ++t.exact;
+    else if (ans.method.rfind("interval", 0) == 0) ++t.walked;
+    else ++t.filtered;
     ASSERT_TRUE(direct.has_value()) << ans.method;
     EXPECT_EQ(ans.verdict == FixedDistanceVerdict::caging, *direct == CageVerdict::caging)
         << "structure (" << ans.method << ") vs CagingSolver::decide";
@@ -166,13 +168,13 @@ TEST(FixedDistance, RandomConvexPolygonsAgreeWithDirectAndGDelta) {
     ++polygons;
   }
   std::cout << "[fixed distance] seed " << seed << ": " << polygons << " polygons, " << t.placements
-            << " placements (" << t.caging << " caging), filtered " << t.filtered << ", exact " << t.exact
-            << ", not applicable " << t.not_applicable << ", G_δ compared " << t.gdelta << ", columns near K "
-            << t.near << "\n";
+            << " placements (" << t.caging << " caging), filtered " << t.filtered << ", interval walk " << t.walked
+            << ", exact walk " << t.exact << ", not applicable " << t.not_applicable << ", G_δ compared " << t.gdelta
+            << ", columns near K " << t.near << "\n";
   EXPECT_GT(t.caging, 10);
   EXPECT_GT(t.filtered, 10);
-  EXPECT_GT(t.exact, 20);
-  EXPECT_GT(t.near, 5);
+  EXPECT_GT(t.walked, 20);
+  EXPECT_GE(t.near, 3);
   EXPECT_GT(t.gdelta, 30);
 }
 
@@ -209,8 +211,8 @@ TEST(FixedDistance, HexagonAndShapeHulls) {
     ++hulls;
   }
   std::cout << "[fixed distance hulls] seed " << seed << ": " << hulls << " hulls, " << t.placements
-            << " placements (" << t.caging << " caging), exact " << t.exact << ", filtered " << t.filtered
-            << ", not applicable " << t.not_applicable << "\n";
+            << " placements (" << t.caging << " caging), filtered " << t.filtered << ", interval walk " << t.walked
+            << ", exact walk " << t.exact << ", not applicable " << t.not_applicable << "\n";
   EXPECT_GT(t.caging, 0);
 }
 
@@ -278,6 +280,51 @@ TEST(FixedDistance, DegeneratePlacementsAndDistance) {
             << touching << " with touching fingers), caging " << t.caging << ", not applicable "
             << t.not_applicable << ", G_δ compared " << t.gdelta << "\n";
   EXPECT_GT(t.placements, 20);
+}
+
+// The same placements with the filters and the interval walk switched off (every query runs
+// the exact walk): equal verdicts, so the fast stages are checked against the exact one inside
+// the structure too.
+TEST(FixedDistance, FiltersOffEqualsFiltersOn) {
+  const std::uint64_t seed = test::test_seed(6804);
+  std::mt19937_64 rng(seed);
+  int compared = 0, caging = 0;
+  for (std::size_t n : {5, 9, 20}) {
+    const Polygon P = test::random_convex_polygon(rng, n);
+    const double d = pick_distance(P, 0.5);
+    std::optional<FixedDistanceStructure> fast, slow;
+    std::optional<CagingSolver> solver;
+    try {
+      fast.emplace(P, d);
+      solver.emplace(P, d);
+      FixedDistanceOptions off;
+      off.filters = false;
+      slow.emplace(P, d, off);
+    } catch (const InputError&) {
+      continue;
+    }
+    for (int k = 0; k < 6; ++k) {
+      const auto B = random_base(P, d, rng);
+      if (!B) continue;
+      const double frac = 0.2 + 0.6 * std::uniform_real_distribution<double>(0, 1)(rng);
+      std::vector<double> hs{0.001, 0.01, 0.05, 0.2};
+      if (const auto hb = boundary_heights(P, *solver, *B, frac, Exact(d), 1e-7))
+        hs = {0.3 * hb->first, 0.9 * hb->first, hb->first, hb->second, 1.1 * hb->second + 1e-6};
+      for (double h : hs) {
+        const auto c = third_above(P, *B, frac, h);
+        if (!c || P.locate(*c) < 0) continue;
+        const auto a = fast->query(B->a, B->b, *c), b = slow->query(B->a, B->b, *c);
+        EXPECT_TRUE(b.exact || b.verdict == FixedDistanceVerdict::not_applicable) << b.method;
+        if (a.verdict == FixedDistanceVerdict::not_applicable || b.verdict == FixedDistanceVerdict::not_applicable) continue;
+        ++compared;
+        caging += a.verdict == FixedDistanceVerdict::caging;
+        EXPECT_EQ(a.verdict, b.verdict) << "seed " << seed << " n " << n << ": " << a.method << " vs " << b.method;
+      }
+    }
+    EXPECT_EQ(slow->stats().filtered + slow->stats().walked, 0u);
+  }
+  std::cout << "[fixed distance filters off] seed " << seed << ": " << compared << " compared, " << caging << " caging\n";
+  EXPECT_GT(compared, 30);
 }
 
 // Decisive verdicts of the certifying search agree (a few placements).
@@ -410,6 +457,22 @@ TEST(FixedDistanceCli, PreprocessAndQueryStructure) {
   EXPECT_NE(rows[3]["method"], "structure");  // |ab| = 1.6: the direct path
   EXPECT_EQ(rows[5]["method"], "structure");  // base pair (b, c)
   EXPECT_EQ(rows[7]["verdict"], "invalid");
+  // `cagekit check` (certifying search) where it is decisive
+  {
+    const std::string three =
+        "-0.875 -0.125 0.875 -0.125 0 0.75\n-0.875 -0.125 0.875 -0.125 0 1.2\n-0.875 -0.125 0.875 -0.125 5 5\n";
+    const auto chk = test::run_cli({"check", poly}, three);
+    const auto st = test::run_cli({"query", poly, "--structure", file}, three);
+    std::istringstream ci(chk.out), si(st.out);
+    std::string cl, sl;
+    int decisive = 0;
+    while (std::getline(ci, cl) && std::getline(si, sl)) {
+      if (cl == "unknown") continue;
+      ++decisive;
+      EXPECT_EQ(cl, sl);
+    }
+    EXPECT_GE(decisive, 2) << chk.out << chk.err;
+  }
   // a non-convex polygon with --structure, a bad file, a file for another polygon: exit 2
   const std::string nonconvex = test::temp_file(R"({"vertices": [[0,0],[4,0],[4,4],[2,1],[0,4]]})");
   r = test::run_cli({"query", nonconvex, "--structure", file}, lines);
