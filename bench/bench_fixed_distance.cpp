@@ -3,7 +3,7 @@
 // preprocessing time and file size vs n, query time vs n on a random and a near-boundary set of
 // placements (median per query, and how often the exact path ran), and the direct decisions
 // (CagingSolver::decide, three_finger::PlacementDecider = G_δ) on the same placements in the same
-// run. Random convex n-gons (tests/support), seed 8100 + n; d = 5 j / 16 at about 0.5 of P's
+// run. Random convex n-gons (tests/support), seed 8100 + n; d = 5 j / 16 at about 0.65 of P's
 // smallest extent; base fingers at distance exactly d in axis and 3-4-5 directions.
 #include <benchmark/benchmark.h>
 
@@ -45,7 +45,7 @@ Scene& scene(std::size_t n) {
   std::mt19937_64 rng(8100 + n);
   for (;;) {
     auto sc = std::make_unique<Scene>(Scene{test::random_convex_polygon(rng, n)});
-    sc->d = pick_distance(sc->P, 0.5);
+    sc->d = pick_distance(sc->P, 0.65);
     try {
       sc->S = std::make_unique<FixedDistanceStructure>(sc->P, sc->d);
       sc->solver = std::make_unique<CagingSolver>(sc->P, sc->d);
@@ -59,7 +59,7 @@ Scene& scene(std::size_t n) {
       xmin = std::min(xmin, v.x), xmax = std::max(xmax, v.x), ymin = std::min(ymin, v.y), ymax = std::max(ymax, v.y);
     const double size = std::max(xmax - xmin, ymax - ymin);
     const Exact de(sc->d);
-    for (int k = 0; k < 400 && (sc->random.size() < 200 || sc->near.size() < 40); ++k) {
+    for (int k = 0; k < 3000 && (sc->random.size() < 200 || (sc->near.size() < 40 && k < 600)); ++k) {
       const auto B = random_base(sc->P, sc->d, rng);
       if (!B) continue;
       // random set: half just above P (where caging placements are), half anywhere in the box

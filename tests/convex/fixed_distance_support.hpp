@@ -83,7 +83,10 @@ struct Base {
 
 // A base pair (a, b) in P's frame, |ab| = d exactly, outside P, whose segment crosses P, on a
 // chord shorter than d with a chord longer than d on the `up` side.
-inline std::optional<Base> random_base(const Polygon& P, double d, std::mt19937_64& rng) {
+// The base line's offset is drawn in [near0, near0 + span] of the way from P's end towards the
+// widest chord (closer to it: more caging placements).
+inline std::optional<Base> random_base(const Polygon& P, double d, std::mt19937_64& rng, double near0 = 0.1,
+                                       double span = 0.8) {
   std::uniform_real_distribution<double> U(0, 1);
   const auto& dirs = directions();
   for (int tries = 0; tries < 50; ++tries) {
@@ -102,7 +105,7 @@ inline std::optional<Base> random_base(const Polygon& P, double d, std::mt19937_
     if (best <= d * 1.02) continue;
     const bool widen_up = U(rng) < 0.5;
     const double s_end = widen_up ? smin : smax;
-    const double s = s_end + (sbest - s_end) * (0.1 + 0.8 * U(rng));
+    const double s = s_end + (sbest - s_end) * (near0 + span * U(rng));
     double lo, hi;
     if (!chord(P, u, s, lo, hi) || hi - lo >= d * 0.98) continue;
     const double slack = d - (hi - lo);
