@@ -10,21 +10,23 @@
 // the canonical placement q' (Lemma 6.3.2, Theorem 6.3.3), decided by the exact θ-walk of
 // Corollary 7.4.3 (caging_curve.hpp, CagingSolver::decide).
 //
-// What is preprocessed and what is filtered: the canonical space (events, intervals, triangular
-// edges) and the two-finger equilibrium curves of (P, d) are built once. A query first runs
-// floating-point filters with certified error bounds (Shewchuk's static bound for 2x2
-// determinants of double inputs; every comparison whose sign is not certain counts as "not
-// decided by the filter"), which prove NOT caging without any exact arithmetic when one of the
-// necessary conditions of Lemma 6.3.1 certainly fails:
-//   - one of the three segments ab, bc, ca misses the interior of P (P must meet all three sides
-//     of the triangle of the fingers: a separating line among P's edge lines and the segment's
-//     own line, by the separating axis theorem for convex sets);
-//   - the line through c perpendicular to ab misses P (c is then not vertically above P[q] in
-//     the thesis frame, whichever of the two base fingers is b1).
-// Every other query runs the exact decision. The verdict is therefore always exactly the one of
-// CagingSolver::decide; the filters only make the rejections cheap. The caging side and the
-// placements near the caging curve K are NOT sped up: their cost is the exact θ-walk (ms), not
-// the thesis's O(log n) point location in the caging regions of 𝒦, which is not built.
+// What is preprocessed and what is filtered (docs/convex.md, "Fixed base distance"): the
+// canonical space (events, intervals, triangular edges), the two-finger equilibrium curves and,
+// per canonical interval, the exact polynomials of P[θ] in t = tan(θ/2) rounded outwards to
+// intervals are built once. A query runs three stages, each certified:
+//   1. floating-point filters with Shewchuk's static error bound for 2x2 determinants of double
+//      inputs (a sign that is not certain counts as "not decided"), which prove NOT caging when a
+//      necessary condition of Lemma 6.3.1 (vertical enclosure) certainly fails: a side of the
+//      finger triangle misses int P, c is not vertically above P[q] in the normalized frame of
+//      section 6.1, or the vertically adjacent half-planes bound no triangle;
+//   2. when the same filters certify the enclosure: the θ-walk of Corollary 7.4.3 in interval
+//      arithmetic over the precomputed interval data (src/convex/fixed_distance_walk.hpp), which
+//      answers only when every sign and every order of events it uses is certain;
+//   3. otherwise the exact decision (CagingSolver::decide, GMP).
+// The verdict is therefore always exactly the one of CagingSolver::decide. The cost is O(n) for
+// the filters, O(log n) to locate the orientation among the events, plus O(walk length) interval
+// steps (the canonical intervals the θ-line of c crosses) — not the thesis's O(log n) point
+// location in the caging regions of 𝒦, which is not built.
 #pragma once
 
 #include <cstddef>
@@ -39,7 +41,7 @@
 namespace cagekit::convex {
 
 struct FixedDistanceOptions {
-  bool filters = true;  // the certified floating-point rejection filters (off: every query exact)
+  bool filters = true;  // the certified filters and the interval walk (off: every query runs the exact walk)
 };
 
 enum class FixedDistanceVerdict {
@@ -55,8 +57,8 @@ const char* to_string(FixedDistanceVerdict v);
 
 struct FixedDistanceAnswer {
   FixedDistanceVerdict verdict = FixedDistanceVerdict::not_applicable;
-  /// "filter: ..." (certified rejection) or "exact: theta-walk (Cor. 7.4.3)" or the reason for
-  /// not_applicable.
+  /// "filter (certified, Lemma 6.3.1): ...", "interval theta-walk (certified, Cor. 7.4.3)",
+  /// "exact: theta-walk (Thm 6.3.4, Cor. 7.4.3)", or the reason for not_applicable.
   std::string method;
   std::string reason;       // the exact decision's reason (walk ends), when it ran
   bool exact = false;       // the exact decision ran
@@ -72,10 +74,10 @@ struct FixedDistanceStats {
 
 /// The preprocessed structure for (P, d). P convex (InputError bad_parameter otherwise), d > 0
 /// finite; the general-position checks of CanonicalSpace apply (InputError unsupported).
-/// Build: O(n^2) event candidates sorted exactly + the equilibrium curves (see docs/convex.md,
-/// "Cost"). Query: O(n) certified filter operations; when they do not reject, the exact θ-walk
-/// (CagingSolver::decide: O(n^2) exact arithmetic for the base-line normalization and the
-/// enclosure plus the walk, about 1-6 ms at n = 8..64). Not thread-safe (counters).
+/// Build: O(n^2) event candidates sorted exactly, the equilibrium curves, O(n) exact polynomials
+/// per canonical interval (0.13 s at n = 32, 0.5 s at n = 64; docs/performance.md). Query: O(n)
+/// certified filter operations, then the interval θ-walk (O(log n) location + O(walk length)),
+/// the exact θ-walk only when a sign is uncertain. Not thread-safe (counters).
 class FixedDistanceStructure {
  public:
   FixedDistanceStructure(const Polygon& polygon, double d, const FixedDistanceOptions& options = {});
