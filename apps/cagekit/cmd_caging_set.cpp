@@ -103,7 +103,7 @@ nlohmann::json polyline_json(const std::vector<Point2>& pl) {
 // The full caging set: regions, faces, pieces, K(a, b), counts, timings.
 void run_caging_set(const Polygon& P, const Point2& a, const Point2& b, bool json,
                     bool with_polyline, double tolerance, const std::string& svg,
-                    double budget, bool merge_faces) {
+                    double budget, bool merge_faces, bool whole_curves) {
   PlacementOptions popt;
   popt.time_limit_seconds = budget;
   PlacementDecider decider(P, popt);
@@ -112,6 +112,7 @@ void run_caging_set(const Polygon& P, const Point2& a, const Point2& b, bool jso
   };
   CagingSetOptions copt;
   copt.merge_faces = merge_faces;
+  copt.curve_pieces = !whole_curves;
   const CagingSet cs = caging_set(P, a, b, oracle, copt);
   if (!svg.empty()) {
     render::Scene scene;
@@ -207,7 +208,9 @@ void run_caging_set(const Polygon& P, const Point2& a, const Point2& b, bool jso
                    {"oracle_calls", c.oracle_calls}, {"caging_faces", c.caging_faces},
                    {"undecided_faces", c.undecided_faces},
                    {"caging_curve_pieces", c.caging_curve_pieces},
-                   {"sample_lines", c.sample_lines}, {"faces_searched", c.faces_searched}};
+                   {"sample_lines", c.sample_lines}, {"faces_searched", c.faces_searched},
+                   {"supports_in_pieces", c.supports_in_pieces}, {"supports_whole", c.supports_whole},
+                   {"piece_arcs_kept", c.piece_arcs_kept}, {"piece_arcs_dropped", c.piece_arcs_dropped}};
     const auto& t = cs.timings;
     j["timings_ms"] = {{"curves", 1e3 * t.curves}, {"arrangement", 1e3 * t.arrangement},
                        {"samples", 1e3 * t.samples}, {"polylines", 1e3 * t.polylines},
@@ -261,6 +264,10 @@ void add_caging_set_command(CLI::App& app) {
                 "ask one label per region of faces merged across arcs that carry no equilibrium piece "
                 "(fewer labels; the merge test uses double-precision polylines with a margin, "
                 "docs/three-finger.md) instead of one exact label per face");
+  auto whole_curves = std::make_shared<bool>(false);
+  sub->add_flag("--whole-curves", *whole_curves,
+                "insert the whole circles and limaçons instead of only their valid pieces (the earlier, "
+                "slower arrangement; same caging set)");
   sub->add_flag("--no-polyline", *no_polyline, "omit the drawing polylines from the JSON");
   sub->add_option("--tolerance", *tol, "polyline chordal tolerance (default: diagonal/2000)");
   sub->add_option("--svg", *svg, "write a drawing of P, the base fingers and the curves (SVG)");
@@ -281,7 +288,7 @@ void add_caging_set_command(CLI::App& app) {
     }
     if (!*curves_only) {
       const double tolerance = *tol > 0 ? *tol : P.bbox().diagonal() / 2000;
-      run_caging_set(P, a, b, *json, !*no_polyline, tolerance, *svg, *budget, *merge);
+      run_caging_set(P, a, b, *json, !*no_polyline, tolerance, *svg, *budget, *merge, *whole_curves);
       exit_code_slot() = kExitOk;
       return;
     }

@@ -18,6 +18,7 @@
 #include <ctime>
 #include <cmath>
 #include <climits>
+#include <functional>
 #include <map>
 #include <numeric>
 #include <optional>
@@ -260,6 +261,114 @@ std::pair<double, double> bounds_of(const Alg& a) {
           std::nextafter(CGAL::to_double(a.high()), INFINITY)};
 }
 
+// The covered part of a bounded curve (ArrInput::Kind::curve_pieces). Exact throughout: the
+// x-monotone arcs of the whole real curve (CGAL's make_x_monotone: they end at the curve's
+// x-extreme and singular points) are split at the cut points lying in their interior; arcs
+// meeting at a point that is neither a cut point nor met by more than two arc ends are joined
+// into chains (union-find), so a chain is a connected part of the curve with no cut point and no
+// node inside. Whether a chain is covered can only change at a cut point, so one sample on it
+// decides it; the caller's samples are located exactly (x-range, then compare_y_at_x = EQUAL).
+// A chain is dropped only when some sample on it says "not covered" and none says "covered".
+std::vector<XCurve> covered_pieces(const Curve& cv, const ArrInput& in, ArrResult& res) {
+  std::vector<XCurve> arcs;
+  {
+    std::vector<boost::variant<Point, XCurve>> parts;
+    traits().make_x_monotone_2_object()(cv, std::back_inserter(parts));
+    for (auto& part : parts)
+      if (const XCurve* xc = boost::get<XCurve>(&part)) arcs.push_back(*xc);
+  }
+  const auto equal = traits().equal_2_object();
+  const auto cmp_y = traits().compare_y_at_x_2_object();
+  const auto split = traits().split_2_object();
+  auto on_arc = [&](const Point& p, const XCurve& xc) {
+    return !xc.is_vertical() && xc.is_in_x_range(p.x()) && cmp_y(p, xc) == CGAL::EQUAL;
+  };
+  auto is_end = [&](const Point& p, const XCurve& xc) {
+    return equal(p, xc.curve_end(CGAL::ARR_MIN_END)) || equal(p, xc.curve_end(CGAL::ARR_MAX_END));
+  };
+  std::vector<Point> cuts;
+  for (const QPoint& c : in.cuts) cuts.push_back(to_point(c));
+  for (const Point& c : cuts) {
+    std::vector<XCurve> next;
+    next.reserve(arcs.size() + 1);
+    for (const XCurve& xc : arcs) {
+      if (on_arc(c, xc) && !is_end(c, xc)) {
+        XCurve l, r;
+        split(xc, c, l, r);
+        next.push_back(l);
+        next.push_back(r);
+      } else {
+        next.push_back(xc);
+      }
+    }
+    arcs.swap(next);
+  }
+  // Chains: join arcs at shared end points that are not cuts and have exactly two arc ends.
+  const std::size_t m = arcs.size();
+  std::vector<std::size_t> parent(m);
+  std::iota(parent.begin(), parent.end(), 0);
+  std::function<std::size_t(std::size_t)> find = [&](std::size_t x) {
+    return parent[x] == x ? x : parent[x] = find(parent[x]);
+  };
+  struct End {
+    Point p;
+    std::vector<std::size_t> arcs;
+  };
+  std::vector<End> ends;
+  for (std::size_t i = 0; i < m; ++i)
+    for (auto ce : {CGAL::ARR_MIN_END, CGAL::ARR_MAX_END}) {
+      const Point p = arcs[i].curve_end(ce);
+      bool found = false;
+      for (End& e : ends)
+        if (equal(e.p, p)) {
+          e.arcs.push_back(i);
+          found = true;
+          break;
+        }
+      if (!found) ends.push_back({p, {i}});
+    }
+  for (const End& e : ends) {
+    if (e.arcs.size() != 2) continue;
+    bool cut = false;
+    for (const Point& c : cuts)
+      if (equal(c, e.p)) {
+        cut = true;
+        break;
+      }
+    if (!cut) parent[find(e.arcs[0])] = find(e.arcs[1]);
+  }
+  // 0: unsampled, 1: covered, 2: not covered, 3: conflicting.
+  std::vector<int> state(m, 0);
+  for (const auto& [z, covered] : in.samples) {
+    const Point Z = to_point(z);
+    for (std::size_t i = 0; i < m; ++i) {
+      if (!on_arc(Z, arcs[i]) || is_end(Z, arcs[i])) continue;
+      int& st = state[find(i)];
+      const int v = covered ? 1 : 2;
+      st = st == 0 ? v : (st == v ? v : 3);
+      break;
+    }
+  }
+  std::vector<XCurve> out;
+  std::vector<char> counted(m, 0);
+  for (std::size_t i = 0; i < m; ++i) {
+    const std::size_t r = find(i);
+    const int st = state[r];
+    if (!counted[r]) {
+      counted[r] = 1;
+      if (st == 0) ++res.piece_chains_unsampled;
+      if (st == 3) ++res.piece_chains_conflicting;
+    }
+    if (st == 2) {
+      ++res.piece_arcs_dropped;
+      continue;
+    }
+    ++res.piece_arcs_kept;
+    out.push_back(arcs[i]);
+  }
+  return out;
+}
+
 }  // namespace
 
 ArrResult build_arrangement(const std::vector<ArrInput>& inputs, const ArrOptions& options) {
@@ -277,6 +386,14 @@ ArrResult build_arrangement(const std::vector<ArrInput>& inputs, const ArrOption
   };
   for (const ArrInput& in : inputs) {
     const Curve cv = curve_of(to_cgal(in.poly));
+    if (in.kind == ArrInput::Kind::curve_pieces) {
+      std::vector<XCurve> arcs = covered_pieces(cv, in, res);
+      for (auto& xc : arcs) {
+        xcurves.push_back(xc);
+        note(xc.curve(), in.tag, in.poly);
+      }
+      continue;
+    }
     if (in.kind == ArrInput::Kind::whole_curve) {
       std::vector<boost::variant<Point, XCurve>> parts;
       traits().make_x_monotone_2_object()(cv, std::back_inserter(parts));

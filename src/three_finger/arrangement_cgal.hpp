@@ -49,10 +49,17 @@ struct ArrInput {
     line_piece,      // the part of one line of `poly` between p and q (no singular point of
                      // `poly` strictly inside: the caller splits at the conjugate crossing)
     polygon_edge,    // a rational segment p q of ∂P (poly unused)
+    curve_pieces,    // the covered part of the (bounded) real curve of `poly`: the curve is cut
+                     // at `cuts` (exact points on it); a chain of the cut curve (a maximal
+                     // connected part without a cut point or a singular point inside) is kept
+                     // unless a sample of `samples` lies on it with covered = false and none
+                     // with covered = true (unsampled and conflicting chains are kept)
   };
   Kind kind = Kind::whole_curve;
   IntPoly2 poly;
   QPoint p, q;
+  std::vector<QPoint> cuts;                         // curve_pieces only
+  std::vector<std::pair<QPoint, bool>> samples;     // curve_pieces only: (point, covered)
   long tag = -1;  // the caller's id, returned on every arrangement edge the input covers
 };
 
@@ -100,6 +107,10 @@ struct ArrResult {
   /// Sample phase: vertical lines cut (one exact point per crossing edge), lines skipped (every
   /// face on them already sampled), faces left to the per-face nearest-edge search.
   std::size_t slab_lines = 0, slab_lines_skipped = 0, faces_searched = 0;
+  /// curve_pieces inputs: x-monotone arcs (after cutting) kept / dropped, and chains kept
+  /// because no sample decided them (unsampled) or samples disagreed (conflicting).
+  std::size_t piece_arcs_kept = 0, piece_arcs_dropped = 0, piece_chains_unsampled = 0,
+              piece_chains_conflicting = 0;
   double seconds_build = 0, seconds_samples = 0, seconds_polylines = 0;
 };
 

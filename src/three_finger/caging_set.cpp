@@ -10,7 +10,9 @@
 #include <cmath>
 #include <map>
 #include <numeric>
+#include <optional>
 #include <sstream>
+#include <stdexcept>
 
 #include "cagekit/geometry/errors.hpp"
 #include "cagekit/three_finger/placement.hpp"
@@ -161,6 +163,266 @@ double polyline_dist(const Point2& p, const std::vector<Point2>& pl) {
   return best;
 }
 
+// ---------------------------------------------------------------------------------------------
+// Valid pieces of circles and limaçons (CagingSetOptions::curve_pieces).
+//
+// Why the caging set does not change. By Theorem 5.2.1 the boundary of C(a, b) off ∂P consists
+// of points c at which (a, b, c) is an equilibrium grasp that exists, i.e. of points of the
+// images c(I) of the curves' valid parameter intervals I (E_P(a, b) is exactly that union). An
+// arc of a whole circle / limaçon outside every c(I) is therefore never on ∂C(a, b): the two
+// faces it separates in the finer arrangement lie in one face of the coarser one and have the
+// same label. Dropping such arcs only merges faces of equal label; every face of the coarser
+// arrangement is still labelled by the sound oracle (G_δ) at an exact interior point, so the
+// labels stay exact. The only risk is dropping an arc that IS in some c(I): every such decision
+// below is exact, and whatever cannot be decided exactly is kept (an extra arc only splits a
+// face into faces of equal label).
+//
+// Polar parametrization. A circle (centre C, radius² R²) is z(e) = C + R e for unit e; a
+// limaçon (pole s, circle (O, l²), k²) is z(e) = s + ρ(e) e with ρ(e) = 2 (O - s).e + k,
+// ρ of either sign (the polar equation r = 2 l cos φ + k traces the whole curve once). For a
+// rational unit e, z(e) is exact in Q(√R²)² or Q(√k²)². The polar direction of a point z of
+// the curve is u(z) = z - C (circle), u(z) = sign(|X|² - 2 (O - s).X) X with X = z - s
+// (limaçon: |X|² - 2 (O - s).X = ρ k, so the sign is that of ρ; undefined at the pole).
+//
+// The families move along their supports by a rigid rotation of constant rate κ: the circles
+// of 1(a)-(c) and 2(c) rotate with the part (κ = ±1 about their centre), Γ carries the image t'
+// of the apex at twice the rate (κ = ±2, inscribed angles), a limaçon point lies on the line
+// s t', whose polar angle about s turns with the part (κ = ±1, inscribed angles). So c(I) is
+// the polar arc from u(c(lo)) to u(c(hi)), counterclockwise when κ > 0, of angle |κ| |I|.
+// The sign of κ and |κ| |I| are read from the double evaluation of the family at 65 points
+// and accepted only if every step has the same rate ±1 or ±2 to 1e-6 and the double end points
+// match the exact ones; |κ| |I| ≥ 2π - 1e-6 means the whole curve. Otherwise the support is
+// inserted whole (conservative).
+//
+// With the exact end directions sorted counterclockwise (exact comparisons in
+// Q(√D1, √D2)), the gaps between consecutive ones are each covered or not (combinatorics); a
+// rational direction strictly inside each gap (verified exactly) gives an exact sample point
+// z(e) with that verdict, and the arrangement layer drops a chain of the cut curve only when
+// its samples say "not covered" (arrangement_cgal.cpp, covered_pieces).
+
+Exact field_of(const QPoint& p) {
+  if (!p.x.is_rational()) return p.x.radicand();
+  return p.y.radicand();
+}
+
+// Exact sign of sum_i s_i a_i b_i with every a_i in Q(√D1), every b_i in Q(√D2): writing the
+// sum as X + Y √D2 with X, Y in Q(√D1), the sign is decided by one squaring.
+struct Term {
+  int s;
+  const QuadNum* a;
+  const QuadNum* b;
+};
+int sign_products(std::initializer_list<Term> terms, const Exact& D1, const Exact& D2) {
+  Exact x0 = 0, x1 = 0, y0 = 0, y1 = 0;
+  for (const Term& t : terms) {
+    if (!t.a->is_rational() && t.a->radicand() != D1) throw std::logic_error("sign_products: field");
+    if (!t.b->is_rational() && t.b->radicand() != D2) throw std::logic_error("sign_products: field");
+    const Exact &al = t.a->alpha(), &be = t.a->beta(), &ga = t.b->alpha(), &de = t.b->beta();
+    x0 += t.s * al * ga;
+    x1 += t.s * be * ga;
+    y0 += t.s * al * de;
+    y1 += t.s * be * de;
+  }
+  const QuadNum X(x0, x1, D1), Y(y0, y1, D1);
+  const int sx = X.sign(), sy = D2 == 0 ? 0 : Y.sign();
+  if (sy == 0) return sx;
+  if (sx == 0) return sy;
+  if (sx == sy) return sx;
+  return sx * (X * X - Y * Y * QuadNum(D2)).sign();
+}
+int cross_sign(const QPoint& u, const QPoint& w) {
+  return sign_products({{1, &u.x, &w.y}, {-1, &u.y, &w.x}}, field_of(u), field_of(w));
+}
+int dot_sign(const QPoint& u, const QPoint& w) {
+  return sign_products({{1, &u.x, &w.x}, {1, &u.y, &w.y}}, field_of(u), field_of(w));
+}
+int half_of(const QPoint& u) {  // 0: polar angle in [0, π), 1: in [π, 2π)
+  const int sy = u.y.sign();
+  return (sy > 0 || (sy == 0 && u.x.sign() > 0)) ? 0 : 1;
+}
+bool angle_less(const QPoint& u, const QPoint& w) {
+  const int hu = half_of(u), hw = half_of(w);
+  if (hu != hw) return hu < hw;
+  return cross_sign(u, w) > 0;
+}
+bool same_direction(const QPoint& u, const QPoint& w) {
+  return cross_sign(u, w) == 0 && dot_sign(u, w) > 0;
+}
+// e strictly inside the counterclockwise arc from u to w (u != w as directions).
+bool strictly_between(const QPoint& u, const QPoint& e, const QPoint& w) {
+  const int uw = cross_sign(u, w);
+  if (uw > 0) return cross_sign(u, e) > 0 && cross_sign(e, w) > 0;
+  if (uw < 0) return !(cross_sign(w, e) >= 0 && cross_sign(e, u) >= 0);
+  return cross_sign(u, e) > 0;  // w = -u: the half-plane left of u
+}
+// A rational unit vector at about the angle phi.
+QPoint rational_unit(double phi) {
+  phi = std::remainder(phi, 2 * M_PI);
+  bool neg = false;
+  if (std::fabs(phi) > M_PI / 2) {
+    phi = phi > 0 ? phi - M_PI : phi + M_PI;
+    neg = true;
+  }
+  const Exact m(std::tan(phi / 2));
+  const Exact den = 1 + m * m;
+  Exact ex = (1 - m * m) / den, ey = 2 * m / den;
+  if (neg) ex = -ex, ey = -ey;
+  return QPoint(QuadNum(ex), QuadNum(ey));
+}
+
+struct PolarSupport {
+  bool limacon = false;
+  ExactPoint2 C;  // circle centre, or the limaçon's pole s
+  Exact R2;       // circle: radius²
+  ExactPoint2 O;  // limaçon: the circle's centre
+  Exact k2;       // limaçon: k²
+
+  static std::optional<PolarSupport> of(const EquilibriumCurve& c) {
+    PolarSupport p;
+    if (c.circle) {
+      p.C = c.circle->center;
+      p.R2 = c.circle->radius2;
+      return p;
+    }
+    if (c.limacon) {
+      p.limacon = true;
+      p.C = c.limacon->pole;
+      p.O = c.limacon->circle_center;
+      p.k2 = c.limacon->k2;
+      return p;
+    }
+    return std::nullopt;
+  }
+  bool operator==(const PolarSupport& q) const {
+    if (limacon != q.limacon || C.x != q.C.x || C.y != q.C.y) return false;
+    if (!limacon) return R2 == q.R2;
+    return O.x == q.O.x && O.y == q.O.y && k2 == q.k2;
+  }
+  // Exact polar direction of a point of the curve; nullopt at the pole.
+  std::optional<QPoint> direction(const QPoint& z) const {
+    const QPoint X(z.x - QuadNum(C.x), z.y - QuadNum(C.y));
+    if (!limacon) return X;
+    const QPoint W(QuadNum(O.x - C.x), QuadNum(O.y - C.y));
+    const int sg = (dot(X, X) - QuadNum(2) * dot(W, X)).sign();
+    if (sg == 0) return std::nullopt;
+    return sg > 0 ? X : QPoint(-X.x, -X.y);
+  }
+  double angle(const Point2& z) const {  // the same in double
+    double x = z.x - C.x.get_d(), y = z.y - C.y.get_d();
+    if (limacon) {
+      const double wx = O.x.get_d() - C.x.get_d(), wy = O.y.get_d() - C.y.get_d();
+      if (x * x + y * y - 2 * (wx * x + wy * y) < 0) x = -x, y = -y;
+    }
+    return std::atan2(y, x);
+  }
+  // The exact point at a rational unit direction e; nullopt at the pole.
+  std::optional<QPoint> at(const QPoint& e) const {
+    const Exact ex = e.x.alpha(), ey = e.y.alpha();
+    if (!limacon) return QPoint(QuadNum(C.x, ex, R2), QuadNum(C.y, ey, R2));
+    const Exact w = 2 * ((O.x - C.x) * ex + (O.y - C.y) * ey);
+    const QuadNum rho = QuadNum(w, 1, k2);
+    if (rho.sign() == 0) return std::nullopt;
+    return QPoint(QuadNum(C.x) + rho * QuadNum(ex), QuadNum(C.y) + rho * QuadNum(ey));
+  }
+};
+
+// The coverage of one circle / limaçon support by its curves: the cut points and one sample per
+// gap. nullopt: not certified (insert the whole curve).
+struct Coverage {
+  std::vector<QPoint> cuts;
+  std::vector<std::pair<QPoint, bool>> samples;
+};
+std::optional<Coverage> support_coverage(const std::vector<const EquilibriumCurve*>& curves,
+                                         double diag) {
+  if (curves.empty()) return std::nullopt;
+  const auto polar = PolarSupport::of(*curves.front());
+  if (!polar) return std::nullopt;
+  struct Arc {
+    QPoint from, to;  // counterclockwise polar arc
+  };
+  std::vector<Arc> arcs;
+  Coverage cov;
+  for (const EquilibriumCurve* c : curves) {
+    const auto pc = PolarSupport::of(*c);
+    if (!pc || !(*pc == *polar)) return std::nullopt;
+    if (c->parameter.kind != ParameterKind::direction || c->parameter.full_circle) return std::nullopt;
+    const auto z0 = c->end_point(false), z1 = c->end_point(true);
+    if (!z0 || !z1) return std::nullopt;
+    const double lo = c->parameter.lo, hi = c->parameter.hi;
+    if (!(hi > lo) || !c->evaluate) return std::nullopt;
+    // Rate and orientation from the double evaluation (see above).
+    constexpr int kSteps = 64;
+    double prev = 0, rate = 0;
+    Point2 first{}, last{};
+    for (int j = 0; j <= kSteps; ++j) {
+      const double t = j == kSteps ? hi : lo + (hi - lo) * j / kSteps;
+      const auto g = c->evaluate(t);
+      if (!g) return std::nullopt;
+      const double ang = polar->angle(g->c);
+      if (j == 0) first = g->c;
+      if (j == kSteps) last = g->c;
+      if (j > 0) {
+        const double dt = j == kSteps ? hi - (lo + (hi - lo) * (kSteps - 1) / kSteps) : (hi - lo) / kSteps;
+        const double r = std::remainder(ang - prev, 2 * M_PI) / dt;
+        if (j == 1) {
+          rate = std::round(r);
+          if (!(std::fabs(rate) == 1 || std::fabs(rate) == 2)) return std::nullopt;
+        }
+        if (std::fabs(r - rate) > 1e-6) return std::nullopt;
+      }
+      prev = ang;
+    }
+    const Point2 e0 = z0->to_double(), e1 = z1->to_double();
+    if (std::hypot(e0.x - first.x, e0.y - first.y) > 1e-7 * diag ||
+        std::hypot(e1.x - last.x, e1.y - last.y) > 1e-7 * diag)
+      return std::nullopt;
+    if (std::fabs(rate) * (hi - lo) >= 2 * M_PI - 1e-6) return std::nullopt;  // whole curve
+    auto u0 = polar->direction(*z0), u1 = polar->direction(*z1);
+    if (!u0 || !u1) return std::nullopt;  // an end point at the pole
+    if (same_direction(*u0, *u1)) return std::nullopt;
+    arcs.push_back(rate > 0 ? Arc{*u0, *u1} : Arc{*u1, *u0});
+    cov.cuts.push_back(*z0);
+    cov.cuts.push_back(*z1);
+  }
+  // Stops: the distinct end directions, counterclockwise from polar angle 0.
+  std::vector<QPoint> stops;
+  for (const Arc& a : arcs)
+    for (const QPoint* u : {&a.from, &a.to}) {
+      bool dup = false;
+      for (const QPoint& s : stops)
+        if (same_direction(s, *u)) {
+          dup = true;
+          break;
+        }
+      if (!dup) stops.push_back(*u);
+    }
+  std::sort(stops.begin(), stops.end(), angle_less);
+  const std::size_t m = stops.size();
+  auto index_of = [&](const QPoint& u) {
+    for (std::size_t i = 0; i < m; ++i)
+      if (same_direction(stops[i], u)) return i;
+    throw std::logic_error("support_coverage: stop not found");
+  };
+  std::vector<char> covered(m, 0);  // gap i: from stops[i] to stops[i + 1] (cyclic)
+  for (const Arc& a : arcs) {
+    const std::size_t i0 = index_of(a.from), i1 = index_of(a.to);
+    for (std::size_t i = i0; i != i1; i = (i + 1) % m) covered[i] = 1;
+  }
+  for (std::size_t i = 0; i < m; ++i) {
+    const QPoint &u = stops[i], &w = stops[(i + 1) % m];
+    const Point2 ud = u.to_double(), wd = w.to_double();
+    const double au = std::atan2(ud.y, ud.x);
+    double aw = std::atan2(wd.y, wd.x);
+    while (aw <= au) aw += 2 * M_PI;
+    const QPoint e = rational_unit(0.5 * (au + aw));
+    if (!strictly_between(u, e, w)) continue;  // gap too thin: its chain stays (unsampled)
+    const auto z = polar->at(e);
+    if (!z) continue;
+    cov.samples.emplace_back(*z, covered[i] != 0);
+  }
+  return cov;
+}
+
 struct UnionFind {
   std::vector<std::size_t> p;
   explicit UnionFind(std::size_t n) : p(n) { std::iota(p.begin(), p.end(), 0); }
@@ -196,6 +458,7 @@ CagingSet caging_set(const Polygon& P, const Point2& a, const Point2& b,
   std::vector<detail::ArrInput> inputs;
   std::vector<std::vector<Point2>> curve_poly(out.curves.size());
   std::map<std::string, bool> piece_seen;
+  std::vector<detail::IntPoly2> support_poly;
   for (std::size_t i = 0; i < out.curves.size(); ++i) {
     const EquilibriumCurve& c = out.curves[i];
     curve_poly[i] = c.polyline(tol);
@@ -213,13 +476,7 @@ CagingSet caging_set(const Polygon& P, const Point2& a, const Point2& b,
       s.whole_curve = !c.segment.has_value();
       s.equation = key + " = 0";
       out.supports.push_back(s);
-      if (s.whole_curve) {
-        detail::ArrInput in;
-        in.kind = detail::ArrInput::Kind::whole_curve;
-        in.poly = g;
-        in.tag = static_cast<long>(it->second);
-        inputs.push_back(std::move(in));
-      }
+      support_poly.push_back(g);
     }
     support_of_curve[i] = it->second;
     out.supports[it->second].curves.push_back(i);
@@ -248,6 +505,27 @@ CagingSet caging_set(const Polygon& P, const Point2& a, const Point2& b,
         inputs.push_back(std::move(in));
       }
     }
+  }
+  // Circles and limaçons: the covered pieces (certified), else the whole curve.
+  for (std::size_t si = 0; si < out.supports.size(); ++si) {
+    CurveSupport& s = out.supports[si];
+    if (!s.whole_curve) continue;  // segments: inserted above
+    detail::ArrInput in;
+    in.kind = detail::ArrInput::Kind::whole_curve;
+    in.poly = support_poly[si];
+    in.tag = static_cast<long>(si);
+    if (options.curve_pieces) {
+      std::vector<const EquilibriumCurve*> cs;
+      for (std::size_t ci : s.curves) cs.push_back(&out.curves[ci]);
+      if (auto cov = support_coverage(cs, diag)) {
+        in.kind = detail::ArrInput::Kind::curve_pieces;
+        in.cuts = std::move(cov->cuts);
+        in.samples = std::move(cov->samples);
+        s.whole_curve = false;
+      }
+    }
+    ++(s.whole_curve ? out.counts.supports_whole : out.counts.supports_in_pieces);
+    inputs.push_back(std::move(in));
   }
   // ∂P: tags -1 - edge index.
   const std::size_t n = P.size();
@@ -280,6 +558,8 @@ CagingSet caging_set(const Polygon& P, const Point2& a, const Point2& b,
   out.counts.sample_lines = arr.slab_lines;
   out.counts.sample_lines_skipped = arr.slab_lines_skipped;
   out.counts.faces_searched = arr.faces_searched;
+  out.counts.piece_arcs_kept = arr.piece_arcs_kept;
+  out.counts.piece_arcs_dropped = arr.piece_arcs_dropped;
   (void)t_arr;
 
   // Edges: which polygon edge / support / curves; mergeable or not.
@@ -303,7 +583,8 @@ CagingSet caging_set(const Polygon& P, const Point2& a, const Point2& b,
       }
       pc.support = tag;
       const CurveSupport& s = out.supports[static_cast<std::size_t>(tag)];
-      if (!s.whole_curve) covered_maybe = true;  // segment pieces are inserted exactly
+      // Segment pieces and covered arcs are inserted exactly: never merged across.
+      if (!s.whole_curve) covered_maybe = true;
       for (std::size_t ci : s.curves) {
         const double dd = polyline_dist(E.midpoint, curve_poly[ci]);
         if (dd <= 10 * tol) pc.curves.push_back(ci);

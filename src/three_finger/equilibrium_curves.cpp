@@ -83,6 +83,22 @@ std::vector<Point2> EquilibriumCurve::polyline(double tolerance) const {
   return out;
 }
 
+QPoint direction_vector(const DirectionRoot& r, const Exact& d2) {
+  const Exact c2 = r.cx * r.cx + r.cy * r.cy;
+  const Exact disc = d2 * c2 - r.c0 * r.c0;
+  const Exact br(r.branch);
+  return QPoint(QuadNum(-r.c0 * r.cx / c2, -br * r.cy / c2, disc),
+                QuadNum(-r.c0 * r.cy / c2, br * r.cx / c2, disc));
+}
+
+std::optional<QPoint> EquilibriumCurve::end_point(bool hi) const {
+  if (parameter.kind != ParameterKind::direction || parameter.full_circle || !place_exact)
+    return std::nullopt;
+  const auto& root = hi ? parameter.hi_root : parameter.lo_root;
+  if (!root) return std::nullopt;
+  return place_exact(direction_vector(*root, base_distance2));
+}
+
 namespace {
 
 constexpr double kTwoPi = 2 * std::numbers::pi;
@@ -442,6 +458,7 @@ struct Scene {
       c.parameter.full_circle = arc.full;
       c.parameter.lo_root = arc.lo_root;
       c.parameter.hi_root = arc.hi_root;
+      c.base_distance2 = d2;
       curves.push_back(std::move(c));
     }
   }
@@ -488,6 +505,14 @@ struct Scene {
                                    (r.x - x.x) * (r.x - x.x) + (r.y - x.y) * (r.y - x.y)};
       const Point2 xd = todbl(x), rd = todbl(r);
       const double sd = s.get_d();
+      {
+        // r - p: p = x (finger a involved) or p = x - v (finger b involved, q = x).
+        const QP rx = rat(r.x - x.x, r.y - x.y);
+        const bool a_involved = involved == 0;
+        proto.place_exact = [this, rx, a_involved](const QP& v) {
+          return place_exact(v, a_involved ? rx : rx + v);
+        };
+      }
       proto.evaluate = [this, xd, rd, sd](double th) -> std::optional<GraspSample> {
         const Point2 v = dir(th);
         GraspSample g;
@@ -535,6 +560,14 @@ struct Scene {
       proto.circle = CircleSupport{involved == 0 ? ea : eb, off.x * off.x + off.y * off.y};
       const Point2 x0d = todbl(x0), x1d = todbl(x1), offd = todbl(off);
       const double sd = s.get_d();
+      {
+        // r - p = off (finger a on the sliding edge) or off + v (finger b there, p = x - v).
+        const QP offq = rat(off.x, off.y);
+        const bool a_involved = involved == 0;
+        proto.place_exact = [this, offq, a_involved](const QP& v) {
+          return place_exact(v, a_involved ? offq : offq + v);
+        };
+      }
       proto.evaluate = [this, x0d, x1d, offd, sd](double th) -> std::optional<GraspSample> {
         const Point2 v = dir(th);
         // Any position of the sliding pair whose free finger is in F (drawing and tests).
@@ -952,6 +985,10 @@ struct Scene {
         proto.limacon = LimaconSupport{on_gamma(W), O, R2, W.x * W.x + W.y * W.y};
       }
       const Point2 wd = todbl(poly.V[j]);
+      {
+        const QP Vj = rat(poly.V[j].x, poly.V[j].y);
+        proto.place_exact = [this, p, Vj](const QP& v) { return place_exact(v, Vj - p.at(v)); };
+      }
       proto.evaluate = [this, frame, wd](double th) -> std::optional<GraspSample> {
         GraspSample gs;
         frame(th, gs.p, gs.q);
@@ -1004,6 +1041,7 @@ struct Scene {
       // Centre: O - e^{2 i gamma}(a - O), gamma = angle(U_k, N_m); radius = dist(t, line m).
       const ExactPoint2 G = on_gamma(Nm);
       proto.circle = CircleSupport{ExactPoint2(2 * O.x - G.x, 2 * O.y - G.y), h * h / nm2};
+      proto.place_exact = [this, p, r](const QP& v) { return place_exact(v, r.at(v) - p.at(v)); };
       const Point2 vmd = todbl(Vm), nmd = todbl(Nm), ukd2 = ukd, uld2 = uld;
       proto.evaluate = [this, frame, vmd, nmd, ukd2, uld2](double th) -> std::optional<GraspSample> {
         GraspSample gs;
@@ -1159,6 +1197,10 @@ std::vector<EquilibriumCurve> equilibrium_curves(const Polygon& P, const Point2&
   for (EquilibriumCurve& c : out) {
     auto f = std::move(c.evaluate);
     c.evaluate = [scene, f](double t) { return f(t); };
+    if (c.place_exact) {
+      auto g = std::move(c.place_exact);
+      c.place_exact = [scene, g](const QPoint& v) { return g(v); };
+    }
   }
   return out;
 }

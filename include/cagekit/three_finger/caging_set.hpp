@@ -60,7 +60,8 @@ struct ArrangementPiece {
 /// The distinct supporting curves of E_P(a, b) given to the arrangement.
 struct CurveSupport {
   CurveType type = CurveType::circular_arc;
-  bool whole_curve = true;       // circles, limaçons: the whole curve; segments: the pieces
+  bool whole_curve = true;       // inserted as the whole curve (circles, limaçons without
+                                 // curve_pieces); false: pieces (segments; covered arcs)
   std::string equation;          // integer polynomial, "sum c x^i y^j = 0"
   std::vector<std::size_t> curves;  // the equilibrium curves on it
 };
@@ -98,6 +99,10 @@ struct CagingSetCounts {
   /// Interior points (docs/three-finger.md, step 4): vertical lines cut, lines skipped (all
   /// their faces already had points), faces left to the per-face nearest-edge search.
   std::size_t sample_lines = 0, sample_lines_skipped = 0, faces_searched = 0;
+  /// curve_pieces: circle / limaçon supports inserted as pieces, or whole (option off, or the
+  /// coverage was not certified: see docs), and the x-monotone arcs kept / dropped.
+  std::size_t supports_in_pieces = 0, supports_whole = 0, piece_arcs_kept = 0,
+              piece_arcs_dropped = 0;
 };
 
 /// Thread CPU seconds per phase ("polylines" includes the vertex approximations and strings).
@@ -135,6 +140,11 @@ struct CagingSetOptions {
   /// nearest-edge search per face (slower; the reference the tests compare against). Both
   /// are exact, so the labels agree; only where in a face the point lies differs.
   bool shared_sample_lines = true;
+  /// Insert only the valid pieces of the circles and limaçons (the images of the curves'
+  /// direction intervals, cut at their exact end points; docs/three-finger.md, step 2). false:
+  /// the whole real curves (the earlier method: more faces, same caging set; kept for the tests
+  /// and the benchmark ratio). A support whose coverage cannot be certified is inserted whole.
+  bool curve_pieces = true;
   /// Also find a second exact interior point per face (CagingFace::second_point; tests check
   /// the label there). Off by default: it doubles the interior-point phase.
   bool second_interior_points = false;

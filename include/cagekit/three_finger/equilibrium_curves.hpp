@@ -137,7 +137,23 @@ struct EquilibriumCurve {
 
   // Evaluation of the family (set by the enumeration).
   std::function<std::optional<GraspSample>(double)> evaluate;
+
+  /// Direction families: the EXACT position of the third finger c = a + M(r - p) for a
+  /// direction v = q - p with |v|^2 = d^2 and coordinates in one field Q(sqrt D) (then c is in
+  /// Q(sqrt D)^2 too: M is affine in v and r - p is affine in v). Set by the enumeration; empty
+  /// for slide families (their end points are `segment`).
+  std::function<QPoint(const QPoint& v)> place_exact;
+  /// d^2 = |ab|^2 (exact), the radius^2 of the direction circle.
+  Exact base_distance2{0};
+  /// The exact image c(lo) (hi = false) or c(hi) of an end point of a direction interval, in
+  /// Q(sqrt disc)^2 (disc of that DirectionRoot). nullopt for full circles, slide families and
+  /// curves without place_exact.
+  std::optional<QPoint> end_point(bool hi) const;
 };
+
+/// The exact direction v = (-c0 c +- sqrt(d^2 |c|^2 - c0^2) Jc) / |c|^2 of a DirectionRoot on
+/// the circle |v|^2 = d2, in Q(sqrt(d2 |c|^2 - c0^2))^2.
+QPoint direction_vector(const DirectionRoot& root, const Exact& d2);
 
 struct EquilibriumCurveOptions {
   /// Two end points of one curve closer than this (radians of the direction parameter) but
