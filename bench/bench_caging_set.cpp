@@ -76,7 +76,9 @@ double peak_rss_mb() {
   return u.ru_maxrss / 1024.0;
 }
 
-void run(benchmark::State& state, const Polygon& P, bool labelled) {
+void run(benchmark::State& state, const Polygon& P, bool labelled, bool pieces = true) {
+  CagingSetOptions opt;
+  opt.curve_pieces = pieces;  // false: whole circles and limaçons (the earlier arrangement)
   const Point2 a{-3, -11}, b{3, -11};  // below P (all radii <= 10.5)
   CagingSet cs;
   for (auto _ : state) {
@@ -84,11 +86,11 @@ void run(benchmark::State& state, const Polygon& P, bool labelled) {
       PlacementDecider d(P);
       cs = caging_set(P, a, b, [&](const Point2& x, const Point2& y, const Point2& z) {
         return d.decide(x, y, z).verdict;
-      });
+      }, opt);
     } else {
       cs = caging_set(P, a, b, [](const Point2&, const Point2&, const Point2&) {
         return PlacementVerdict::non_caging;
-      });
+      }, opt);
     }
     benchmark::DoNotOptimize(cs);
   }
@@ -108,6 +110,10 @@ void run(benchmark::State& state, const Polygon& P, bool labelled) {
   state.counters["lines"] = static_cast<double>(cs.counts.sample_lines);
   state.counters["searched"] = static_cast<double>(cs.counts.faces_searched);
   state.counters["caging_faces"] = static_cast<double>(cs.counts.caging_faces);
+  state.counters["caging_area"] = cs.caging_area;
+  state.counters["supports_in_pieces"] = static_cast<double>(cs.counts.supports_in_pieces);
+  state.counters["supports_whole"] = static_cast<double>(cs.counts.supports_whole);
+  state.counters["arcs_dropped"] = static_cast<double>(cs.counts.piece_arcs_dropped);
   state.counters["rss_MB"] = peak_rss_mb();
 }
 
@@ -117,6 +123,13 @@ void BM_RegularConvex(benchmark::State& s) { run(s, regular_convex(static_cast<i
 void BM_RegularStar(benchmark::State& s) { run(s, regular_star(static_cast<int>(s.range(0))), false); }
 void BM_Labelled_Convex(benchmark::State& s) { run(s, convex(static_cast<int>(s.range(0))), true); }
 void BM_Labelled_Star(benchmark::State& s) { run(s, star(static_cast<int>(s.range(0))), true); }
+void BM_Labelled_RegularConvex(benchmark::State& s) { run(s, regular_convex(static_cast<int>(s.range(0))), true); }
+void BM_Labelled_RegularStar(benchmark::State& s) { run(s, regular_star(static_cast<int>(s.range(0))), true); }
+// The earlier arrangement (whole circles and limaçons), for the ratio.
+void BM_Whole_Convex(benchmark::State& s) { run(s, convex(static_cast<int>(s.range(0))), false, false); }
+void BM_Whole_Star(benchmark::State& s) { run(s, star(static_cast<int>(s.range(0))), false, false); }
+void BM_Whole_RegularConvex(benchmark::State& s) { run(s, regular_convex(static_cast<int>(s.range(0))), false, false); }
+void BM_Whole_RegularStar(benchmark::State& s) { run(s, regular_star(static_cast<int>(s.range(0))), false, false); }
 
 }  // namespace
 
@@ -126,6 +139,13 @@ BENCHMARK(BM_Convex)->Arg(8)->Arg(16)->Arg(32)->Arg(64)->Unit(benchmark::kSecond
 BENCHMARK(BM_Star)->Arg(8)->Arg(16)->Arg(32)->Arg(64)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK(BM_RegularConvex)->Arg(8)->Arg(16)->Arg(32)->Arg(64)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK(BM_RegularStar)->Arg(8)->Arg(16)->Arg(32)->Arg(64)->Unit(benchmark::kSecond)->Iterations(1);
-BENCHMARK(BM_Labelled_Convex)->Arg(8)->Arg(16)->Unit(benchmark::kSecond)->Iterations(1);
-BENCHMARK(BM_Labelled_Star)->Arg(8)->Arg(16)->Unit(benchmark::kSecond)->Iterations(1);
+#define CAGEKIT_SIZES ->Arg(8)->Arg(16)->Arg(32)->Arg(64)->Unit(benchmark::kSecond)->Iterations(1)
+BENCHMARK(BM_Labelled_Convex) CAGEKIT_SIZES;
+BENCHMARK(BM_Labelled_Star) CAGEKIT_SIZES;
+BENCHMARK(BM_Labelled_RegularConvex) CAGEKIT_SIZES;
+BENCHMARK(BM_Labelled_RegularStar) CAGEKIT_SIZES;
+BENCHMARK(BM_Whole_Convex) CAGEKIT_SIZES;
+BENCHMARK(BM_Whole_Star) CAGEKIT_SIZES;
+BENCHMARK(BM_Whole_RegularConvex) CAGEKIT_SIZES;
+BENCHMARK(BM_Whole_RegularStar) CAGEKIT_SIZES;
 BENCHMARK_MAIN();

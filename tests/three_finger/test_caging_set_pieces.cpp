@@ -1,0 +1,171 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Inserting only the valid pieces of circles and limaçons (CagingSetOptions::curve_pieces,
+// docs/three-finger.md, "Faces and labels", step 2) against the whole-curve arrangement (the
+// earlier method): the piece arrangement is coarser (its edges are parts of the old ones), so
+// every old face lies in one new face, and by Theorem 5.2.1 both must give the same caging
+// set: the same caging area, and at every old face's exact interior point the new face there
+// has the old face's label.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include "cagekit/three_finger/caging_set.hpp"
+#include "cagekit/three_finger/placement.hpp"
+#include "support/test_support.hpp"
+
+namespace cagekit::three_finger {
+namespace {
+
+struct Case {
+  const char* name;
+  Polygon P;
+  Point2 a, b;
+};
+
+std::vector<Point2> star(int n, double r1, double r2) {
+  std::vector<Point2> v;
+  for (int i = 0; i < n; ++i) {
+    const double t = 2 * M_PI * (i + 0.5) / n, r = i % 2 ? r2 : r1;
+    v.push_back({std::round(r * std::cos(t) * 64) / 64, std::round(r * std::sin(t) * 64) / 64});
+  }
+  return v;
+}
+
+// Winding-free crossing test against a closed polyline, and the distance to it.
+bool in_outline(const std::vector<Point2>& o, const Point2& p) {
+  bool in = false;
+  for (std::size_t i = 0, j = o.size() - 1; i < o.size(); j = i++)
+    if ((o[i].y > p.y) != (o[j].y > p.y) &&
+        p.x < (o[j].x - o[i].x) * (p.y - o[i].y) / (o[j].y - o[i].y) + o[i].x)
+      in = !in;
+  return in;
+}
+double outline_dist(const std::vector<Point2>& o, const Point2& p) {
+  double best = INFINITY;
+  for (std::size_t i = 0, j = o.size() - 1; i < o.size(); j = i++) {
+    const double dx = o[i].x - o[j].x, dy = o[i].y - o[j].y, l2 = dx * dx + dy * dy;
+    double t = l2 > 0 ? ((p.x - o[j].x) * dx + (p.y - o[j].y) * dy) / l2 : 0;
+    t = std::clamp(t, 0.0, 1.0);
+    best = std::min(best, std::hypot(p.x - o[j].x - t * dx, p.y - o[j].y - t * dy));
+  }
+  return best;
+}
+double outline_area(const std::vector<Point2>& o) {
+  double a = 0;
+  for (std::size_t i = 0, j = o.size() - 1; i < o.size(); j = i++) a += o[j].x * o[i].y - o[i].x * o[j].y;
+  return std::fabs(a) / 2;
+}
+
+void compare(const Case& c) {
+  SCOPED_TRACE(c.name);
+  PlacementDecider decider(c.P);  // G_δ: exact, never undecided
+  const PlacementOracle oracle = [&](const Point2& x, const Point2& y, const Point2& z) {
+    return decider.decide(x, y, z).verdict;
+  };
+  CagingSetOptions pieces, whole;
+  whole.curve_pieces = false;
+  const CagingSet A = caging_set(c.P, c.a, c.b, oracle, pieces);
+  const CagingSet B = caging_set(c.P, c.a, c.b, oracle, whole);
+  EXPECT_EQ(B.counts.supports_in_pieces, 0u);
+  EXPECT_GT(A.counts.supports_in_pieces, 0u);
+  EXPECT_LE(A.counts.faces, B.counts.faces);
+  EXPECT_EQ(A.counts.undecided_faces, 0u);
+  EXPECT_EQ(B.counts.undecided_faces, 0u);
+  EXPECT_EQ(A.base_pair_cages, B.base_pair_cages);
+  // Areas come from polylines of different subdivisions of the same boundary: equal up to the
+  // polylines' chordal error.
+  EXPECT_NEAR(A.caging_area, B.caging_area, 1e-6 * std::max(1.0, B.caging_area))
+      << "faces " << A.counts.faces << " vs " << B.counts.faces;
+  // The new face at every old interior point (the bounded face of least outline area whose
+  // outer outline contains it: faces in holes have smaller outlines than the faces around them).
+  const double diag = c.P.bbox().diagonal();
+  std::size_t checked = 0, skipped = 0;
+  for (const CagingFace& old : B.faces) {
+    if (old.inside_polygon || !old.has_interior_point) continue;
+    const Point2 z = old.interior_point;
+    const CagingFace* best = nullptr;
+    double best_area = INFINITY;
+    bool near = false;
+    for (const CagingFace& f : A.faces) {
+      if (!f.bounded || f.outline.size() < 3) continue;
+      if (outline_dist(f.outline, z) < 1e-6 * diag) near = true;
+      if (!in_outline(f.outline, z)) continue;
+      const double ar = outline_area(f.outline);
+      if (ar < best_area) best_area = ar, best = &f;
+    }
+    if (near) {
+      ++skipped;
+      continue;
+    }
+    ++checked;
+    const PlacementVerdict got = best ? best->label : PlacementVerdict::non_caging;  // unbounded
+    if (best) {
+      EXPECT_FALSE(best->inside_polygon) << "old face point (" << z.x << ", " << z.y << ")";
+    }
+    EXPECT_EQ(got, old.label) << "old face point (" << z.x << ", " << z.y << ")";
+  }
+  EXPECT_GT(checked, 10 * skipped) << "too many points too near a polyline to locate";
+  std::printf("[pieces] %s: faces %zu -> %zu, caging faces %zu -> %zu, caging area %.12g / %.12g, "
+              "%zu old points checked, %zu skipped\n",
+              c.name, B.counts.faces, A.counts.faces, B.counts.caging_faces, A.counts.caging_faces,
+              B.caging_area, A.caging_area, checked, skipped);
+}
+
+TEST(CagingSetPieces, SameCagingSetRightTriangle) {
+  compare({"right triangle", Polygon::from_vertices({{0, 0}, {4, 0}, {0, 3}}), {2, -0.05}, {-0.05, 1.5}});
+}
+
+TEST(CagingSetPieces, SameCagingSetDownwardTriangle) {
+  compare({"downward triangle", Polygon::from_vertices({{0, 0}, {2, -3}, {4, 0}}), {0.97, -1.52},
+           {3.03, -1.52}});
+}
+
+TEST(CagingSetPieces, SameCagingSetStar6) {
+  compare({"star n=6", Polygon::from_vertices(star(6, 10, 6)), {-3, -10.5}, {3, -10.5}});
+}
+
+TEST(CagingSetPieces, SameCagingSetGlyphHUpperNotch) {
+  const Polygon P = test::load_shape("glyphs", "dejavusans-bold_u0048_H_n12.json");
+  compare({"glyph H, base in the upper notch", P, {-5, 20}, {5, 20}});
+}
+
+TEST(CagingSetPieces, SameCagingSetRandomConvex) {
+  const std::uint64_t seed = test::test_seed(4242);
+  std::mt19937_64 rng(seed);
+  SCOPED_TRACE("seed " + std::to_string(seed));
+  {
+    const Polygon P = test::random_convex_polygon(rng, 5);
+    // Base fingers just outside two edges' midpoints (caging sets are often non-empty there).
+    auto out = [&](std::size_t e) {
+      const Point2 s = P.vertex(e), t = P.vertex(e + 1);
+      const double dx = t.x - s.x, dy = t.y - s.y, l = std::hypot(dx, dy);
+      return Point2{(s.x + t.x) / 2 + 0.02 * dy / l, (s.y + t.y) / 2 - 0.02 * dx / l};
+    };
+    compare({"random convex 5", P, out(0), out(2)});
+  }
+}
+
+// The exact end points c(lo), c(hi) of every direction curve against the double evaluation.
+TEST(CagingSetPieces, ExactEndPointsMatchEvaluation) {
+  const Polygon P = test::load_shape("glyphs", "dejavusans-bold_u0048_H_n12.json");
+  const auto curves = equilibrium_curves(P, {-45, -5}, {-45, 10});
+  std::size_t n = 0;
+  for (const EquilibriumCurve& c : curves) {
+    if (c.parameter.kind != ParameterKind::direction || c.parameter.full_circle) continue;
+    ASSERT_TRUE(c.place_exact);
+    for (bool hi : {false, true}) {
+      const auto e = c.end_point(hi);
+      ASSERT_TRUE(e.has_value());
+      const Point2 x = e->to_double(), y = c.at(hi ? c.parameter.hi : c.parameter.lo).c;
+      EXPECT_NEAR(x.x, y.x, 1e-9 * 100);
+      EXPECT_NEAR(x.y, y.y, 1e-9 * 100);
+      ++n;
+    }
+  }
+  EXPECT_GT(n, 100u);
+}
+
+}  // namespace
+}  // namespace cagekit::three_finger
