@@ -3,12 +3,14 @@
 # caging-set (exact regions of the whole plane, G_δ labels) against deciding a 50 x 50 grid of
 # third-finger placements with `cagekit check` (certifying search) and `cagekit query` (G_δ),
 # on a random convex or star n-gon (issue 4). Prints CPU seconds of each and the ratios.
-# Usage: scripts/caging_set_vs_check.sh [BUILD] [convex|star] [N] [CHECK_BUDGET_S]
+# Usage: scripts/caging_set_vs_check.sh [BUILD] [convex|star] [N] [CHECK_BUDGET_S] [WHOLE]
+# WHOLE=1: also time `caging-set --whole-curves` (the earlier arrangement) for the ratio.
 set -euo pipefail
 BUILD=${1:-build}
 KIND=${2:-convex}
 N=${3:-16}
 BUDGET=${4:-0.5}
+WHOLE=${5:-0}
 CLI="$BUILD/bin/cagekit"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
@@ -47,12 +49,17 @@ read ax ay bx by < "$tmp/base"
 echo "base fingers: ($ax, $ay) ($bx, $by)"
 read cs_t cs_m < <(cpu "$CLI" caging-set "$tmp/P.json" --base $ax $ay $bx $by --json --no-polyline)
 cs_counts=$(python3 -c "import json,sys; j=json.load(open('$tmp/out')); c=j['counts']; print(c['faces_outside'], c['caging_faces'], round(j['caging_area'],3))")
+if [ "$WHOLE" = 1 ]; then
+  read wh_t wh_m < <(cpu "$CLI" caging-set "$tmp/P.json" --base $ax $ay $bx $by --json --no-polyline --whole-curves)
+  wh_counts=$(python3 -c "import json,sys; j=json.load(open('$tmp/out')); c=j['counts']; print(c['faces_outside'], c['caging_faces'], round(j['caging_area'],3))")
+fi
 read ck_t ck_m < <(cpu "$CLI" check "$tmp/P.json" --budget "$BUDGET" < "$tmp/grid")
 ck_counts=$(sort "$tmp/out" | uniq -c | tr '\n' ' ')
 read q_t q_m < <(cpu "$CLI" query "$tmp/P.json" < "$tmp/grid")
 q_counts=$(sort "$tmp/out" | uniq -c | tr '\n' ' ')
 echo "$KIND n=$N"
 echo "caging-set: ${cs_t} s CPU, ${cs_m} MB (faces outside P, caging faces, caging area: $cs_counts)"
+[ "$WHOLE" = 1 ] && echo "caging-set --whole-curves: ${wh_t} s CPU, ${wh_m} MB (faces outside P, caging faces, caging area: $wh_counts)"
 echo "check --budget $BUDGET on the 50x50 grid: ${ck_t} s CPU, ${ck_m} MB ($ck_counts)"
 echo "query on the 50x50 grid: ${q_t} s CPU ($q_counts)"
 python3 -c "print(f'ratios: check / caging-set = {$ck_t/max($cs_t,1e-9):.2f}, query / caging-set = {$q_t/max($cs_t,1e-9):.3f}')"
