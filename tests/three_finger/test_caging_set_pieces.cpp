@@ -11,6 +11,8 @@
 #include <cstdio>
 #include <random>
 
+#include <nlohmann/json.hpp>
+
 #include "cagekit/three_finger/caging_set.hpp"
 #include "cagekit/three_finger/placement.hpp"
 #include "support/test_support.hpp"
@@ -165,6 +167,27 @@ TEST(CagingSetPieces, ExactEndPointsMatchEvaluation) {
     }
   }
   EXPECT_GT(n, 100u);
+}
+
+// The CLI: the default (pieces) and --whole-curves give the same caging area; the JSON reports
+// the supports inserted in pieces and the arcs dropped.
+TEST(CagingSetPiecesCli, WholeCurvesFlag) {
+  const std::string f = test::temp_file(R"({"vertices": [[0,0],[4,0],[0,3]]})");
+  auto run = [&](bool whole) {
+    std::vector<std::string> args{"caging-set", f, "--base", "2", "-0.05", "-0.05", "1.5", "--json",
+                                  "--no-polyline"};
+    if (whole) args.push_back("--whole-curves");
+    auto r = test::run_cli(args);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return nlohmann::json::parse(r.out);
+  };
+  const auto p = run(false), w = run(true);
+  EXPECT_GT(p["counts"]["supports_in_pieces"].get<int>(), 0);
+  EXPECT_GT(p["counts"]["piece_arcs_dropped"].get<int>(), 0);
+  EXPECT_EQ(w["counts"]["supports_in_pieces"].get<int>(), 0);
+  EXPECT_LT(p["counts"]["faces"].get<int>(), w["counts"]["faces"].get<int>());
+  EXPECT_NEAR(p["caging_area"].get<double>(), w["caging_area"].get<double>(), 1e-9);
+  EXPECT_GT(p["caging_area"].get<double>(), 0.1);
 }
 
 }  // namespace

@@ -12,9 +12,10 @@
 //
 // Method (docs/three-finger.md, "Faces and labels"): the arrangement is computed EXACTLY with
 // CGAL's algebraic-curve traits (one translation unit, src/three_finger/arrangement_cgal.cpp):
-// the whole supporting circles and limaçons (bounded algebraic curves with integer
-// coefficients), the segment pieces of E_P(a, b) (supporting lines in Q(sqrt D) given as the
-// product with their conjugate), and ∂P. Every bounded face outside int P gets a rational
+// the valid pieces of the supporting circles and limaçons (bounded algebraic curves with
+// integer coefficients, cut at the exact end points c(lo), c(hi) of the curves on them; a
+// support whose coverage is not certified goes in whole), the segment pieces of E_P(a, b)
+// (supporting lines in Q(sqrt D) given as the product with their conjugate), and ∂P. Every bounded face outside int P gets a rational
 // sample point verified exactly to be strictly inside it, which the oracle labels. Faces
 // separated only by support arcs that carry no equilibrium piece are merged into regions first,
 // so the oracle is asked once per region.
