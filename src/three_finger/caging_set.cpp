@@ -345,7 +345,9 @@ std::optional<Coverage> support_coverage(const std::vector<const EquilibriumCurv
   for (const EquilibriumCurve* c : curves) {
     const auto pc = PolarSupport::of(*c);
     if (!pc || !(*pc == *polar)) return std::nullopt;
-    if (c->parameter.kind != ParameterKind::direction || c->parameter.full_circle) return std::nullopt;
+    if (c->parameter.kind != ParameterKind::direction || c->parameter.full_circle ||
+        !c->interval_exact)
+      return std::nullopt;
     const auto z0 = c->end_point(false), z1 = c->end_point(true);
     if (!z0 || !z1) return std::nullopt;
     const double lo = c->parameter.lo, hi = c->parameter.hi;
