@@ -12,9 +12,10 @@
 //
 // Method (docs/three-finger.md, "Faces and labels"): the arrangement is computed EXACTLY with
 // CGAL's algebraic-curve traits (one translation unit, src/three_finger/arrangement_cgal.cpp):
-// the whole supporting circles and limaçons (bounded algebraic curves with integer
-// coefficients), the segment pieces of E_P(a, b) (supporting lines in Q(sqrt D) given as the
-// product with their conjugate), and ∂P. Every bounded face outside int P gets a rational
+// the valid pieces of the supporting circles and limaçons (bounded algebraic curves with
+// integer coefficients, cut at the exact end points c(lo), c(hi) of the curves on them; a
+// support whose coverage is not certified goes in whole), the segment pieces of E_P(a, b)
+// (supporting lines in Q(sqrt D) given as the product with their conjugate), and ∂P. Every bounded face outside int P gets a rational
 // sample point verified exactly to be strictly inside it, which the oracle labels. Faces
 // separated only by support arcs that carry no equilibrium piece are merged into regions first,
 // so the oracle is asked once per region.
@@ -60,7 +61,8 @@ struct ArrangementPiece {
 /// The distinct supporting curves of E_P(a, b) given to the arrangement.
 struct CurveSupport {
   CurveType type = CurveType::circular_arc;
-  bool whole_curve = true;       // circles, limaçons: the whole curve; segments: the pieces
+  bool whole_curve = true;       // inserted as the whole curve (circles, limaçons without
+                                 // curve_pieces); false: pieces (segments; covered arcs)
   std::string equation;          // integer polynomial, "sum c x^i y^j = 0"
   std::vector<std::size_t> curves;  // the equilibrium curves on it
 };
@@ -98,6 +100,10 @@ struct CagingSetCounts {
   /// Interior points (docs/three-finger.md, step 4): vertical lines cut, lines skipped (all
   /// their faces already had points), faces left to the per-face nearest-edge search.
   std::size_t sample_lines = 0, sample_lines_skipped = 0, faces_searched = 0;
+  /// curve_pieces: circle / limaçon supports inserted as pieces, or whole (option off, or the
+  /// coverage was not certified: see docs), and the x-monotone arcs kept / dropped.
+  std::size_t supports_in_pieces = 0, supports_whole = 0, piece_arcs_kept = 0,
+              piece_arcs_dropped = 0;
 };
 
 /// Thread CPU seconds per phase ("polylines" includes the vertex approximations and strings).
@@ -135,6 +141,11 @@ struct CagingSetOptions {
   /// nearest-edge search per face (slower; the reference the tests compare against). Both
   /// are exact, so the labels agree; only where in a face the point lies differs.
   bool shared_sample_lines = true;
+  /// Insert only the valid pieces of the circles and limaçons (the images of the curves'
+  /// direction intervals, cut at their exact end points; docs/three-finger.md, step 2). false:
+  /// the whole real curves (the earlier method: more faces, same caging set; kept for the tests
+  /// and the benchmark ratio). A support whose coverage cannot be certified is inserted whole.
+  bool curve_pieces = true;
   /// Also find a second exact interior point per face (CagingFace::second_point; tests check
   /// the label there). Off by default: it doubles the interior-point phase.
   bool second_interior_points = false;
