@@ -19,6 +19,10 @@ std::string q_string(const Exact& v) { return v.get_str(); }
 nlohmann::json exact_curve_json(const convex::ExactCagingCurve& k, bool with_polyline) {
   nlohmann::json j;
   j["exact"] = k.exact;
+  j["sequence_certified"] = k.sequence_certified;
+  j["certified_gaps"] = k.certified_gaps;
+  j["uncertified_gaps"] = k.uncertified_gaps;
+  if (!k.uncertified_why.empty()) j["uncertified_why"] = k.uncertified_why;
   j["model"] = k.model;
   j["swapped"] = k.swapped;
   j["area"] = k.area;

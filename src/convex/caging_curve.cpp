@@ -5,6 +5,8 @@
 #include "cagekit/convex/caging_curve.hpp"
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <chrono>
 #include <cmath>
 #include <functional>
@@ -1503,11 +1505,21 @@ struct CagingSolver::Impl {
     std::string wall;
   };
 
+  // Everything the column formula of one column depends on (docs/convex.md, "Certified piece
+  // sequence"): every candidate term of both walks (not only the winner), the (interval, span
+  // edge) pairs and events the walks visited, and the equilibrium circles with a root at x.
+  // Collected by unpruned walks (every term up to the first x-only wall).
+  struct Structure {
+    std::vector<Val> inst;
+    std::vector<std::pair<std::size_t, std::size_t>> spans;
+    std::vector<std::size_t> ivs, evs, circles;
+  };
+
   // One direction of the column formula at x = X/Dx. M starts at the floor (∂P[α] over x).
   std::optional<Term> column_walk(int dir, std::size_t s0, const std::optional<Root>& t0, bool t0_is_inf_after,
                                   const Exact& x, std::size_t span0, std::vector<EqRoot>& eq,
                                   const Val& floor, std::vector<std::size_t>* vis_iv = nullptr,
-                                  std::vector<std::size_t>* vis_ev = nullptr) const {
+                                  std::vector<std::size_t>* vis_ev = nullptr, Structure* stc = nullptr) const {
     const mpz_class X = x.get_num(), Dx = x.get_den();
     const std::size_t m = segs.size();
     std::size_t span = span0;
@@ -1522,7 +1534,12 @@ struct CagingSolver::Impl {
       Val w = v;
       if (!K || cmp_vals(w, K->v) < 0) K = Term{w, side + wall};
     };
-    auto pruned = [&]() { return K && cmp_vals(*M, K->v) >= 0; };
+    // Pruning (every later term is >= M >= K) is off when collecting the structure.
+    auto pruned = [&]() { return !stc && K && cmp_vals(*M, K->v) >= 0; };
+    auto collect = [&](const Val& v) {
+      if (stc) stc->inst.push_back(v);
+    };
+    collect(floor);
     for (std::size_t laps = 0; laps <= 2 * m + 2; ++laps) {
       const Seg& sg = segs[s];
       const std::size_t iv = sg.interval;
@@ -1541,6 +1558,7 @@ struct CagingSolver::Impl {
         cur = exact_root(dir > 0 ? Exact(-bnd - 1) : Exact(bnd + 1));
       }
       for (;;) {
+        if (stc) stc->spans.push_back({iv, span});
         const std::size_t jl = (span + 1) % n;
         std::optional<Root> rl = nearest_root(lp.f(jl), cur, end, dir);
         std::optional<Root> rr = nearest_root(lp.f(span), cur, end, dir);
@@ -1584,13 +1602,21 @@ struct CagingSolver::Impl {
         for (std::size_t i = 1; i < evs.size(); ++i)
           for (std::size_t j = i; j > 0; --j) {
             const int k = compare_roots(evs[j].r, evs[j - 1].r);
-            if (k == 0) throw InputError(InputErrorCode::unsupported, "exact caging curve: simultaneous events on a column");
+            // equal orientations: two walls of one equilibrium point (curves of one circle), or a
+            // critical point of U at a wall — the order does not change the formula (a valid wall
+            // has y_e >= U there), critical points first
+            if (k == 0) {
+              if (evs[j].type < evs[j - 1].type) std::swap(evs[j], evs[j - 1]);
+              else break;
+              continue;
+            }
             if ((dir > 0 && k < 0) || (dir < 0 && k > 0)) std::swap(evs[j], evs[j - 1]);
             else break;
           }
         const CanonicalInterval& I = space.intervals()[iv];
         for (auto& ev : evs) {
           if (ev.type == 0) {
+            collect(envelope_val(iv, span, ev.r));
             raise(M, envelope_val(iv, span, ev.r));
             if (pruned()) return K;
           } else {
@@ -1598,8 +1624,9 @@ struct CagingSolver::Impl {
             const ExactPoint2 probe{x, Exact(cv.radius_squared + 1)};
             Val w = circle_val(eq[ev.i].curve, ev.r);
             // its term max(y_e, M) cannot lower K when y_e >= K already
-            if (K && cmp_vals(w, K->v) >= 0) continue;
+            if (!stc && K && cmp_vals(w, K->v) >= 0) continue;
             if (wall_at(cv, eq[ev.i].orr, I, static_cast<long>(span), probe) == 1) {
+              collect(w);
               if (cmp_vals(w, *M) < 0) w = *M;
               term(w, wall_name(cv));
             }
@@ -1608,6 +1635,7 @@ struct CagingSolver::Impl {
         if (!best) break;
         const ZPoly& fp = kind == 1 ? lp.f(jl) : lp.f(span);
         const std::size_t vtx = kind == 1 ? jl : span;
+        collect(vertex_val(iv, vtx, *best));
         raise(M, vertex_val(iv, vtx, *best));
         if (pruned()) return K;
         if (mult_parity_sign_change(fp, *best)) {
@@ -1651,6 +1679,7 @@ struct CagingSolver::Impl {
         cval.key = "C " + std::to_string(evi) + " " + std::to_string(span);
         cval.features = "edge " + std::to_string(span) + " of P at event " + std::to_string(evi) +
                         " (alpha = " + std::to_string(ev.angle.alpha()) + ")";
+        collect(cval);
         raise(M, cval);
         if (pruned()) return K;
         if (!space.intervals()[niv].defined) {
@@ -1709,7 +1738,7 @@ struct CagingSolver::Impl {
   }
 
   // K at the column x (rational, strictly inside P[α]'s x-range).
-  ColumnEval column(const Orientation& o, const Located& L, const Exact& x) const {
+  ColumnEval column(const Orientation& o, const Located& L, const Exact& x, Structure* stc = nullptr) const {
     const Exact cs = o.cos(), sn = o.sin();
     // a point far above P[α] over x: its status gives the upper edge over x
     Exact big = 1;
@@ -1725,6 +1754,7 @@ struct CagingSolver::Impl {
     floor.features = "boundary of P[alpha] (the column of C(alpha) is empty)";
     if (st.kind != Kind::enclosing) {
       out.empty = true, out.v = floor, out.wall = "not enclosing at alpha (Lemma 6.3.1)";
+      if (stc) stc->inst.push_back(floor), stc->ivs.push_back(L.k);  // changes only at vertices of P[α]
       return out;
     }
     // equilibrium walls at this column: c_x(t) = x
@@ -1735,11 +1765,21 @@ struct CagingSolver::Impl {
         throw InputError(InputErrorCode::unsupported, "exact caging curve: an equilibrium wall exactly at alpha");
     }
     const std::size_t span = static_cast<std::size_t>(st.span);
-    auto up = column_walk(+1, L.s0, L.t0, L.inf_after, x, span, eq, floor, &out.ivs, &out.evs);
-    auto dn = column_walk(-1, L.s0, L.t0, L.inf_after, x, span, eq, floor, &out.ivs, &out.evs);
+    auto up = column_walk(+1, L.s0, L.t0, L.inf_after, x, span, eq, floor, &out.ivs, &out.evs, stc);
+    auto dn = column_walk(-1, L.s0, L.t0, L.inf_after, x, span, eq, floor, &out.ivs, &out.evs, stc);
     for (auto* v : {&out.ivs, &out.evs}) {
       std::sort(v->begin(), v->end());
       v->erase(std::unique(v->begin(), v->end()), v->end());
+    }
+    if (stc) {
+      stc->ivs = out.ivs, stc->evs = out.evs;
+      for (const auto& e : eq) stc->circles.push_back(e.curve);
+      auto& c = stc->circles;
+      std::sort(c.begin(), c.end());
+      c.erase(std::unique(c.begin(), c.end()), c.end());
+      auto& sp = stc->spans;
+      std::sort(sp.begin(), sp.end());
+      sp.erase(std::unique(sp.begin(), sp.end()), sp.end());
     }
     if (!up && !dn) throw InputError(InputErrorCode::unsupported, "exact caging curve: no wall in either direction");
     Term K = up ? *up : *dn;
@@ -1767,6 +1807,38 @@ struct CagingSolver::Impl {
       IV e;
       if (!enclose(v, e)) return -1;
       if (e.hi <= xl || e.lo >= xr) return 0;
+      if (e.lo > xl && e.hi < xr) {
+        c.u = v.t;
+        return 1;
+      }
+      if (v.t.exact) return -1;
+      v.t.refine();
+    }
+    return -1;
+  }
+  // The same for the certification, closed: 0 only when x lies strictly outside [xl, xr]; a
+  // point exactly at a gap end is undecided (-1): the argument needs open cells.
+  // x(u) == e exactly? (gcd of u's polynomial and xn - e xd has the root u)
+  static bool x_equals(const XCand& c, const Exact& e) {
+    ZPoly h = zsub(zscale(c.xn, e.get_den()), zscale(c.xd, e.get_num()));
+    if (h.empty()) return true;
+    if (c.u.exact) return zsign(h, c.u.lo) == 0;
+    const ZPoly g = zgcd(*c.u.p, h);
+    return zdeg(g) >= 1 && Sturm(g).count_open(c.u.lo, c.u.hi) > 0;
+  }
+  static int x_inside_strict(XCand& c, const Exact& xl, const Exact& xr, int open_ends = 0) {
+    if (x_equals(c, xl)) return (open_ends & 1) ? 0 : -1;
+    if (x_equals(c, xr)) return (open_ends & 2) ? 0 : -1;
+    Val v;
+    v.t = c.u, v.yn = c.xn, v.yd = c.xd;
+    const Exact narrow = Exact(1, 1 << 24) * (1 + abs(v.t.lo) + abs(v.t.hi));
+    for (int it = 0; it < 80 && !v.t.exact && v.t.hi - v.t.lo > narrow; ++it) v.t.refine();
+    for (int it = 0; it < 300; ++it) {
+      IV e;
+      if (!enclose(v, e)) return -1;
+      if (e.hi < xl || e.lo > xr) return 0;
+      // an end of P[α]'s x-range is not a sample: points exactly there are outside
+      if (((open_ends & 1) && e.hi <= xl) || ((open_ends & 2) && e.lo >= xr)) return 0;
       if (e.lo > xl && e.hi < xr) {
         c.u = v.t;
         return 1;
@@ -2037,10 +2109,534 @@ struct CagingSolver::Impl {
     if (k == 1) return br;
     return std::nullopt;
   }
+  // ---- certified piece sequence (docs/convex.md, "Certified piece sequence") ----
+  //
+  // Claim. Let l < r be two exact columns with structures S_l, S_r (every candidate term of the
+  // unpruned walks, the visited (interval, span edge) pairs, events and equilibrium circles).
+  // Let A be the arc (curve + monotone branch) naming K at l, B the one at r, and
+  //   P  = the structural points of S_l and S_r in (x_l, x_r): every x where the walk of S can
+  //        change combinatorially (a root of a vertex / envelope / circle polynomial appears,
+  //        vanishes, or crosses another or a sub-range end; the enclosure at α changes; an
+  //        equilibrium wall switches on or off) — `structural` lists them;
+  //   X_A = the crossings of arc A with the candidate curves of S_l (other curves and other
+  //        arcs of A's own curve), X_B likewise for B and S_r, X_AB the crossings of A and B.
+  // On [x_l, y) with y the first point of P ∪ X_A ∪ X_AB the walk keeps the structure S_l, so
+  // K(x) = min over walls of max(h_i, M(θ_i)) is a fixed min/max of the same candidate terms,
+  // each continuous in x (simple roots staying in their sub-ranges), and K is continuous (M is
+  // the running maximum of the continuous U(x, ·); the first x-only wall θ_w(x) and the valid
+  // equilibrium walls move continuously). At x_l the exact column separated every candidate
+  // from A (ties throw), so K = A near x_l; if K left A at some x' < y, candidates B' ≠ A equal
+  // to K would accumulate at x', so the curve of some B' passes through (x', A(x')): a point of
+  // X_A (or X_AB), contradiction. Hence K = A on [x_l, y), and symmetrically K = B on (y', x_r]
+  // with y' the last point of P ∪ X_B ∪ X_AB. So if A = B and P ∪ X_A ∪ X_B has at most one
+  // point, K = A on all of [x_l, x_r] (except possibly at that one point, where K may jump and
+  // come back: a single column, irrelevant for the region); if A ≠ B and the union has exactly
+  // one point b, the break is b, exactly. Otherwise an exact column between the first two points
+  // splits the gap. All tests are exact (enclosures of algebraic x, refinement, identical
+  // representations deduplicated); anything undecided falls back to bisection and, at the depth
+  // limit, to the uncertified search (the curve then says `sequence_certified = false`).
+  struct Cert {
+    enum Kind { same, brk, split, fail } kind = fail;
+    ExactBreak b;
+    Exact m;
+    std::string why;
+  };
+  static std::string ckey(const Val& v) { return v.key + "#" + std::to_string(v.idx); }
+  mutable std::map<std::pair<std::string, std::string>, std::vector<XCand>> cross_cache;
+  mutable std::map<std::string, std::vector<Root>> vt_roots_cache;
+  const std::vector<Root>& vt_roots(const Val& A) const {
+    const std::string k = ckey(A);
+    auto it = vt_roots_cache.find(k);
+    if (it != vt_roots_cache.end()) return it->second;
+    const ZPoly vt = zsub(zmul(zderiv(A.pc.X), A.pc.W), zmul(A.pc.X, zderiv(A.pc.W)));
+    return vt_roots_cache.emplace(k, all_roots(vt)).first->second;
+  }
+  // The open parameter range of the x-monotone branch of A through A.t (vertical tangents and,
+  // for curves of one interval, the segment ends bound it; nullopt: ±∞).
+  std::pair<std::optional<Root>, std::optional<Root>> branch(const Val& A) const {
+    std::optional<Root> lo, hi;
+    Root t = A.t;
+    if (A.has_iv)
+      for (const auto& sg : segs) {
+        if (sg.interval != A.iv) continue;
+        std::optional<Root> a = sg.lo, b = sg.hi;
+        if (a && compare_roots(*a, t) >= 0) continue;
+        if (b && compare_roots(t, *b) >= 0) continue;
+        lo = a, hi = b;
+        break;
+      }
+    for (Root r : vt_roots(A)) {
+      const int c = compare_roots(r, t);
+      if (c == 0) return {t, t};  // A.t at a vertical tangent: an empty branch
+      if (c < 0 && (!lo || compare_roots(*lo, r) < 0)) lo = r;
+      if (c > 0 && (!hi || compare_roots(r, *hi) < 0)) hi = r;
+    }
+    return {lo, hi};
+  }
+  static bool in_range(Root r, std::optional<Root> lo, std::optional<Root> hi) {
+    if (lo && compare_roots(*lo, r) >= 0) return false;
+    if (hi && compare_roots(r, *hi) >= 0) return false;
+    return true;
+  }
+  bool same_arc(const Val& A, const Val& B) const {
+    if (A.key != B.key) return false;
+    if (A.type == 1 || A.kind == "two_finger_equilibrium") return true;  // lines; upper semicircle
+    if (!(A.pc.X == B.pc.X && A.pc.Y == B.pc.Y && A.pc.W == B.pc.W)) return false;
+    auto [lo, hi] = branch(A);
+    return in_range(B.t, lo, hi);
+  }
+  // Self-crossings of a parametric curve: Res_t(F/(t - s), G/(t - s)) with
+  // F = X(t)W(s) - X(s)W(t), G = Y(t)W(s) - Y(s)W(t) (both vanish at t = s).
+  std::vector<XCand> self_crossings(const Val& A) const {
+    auto build = [&](const ZPoly& P) {
+      const std::size_t k = std::max(P.size(), A.pc.W.size());
+      BPoly F;
+      for (std::size_t i = 0; i < k; ++i) {
+        const ZPoly pi = i < P.size() ? ZPoly{P[i]} : ZPoly{};
+        const ZPoly wi = i < A.pc.W.size() ? ZPoly{A.pc.W[i]} : ZPoly{};
+        auto tz = [](ZPoly p) { ztrim(p); return p; };
+        F.push_back(zsub(zmul(tz(pi), A.pc.W), zmul(tz(wi), P)));
+      }
+      btrim(F);
+      // synthetic division by (t - s): q_{i-1} = f_i + s q_i
+      if (F.size() < 2) return BPoly{};
+      BPoly Q(F.size() - 1);
+      ZPoly carry;
+      for (std::size_t i = F.size() - 1; i >= 1; --i) {
+        carry = zadd(F[i], zmul(ZPoly{mpz_class(0), mpz_class(1)}, carry));
+        Q[i - 1] = carry;
+      }
+      btrim(Q);
+      return Q;
+    };
+    std::vector<XCand> out;
+    const BPoly F = build(A.pc.X), G = build(A.pc.Y);
+    if (F.empty() || G.empty()) return out;
+    ZPoly res = resultant(F, G);
+    if (res.empty()) {
+      XCand bad;
+      bad.how = "!degenerate";
+      out.push_back(bad);
+      return out;
+    }
+    zprimitive(res);
+    for (auto& r : all_roots(res)) out.push_back({r, A.pc.X, A.pc.W, "self-crossing of " + A.key, ""});
+    return out;
+  }
+  // The crossing points of A's curve with B's curve (cached; x via A when A is parametric).
+  const std::vector<XCand>& cross_pair(const Val& A, const Val& B) const {
+    auto k = std::make_pair(ckey(A), ckey(B));
+    auto it = cross_cache.find(k);
+    if (it != cross_cache.end()) return it->second;
+    std::vector<XCand> cr;
+    if (A.key == B.key) cr = A.type == 0 ? self_crossings(A) : std::vector<XCand>{};
+    else {
+      if (A.type == 0) cr = crossings(A, B);
+      else if (B.type == 0) cr = crossings(B, A);
+      else cr = line_crossings(A, B);
+      // crossings() returns nothing for a common component: not certifiable
+      bool common = false;
+      if (cr.empty()) {
+        if (A.type == 0 || B.type == 0) {
+          // distinguish "no crossing" from "identically zero resultant"
+          common = resultant_vanishes(A, B);
+        }
+      }
+      if (common) {
+        XCand bad;
+        bad.how = "!degenerate";
+        cr.push_back(bad);
+      }
+    }
+    return cross_cache.emplace(k, std::move(cr)).first->second;
+  }
+  bool resultant_vanishes(const Val& A0, const Val& B0) const {
+    const Val& A = A0.type == 0 ? A0 : B0;
+    const Val& B = A0.type == 0 ? B0 : A0;
+    if (B.type == 0) {
+      BPoly F, G;
+      const std::size_t k = std::max(B.pc.X.size(), std::max(B.pc.Y.size(), B.pc.W.size()));
+      for (std::size_t i = 0; i < k; ++i) {
+        auto tz = [](ZPoly p) { ztrim(p); return p; };
+        const ZPoly xb = tz(i < B.pc.X.size() ? ZPoly{B.pc.X[i]} : ZPoly{});
+        const ZPoly yb = tz(i < B.pc.Y.size() ? ZPoly{B.pc.Y[i]} : ZPoly{});
+        const ZPoly wb = tz(i < B.pc.W.size() ? ZPoly{B.pc.W[i]} : ZPoly{});
+        F.push_back(zsub(zmul(xb, A.pc.W), zmul(wb, A.pc.X)));
+        G.push_back(zsub(zmul(yb, A.pc.W), zmul(wb, A.pc.Y)));
+      }
+      return resultant(F, G).empty();
+    }
+    BPoly G;
+    const std::size_t k = std::max(B.lt.a.size(), std::max(B.lt.b.size(), B.lt.c.size()));
+    for (std::size_t i = 0; i < k; ++i) {
+      auto co = [&](const ZPoly& p) { return i < p.size() ? p[i] : mpz_class(0); };
+      G.push_back(zadd(zadd(zscale(A.pc.X, co(B.lt.a)), zscale(A.pc.Y, co(B.lt.b))), zscale(A.pc.W, co(B.lt.c))));
+    }
+    return resultant(as_b(B.tau_poly), G).empty();
+  }
+  // Crossings of arc A (the branch through A.t) with the candidate curves of S, x in (xl, xr).
+  // Returns false when undecidable.
+  bool cross_set(const Val& A, const Structure& S, const std::string& exclude, const Exact& xl, const Exact& xr,
+                 std::vector<XCand>& out, int open_ends = 0) const {
+    std::optional<Root> blo, bhi;
+    const bool param = A.type == 0;
+    if (param) std::tie(blo, bhi) = branch(A);
+    std::vector<std::string> seen;
+    for (const Val& B : S.inst) {
+      if (!exclude.empty() && B.key == exclude) continue;
+      if (B.key == A.key && (A.type == 1 || A.kind == "two_finger_equilibrium")) continue;
+      const std::string kb = ckey(B);
+      if (std::find(seen.begin(), seen.end(), kb) != seen.end()) continue;
+      seen.push_back(kb);
+      if (B.key == A.key) {
+        // another root of A's own curve in S? (a different branch can cross A's)
+        bool other = false;
+        for (const Val& C : S.inst)
+          if (C.key == A.key && !same_arc(A, C)) other = true;
+        if (!other) continue;
+      }
+      for (XCand c : cross_pair(A, B)) {
+        if (c.how == "!degenerate") return false;
+        if (param && c.xn == A.pc.X && c.xd == A.pc.W && !in_range(c.u, blo, bhi)) continue;
+        const int k = x_inside_strict(c, xl, xr, open_ends);
+        if (k < 0 && std::getenv("CK_DEBUG")) std::fprintf(stderr, "  undecided crossing %s %s in [%g, %g]\n", A.key.c_str(), B.key.c_str(), xl.get_d(), xr.get_d());
+        if (k < 0) return false;
+        if (k == 1) out.push_back(c);
+      }
+    }
+    return true;
+  }
+  bool in_interval_root(std::size_t iv, Root r) const {
+    for (const auto& sg : segs) {
+      if (sg.interval != iv) continue;
+      if (in_range(r, sg.lo, sg.hi)) return true;
+    }
+    return false;
+  }
+  bool has_infinity(std::size_t iv) const {
+    for (const auto& sg : segs)
+      if (sg.interval == iv && sg.next == Junction::infinity) return true;
+    return false;
+  }
+  static std::optional<Exact> x_at_infinity(const PCurve& pc) {
+    if (pc.W.empty()) return std::nullopt;
+    const int dw = zdeg(pc.W), dx = zdeg(pc.X);
+    if (dx > dw) return std::nullopt;
+    if (dx < dw) return Exact(0);
+    return Exact(pc.X.back(), pc.W.back());
+  }
+  // The structural points of S in (xl, xr) (see the claim above). false: undecidable.
+  bool structural(const Structure& S, const std::vector<ExactPoint2>& poly_alpha, const Exact& xl, const Exact& xr,
+                  std::vector<XCand>& out, int open_ends = 0) const {
+    std::vector<XCand> c;
+    const ZPoly ident{mpz_class(0), mpz_class(1)}, one{mpz_class(1)};
+    auto rational = [&](const Exact& x, const std::string& how) {
+      if (x > xl && x < xr) c.push_back({exact_root(x), ident, one, how, "q:" + x.get_str()});
+    };
+    // vertices of P[α]: the edge below the column at α, the enclosure at α
+    for (std::size_t v = 0; v < poly_alpha.size(); ++v) rational(poly_alpha[v].x, "vertex " + std::to_string(v) + " of P[alpha]");
+    // span-edge end vertices per visited interval
+    std::map<std::size_t, std::vector<std::size_t>> verts, spans_of;
+    for (auto [iv, j] : S.spans) {
+      verts[iv].push_back(j), verts[iv].push_back((j + 1) % n);
+      spans_of[iv].push_back(j);
+    }
+    for (auto& [iv, vs] : verts) {
+      std::sort(vs.begin(), vs.end());
+      vs.erase(std::unique(vs.begin(), vs.end()), vs.end());
+    }
+    const auto& ivs = space.intervals();
+    for (auto& [iv, vs] : verts) {
+      for (std::size_t v : vs) {
+        const PCurve pc = vertex_curve(iv, v);
+        // a passing appears / vanishes (vertical tangent of the vertex trajectory)
+        for (const auto& r : vertical_tangents(iv, v))
+          c.push_back({r, pc.X, pc.W, "vertical tangent of vertex " + std::to_string(v) + " (" + iv_features(iv) + ")", ""});
+        // a passing crosses an event (segment end) or alpha = pi
+        for (std::size_t evi : {ivs[iv].from_event, ivs[iv].to_event}) {
+          const auto& ev = space.events()[evi];
+          if (ev.angle.infinite) continue;
+          c.push_back({to_root(ev.angle), pc.X, pc.W, "vertex " + std::to_string(v) + " at event " + std::to_string(evi),
+                       "ev" + std::to_string(evi) + ":v" + std::to_string(v)});
+        }
+        if (has_infinity(iv))
+          if (auto x = x_at_infinity(pc)) rational(*x, "vertex " + std::to_string(v) + " at alpha = pi");
+      }
+    }
+    for (auto [iv, j] : S.spans) {
+      const PCurve ec = envelope_curve(iv, j);
+      if (ec.W.empty()) continue;
+      Val tmp;
+      tmp.pc = ec, tmp.key = "E " + std::to_string(iv) + " " + std::to_string(j), tmp.idx = j;
+      for (const auto& r : in_interval(iv, vt_roots(tmp)))
+        c.push_back({r, ec.X, ec.W, "vertical tangent of the envelope of edge " + std::to_string(j), ""});
+      for (std::size_t evi : {ivs[iv].from_event, ivs[iv].to_event}) {
+        const auto& ev = space.events()[evi];
+        if (ev.angle.infinite) continue;
+        c.push_back({to_root(ev.angle), ec.X, ec.W, "envelope of edge " + std::to_string(j) + " at event " + std::to_string(evi), ""});
+      }
+      // the critical point of U enters / leaves the edge at one of its end vertices
+      for (std::size_t v : {j, (j + 1) % n}) {
+        const PCurve vc = vertex_curve(iv, v);
+        ZPoly g = zsub(zmul(ec.X, vc.W), zmul(vc.X, ec.W));
+        if (g.empty()) return false;
+        for (const auto& r : in_interval(iv, all_roots(g)))
+          c.push_back({r, vc.X, vc.W, "three-finger equilibrium at vertex " + std::to_string(v), ""});
+      }
+      if (has_infinity(iv))
+        if (auto x = x_at_infinity(ec)) rational(*x, "envelope of edge " + std::to_string(j) + " at alpha = pi");
+    }
+    // equilibrium circles: extreme x (a root appears), piece ends, at α, at alpha = pi, at visited
+    // events, and where the equilibrium point meets the span edge (the wall switches on / off)
+    for (std::size_t ci = 0; ci < curves.size(); ++ci) {
+      const auto& cv = curves[ci];
+      const Exact bx = cv.base_finger == 1 ? Exact(0) : d;
+      const ZPoly q = to_z(Poly{Exact(bx * bx - cv.radius_squared), Exact(-2 * bx), Exact(1)});
+      for (auto& r : all_roots(q)) c.push_back({r, ident, one, "extreme x of " + wall_name(cv), ""});
+    }
+    for (std::size_t ci : S.circles) {
+      const auto& cv = curves[ci];
+      const PCurve pc = circle_curve(ci);
+      for (const auto& p : cv.pieces)
+        for (const auto* r : {&p.from, &p.to})
+          if (!r->infinite) c.push_back({to_root(*r), pc.X, pc.W, "end of a piece of " + wall_name(cv), ""});
+      if (auto x = x_at_infinity(pc)) rational(*x, wall_name(cv) + " at alpha = pi");
+      for (std::size_t evi : S.evs) {
+        const auto& ev = space.events()[evi];
+        if (!ev.angle.infinite) c.push_back({to_root(ev.angle), pc.X, pc.W, wall_name(cv) + " at event " + std::to_string(evi), ""});
+      }
+      for (auto [iv, j] : S.spans) {
+        const LineT Lj = edge_line(iv, j);
+        const ZPoly g = zadd(zadd(zmul(Lj.a, pc.X), zmul(Lj.b, pc.Y)), zmul(Lj.c, pc.W));
+        if (g.empty()) return false;
+        for (auto& r : in_interval(iv, all_roots(g)))
+          c.push_back({r, pc.X, pc.W, "equilibrium point meets edge " + std::to_string(j) + " of P[theta]", ""});
+      }
+    }
+    for (auto& x : c) {
+      const int k = x_inside_strict(x, xl, xr, open_ends);
+      if (k < 0 && std::getenv("CK_DEBUG")) std::fprintf(stderr, "  undecided structural %s in [%g, %g]\n", x.how.c_str(), xl.get_d(), xr.get_d());
+      if (k < 0) return false;
+      if (k == 1) out.push_back(x);
+    }
+    return true;
+  }
+  static IV xenc(XCand& c) {
+    Val v;
+    v.t = c.u, v.yn = c.xn, v.yd = c.xd;
+    IV e;
+    if (!enclose(v, e)) return {Exact(0), Exact(-1)};
+    c.u = v.t;
+    return e;
+  }
+  static bool same_repr(const XCand& a, const XCand& b) {
+    if (a.xn != b.xn || a.xd != b.xd) return false;
+    if (!(a.u.p && b.u.p) || !(*a.u.p == *b.u.p)) return false;
+    if (a.u.exact && b.u.exact) return a.u.lo == b.u.lo;
+    return !(a.u.hi < b.u.lo || b.u.hi < a.u.lo) && !(a.u.exact != b.u.exact);
+  }
+  // The polynomial of x = xn(u)/xd(u): Res_u(p(u), xd(u) X - xn(u)).
+  static ZPoly x_poly(const XCand& c) {
+    BPoly G;
+    const std::size_t k = std::max(c.xn.size(), c.xd.size());
+    for (std::size_t i = 0; i < k; ++i) {
+      ZPoly z{i < c.xn.size() ? mpz_class(-c.xn[i]) : mpz_class(0), i < c.xd.size() ? c.xd[i] : mpz_class(0)};
+      ztrim(z);
+      G.push_back(z);
+    }
+    ZPoly r = resultant(as_b(*c.u.p), G);
+    if (!r.empty()) zprimitive(r);
+    return r;
+  }
+  static int roots_closed(const ZPoly& p, const Exact& lo, const Exact& hi) {
+    if (lo == hi) return zsign(p, lo) == 0 ? 1 : 0;
+    return Sturm(p).count_open(lo, hi) + (zsign(p, lo) == 0) + (zsign(p, hi) == 0);
+  }
+  // Two special points at exactly the same x (different representations)? Exact: x_a is the
+  // only root of its polynomial in its enclosure, likewise x_b; equal iff the gcd of the two
+  // polynomials has a root in the intersection of the enclosures.
+  static bool x_same(XCand a, XCand b) {
+    auto rational_x = [](const XCand& c) {
+      Exact num = 0, den = 0;
+      for (std::size_t i = c.xn.size(); i-- > 0;) num = num * c.u.lo + Exact(c.xn[i]);
+      for (std::size_t i = c.xd.size(); i-- > 0;) den = den * c.u.lo + Exact(c.xd[i]);
+      return std::optional<Exact>(sgn(den) == 0 ? std::optional<Exact>() : std::optional<Exact>(num / den));
+    };
+    if (a.u.exact) {
+      auto v = rational_x(a);
+      return v && x_equals(b, *v);
+    }
+    if (b.u.exact) {
+      auto v = rational_x(b);
+      return v && x_equals(a, *v);
+    }
+    ZPoly pa = x_poly(a), pb = x_poly(b);
+    if (zdeg(pa) < 1 || zdeg(pb) < 1) return false;
+    const ZPoly g = zgcd(pa, pb);
+    if (zdeg(g) < 1) return false;
+    pa = *prepare(pa).first, pb = *prepare(pb).first;
+    IV ea{}, eb{};
+    for (int it = 0; it < 400; ++it) {
+      ea = xenc(a), eb = xenc(b);
+      if (ea.lo > ea.hi || eb.lo > eb.hi) return false;
+      if (roots_closed(pa, ea.lo, ea.hi) == 1 && roots_closed(pb, eb.lo, eb.hi) == 1) break;
+      if (it == 399) return false;
+      a.u.refine(), b.u.refine();
+    }
+    const Exact lo = std::max(ea.lo, eb.lo), hi = std::min(ea.hi, eb.hi);
+    if (lo > hi) return false;
+    return roots_closed(*prepare(g).first, lo, hi) > 0;
+  }
+  // Sort and deduplicate special points; false when two cannot be separated or identified.
+  static bool distinct_sorted(std::vector<XCand>& q, std::vector<IV>& enc) {
+    // identical representations first
+    std::vector<XCand> u;
+    for (auto& c : q) {
+      bool dup = false;
+      for (auto& o : u) {
+        if (!c.tag.empty() && c.tag == o.tag) dup = true;
+        else if (same_repr(c, o)) {
+          Root a = c.u, b = o.u;
+          if (compare_roots(a, b) == 0) dup = true;
+        }
+        if (dup) break;
+      }
+      if (!dup) u.push_back(c);
+    }
+    q = u;
+    for (int round = 0; round < 200; ++round) {
+      enc.clear();
+      for (auto& c : q) {
+        IV e = xenc(c);
+        if (e.lo > e.hi) return false;
+        enc.push_back(e);
+      }
+      std::vector<std::size_t> idx(q.size());
+      for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = i;
+      std::sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) { return enc[a].lo < enc[b].lo; });
+      std::vector<XCand> q2;
+      std::vector<IV> e2;
+      for (auto i : idx) q2.push_back(q[i]), e2.push_back(enc[i]);
+      q = q2, enc = e2;
+      bool ok = true;
+      for (std::size_t i = 0; i + 1 < q.size(); ++i)
+        if (!(enc[i].hi < enc[i + 1].lo)) {
+          ok = false;
+          // after some refinement, test exact equality (then one of the two is dropped)
+          if ((round >= 24 || (q[i].u.exact && q[i + 1].u.exact)) && x_same(q[i], q[i + 1])) {
+            q.erase(q.begin() + static_cast<long>(i) + 1);
+            break;
+          }
+          if (q[i].u.exact && q[i + 1].u.exact) return false;
+          q[i].u.refine();
+          q[i + 1].u.refine();
+        }
+      if (ok) return true;
+    }
+    if (std::getenv("CK_DEBUG"))
+      for (std::size_t i = 0; i + 1 < q.size(); ++i)
+        if (!(enc[i].hi < enc[i + 1].lo))
+          std::fprintf(stderr, "  not separated: %s | %s at %g\n", q[i].how.c_str(), q[i + 1].how.c_str(), enc[i].lo.get_d());
+    return false;
+  }
+  // An end gap (xmin, x0] (left, open_ends = 1) or [x0, xmax) (right, 2) of P[α]'s x-range: K = A
+  // on it when no special point of S lies inside (the claim above, from one side only);
+  // otherwise `split` at an exact column beyond the special points towards the range end.
+  Cert analyze_end(const Val& A, const Structure& S, const Exact& xl, const Exact& xr, int open_ends,
+                   const std::vector<ExactPoint2>& poly_alpha) const {
+    Cert out;
+    std::vector<XCand> q;
+    if (!structural(S, poly_alpha, xl, xr, q, open_ends) || !cross_set(A, S, "", xl, xr, q, open_ends)) {
+      if (std::getenv("CK_DEBUG")) std::fprintf(stderr, "end gap [%g, %g] %s undecided\n", xl.get_d(), xr.get_d(), A.key.c_str());
+      out.why = "a special point at an end of the x-range not decided";
+      return out;
+    }
+    std::vector<IV> enc;
+    if (!distinct_sorted(q, enc)) {
+      out.why = "two special points not separated";
+      return out;
+    }
+    if (q.empty()) {
+      out.kind = Cert::same;
+      return out;
+    }
+    out.kind = Cert::split;
+    out.m = open_ends == 1 ? (xl + std::max(xl, enc.front().lo)) / 2 : (std::min(xr, enc.back().hi) + xr) / 2;
+    return out;
+  }
+  Cert analyze(const Val& A, const Structure& Sl, const Exact& xl, const Val& B, const Structure& Sr,
+               const Exact& xr, const std::vector<ExactPoint2>& poly_alpha) const {
+    Cert out;
+    std::vector<XCand> q;
+    if (!structural(Sl, poly_alpha, xl, xr, q) || !structural(Sr, poly_alpha, xl, xr, q)) {
+      out.why = "a structural point not separated from the gap ends";
+      return out;
+    }
+    const bool same = same_arc(A, B);
+    if (same) {
+      if (!cross_set(A, Sl, "", xl, xr, q) || !cross_set(B, Sr, "", xl, xr, q)) {
+        out.why = "a crossing not decided";
+        return out;
+      }
+    } else {
+      // A and B both exclude the other's key; their own crossing is added once
+      if (!cross_set(A, Sl, B.key, xl, xr, q) || !cross_set(B, Sr, A.key, xl, xr, q)) {
+        out.why = "a crossing not decided";
+        return out;
+      }
+      if (A.key != B.key) {
+        std::optional<Root> blo, bhi;
+        if (A.type == 0) std::tie(blo, bhi) = branch(A);
+        for (XCand c : cross_pair(A, B)) {
+          if (c.how == "!degenerate") {
+            out.why = "the two pieces share a component";
+            return out;
+          }
+          if (A.type == 0 && c.xn == A.pc.X && c.xd == A.pc.W && !in_range(c.u, blo, bhi)) continue;
+          const int k = x_inside_strict(c, xl, xr);
+          if (k < 0) {
+            out.why = "a crossing not decided";
+            return out;
+          }
+          if (k == 1) q.push_back(c);
+        }
+      }
+    }
+    std::vector<IV> enc;
+    if (!distinct_sorted(q, enc)) {
+      out.why = "two special points not separated";
+      return out;
+    }
+    if (std::getenv("CK_DEBUG")) {
+      std::fprintf(stderr, "gap [%g, %g] %s -> %s: %zu special\n", xl.get_d(), xr.get_d(), A.key.c_str(), B.key.c_str(), q.size());
+      for (std::size_t i = 0; i < q.size(); ++i) std::fprintf(stderr, "   %g %s\n", enc[i].lo.get_d(), q[i].how.c_str());
+    }
+    if (same && q.size() <= 1) {
+      out.kind = Cert::same;
+      return out;
+    }
+    if (!same && q.size() == 1) {
+      out.kind = Cert::brk;
+      out.b.exact = true;
+      out.b.how = q[0].how;
+      out.b.x = to_algebraic(q[0]);
+      out.b.bracket_lo = xl, out.b.bracket_hi = xr;
+      return out;
+    }
+    if (q.size() >= 2) {
+      out.kind = Cert::split;
+      out.m = (enc[0].hi + enc[1].lo) / 2;
+      return out;
+    }
+    out.why = "different pieces without a special point between them";
+    return out;
+  }
+
   // ---- assembly: samples, bisection, breaks, pieces ----
   struct Sample {
     Exact x;
     ColumnEval c;
+    std::shared_ptr<Structure> st;  // certification only
   };
   ExactCagingCurve exact_curve(const Orientation& o, const ExactCurveOptions& opt) const {
     const auto cp = canonical_placement(space.polygon(), d, o);
@@ -2059,9 +2655,23 @@ struct CagingSolver::Impl {
       out.seconds_columns += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       return c;
     };
+    // an exact column with its structure (unpruned walks) for the certification
+    auto evals = [&](const Exact& x) {
+      ++out.column_walks;
+      const auto t0 = std::chrono::steady_clock::now();
+      Sample sm;
+      sm.x = x;
+      sm.st = std::make_shared<Structure>();
+      sm.c = column(o, L, x, opt.certify ? sm.st.get() : nullptr);
+      out.seconds_columns += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      return sm;
+    };
+    // samples slightly off the regular grid (a symmetric polygon puts special points at
+    // simple fractions of its x-range; a sample exactly at one cannot be certified)
     for (std::size_t i = 0; i < N; ++i) {
-      const Exact x = xmin + (xmax - xmin) * Exact(2 * static_cast<long>(i) + 1, 2 * static_cast<long>(N));
-      smp.push_back({x, eval(x)});
+      const Exact x = xmin + (xmax - xmin) * (Exact(2 * static_cast<long>(i) + 1, 2 * static_cast<long>(N)) +
+                                              Exact(1, 7919 * static_cast<long>(N)));
+      smp.push_back(evals(x));
     }
     // pieces: (representative sample, x-range by breaks)
     struct PieceRec {
@@ -2074,9 +2684,68 @@ struct CagingSolver::Impl {
     first.exact = true, first.how = "x-range end", first.x = rational_x(xmin);
     first.bracket_lo = first.bracket_hi = xmin;
     brk.push_back(first);
+    // the left end (xmin, smp[0]]: prepend exact columns until the end gap is certified
+    if (opt.certify) {
+      std::vector<Sample> chain{smp[0]};
+      for (int depth = 0;; ++depth) {
+        const Sample& c0 = chain.front();
+        const auto tb = std::chrono::steady_clock::now();
+        Cert a = analyze_end(c0.c.v, *c0.st, xmin, c0.x, 1, cp->vertices);
+        out.seconds_certify += std::chrono::duration<double>(std::chrono::steady_clock::now() - tb).count();
+        if (a.kind == Cert::same) {
+          ++out.certified_gaps;
+          break;
+        }
+        const Exact xm = a.kind == Cert::split ? a.m : (xmin + c0.x) / 2;
+        if (depth >= opt.certify_depth || !(xm > xmin && xm < c0.x)) {
+          ++out.uncertified_gaps;
+          if (out.uncertified_why.empty()) out.uncertified_why = a.why;
+          break;
+        }
+        chain.insert(chain.begin(), evals(xm));
+      }
+      smp.insert(smp.begin(), chain.begin(), chain.end() - 1);
+    }
     pcs.push_back({smp[0], {smp[0]}});
     // resolve the piece sequence between two differently identified samples
-    std::function<void(const Sample&, const Sample&, int)> resolve = [&](const Sample& l, const Sample& r, int depth) {
+    std::function<void(const Sample&, const Sample&, int)> resolve;
+    // The certified search (see `analyze`): between l and r either K is one arc, or one exact
+    // break, or an exact column between the first two special points splits the gap.
+    std::function<void(const Sample&, const Sample&, int)> certify = [&](const Sample& l, const Sample& r, int depth) {
+      const bool same_key = l.c.v.key == r.c.v.key;
+      if (!opt.certify) {
+        if (same_key) pcs.back().pts.push_back(r);
+        else resolve(l, r, 0);
+        return;
+      }
+      const auto tb = std::chrono::steady_clock::now();
+      Cert a = analyze(l.c.v, *l.st, l.x, r.c.v, *r.st, r.x, cp->vertices);
+      out.seconds_certify += std::chrono::duration<double>(std::chrono::steady_clock::now() - tb).count();
+      if (a.kind == Cert::same) {
+        ++out.certified_gaps;
+        pcs.back().pts.push_back(r);
+        return;
+      }
+      if (a.kind == Cert::brk) {
+        ++out.certified_gaps;
+        brk.push_back(a.b);
+        pcs.push_back({r, {r}});
+        return;
+      }
+      Exact xm = a.kind == Cert::split ? a.m : (l.x + r.x) / 2 + (r.x - l.x) / 997;
+      if (depth >= opt.certify_depth || !(xm > l.x && xm < r.x)) {
+        // not certified: the sampled search decides this gap (sequence_certified = false)
+        ++out.uncertified_gaps;
+        if (out.uncertified_why.empty()) out.uncertified_why = a.why;
+        if (same_key) pcs.back().pts.push_back(r);
+        else resolve(l, r, 0);
+        return;
+      }
+      Sample m = evals(xm);
+      certify(l, m, depth + 1);
+      certify(m, r, depth + 1);
+    };
+    resolve = [&](const Sample& l, const Sample& r, int depth) {
       if (l.c.v.key == r.c.v.key) {
         pcs.back().pts.push_back(r);
         return;
@@ -2095,7 +2764,7 @@ struct CagingSolver::Impl {
         // Check: exactly identified columns just left and right of the break must be l's and r's
         // pieces (otherwise another piece lies in between: split there and continue).
         const Exact pl = b->x.lo - (b->x.lo - l.x) / 1048576, pr = b->x.hi + (r.x - b->x.hi) / 1048576;
-        Sample sl{pl, eval(pl)}, sr{pr, eval(pr)};
+        Sample sl{pl, eval(pl), nullptr}, sr{pr, eval(pr), nullptr};
         if (sl.c.v.key == l.c.v.key && sr.c.v.key == r.c.v.key) {
           pcs.back().pts.push_back(sl);
           brk.push_back(*b);
@@ -2122,7 +2791,7 @@ struct CagingSolver::Impl {
         return;
       }
       const Exact xm = (l.x + r.x) / 2;
-      Sample m{xm, eval(xm)};
+      Sample m{xm, eval(xm), nullptr};
       if (m.c.v.key == l.c.v.key) {
         pcs.back().pts.push_back(m);
         resolve(m, r, depth + 1);
@@ -2134,14 +2803,37 @@ struct CagingSolver::Impl {
         resolve(m, r, depth + 1);
       }
     };
+    // the ends of P[α]'s x-range: K = ∂P[α] there (empty columns next to the vertices); the
+    // first and last gaps are certified like the others from exact columns at the ends' sides
     for (std::size_t i = 1; i < smp.size(); ++i) {
-      if (smp[i].c.v.key == smp[i - 1].c.v.key) {
-        pcs.back().pts.push_back(smp[i]);
-        continue;
-      }
-      resolve(smp[i - 1], smp[i], 0);
+      certify(smp[i - 1], smp[i], 0);
       if (pcs.back().pts.back().x != smp[i].x) pcs.back().pts.push_back(smp[i]);
     }
+    // the right end [smp.back(), xmax)
+    if (opt.certify) {
+      Sample c0 = smp.back();
+      for (int depth = 0;; ++depth) {
+        const auto tb = std::chrono::steady_clock::now();
+        Cert a = analyze_end(c0.c.v, *c0.st, c0.x, xmax, 2, cp->vertices);
+        out.seconds_certify += std::chrono::duration<double>(std::chrono::steady_clock::now() - tb).count();
+        if (a.kind == Cert::same) {
+          ++out.certified_gaps;
+          break;
+        }
+        const Exact xm = a.kind == Cert::split ? a.m : (c0.x + xmax) / 2;
+        if (depth >= opt.certify_depth || !(xm > c0.x && xm < xmax)) {
+          ++out.uncertified_gaps;
+          if (out.uncertified_why.empty()) out.uncertified_why = a.why;
+          break;
+        }
+        Sample m = evals(xm);
+        certify(c0, m, 0);
+        if (pcs.back().pts.back().x != m.x) pcs.back().pts.push_back(m);
+        c0 = m;
+      }
+    }
+    out.sequence_certified = opt.certify && out.uncertified_gaps == 0;
+    if (!out.sequence_certified) out.exact = false;
     ExactBreak last;
     last.exact = true, last.how = "x-range end", last.x = rational_x(xmax);
     last.bracket_lo = last.bracket_hi = xmax;

@@ -156,7 +156,15 @@ struct ExactPiece {
 
 /// K(α) as an x-monotone sequence of exact pieces (docs/convex.md, "Exact caging curve").
 struct ExactCagingCurve {
-  bool exact = true;                // every break exact (otherwise see ExactBreak::how)
+  bool exact = true;                // every break exact AND the piece sequence certified
+  /// The piece sequence is proven complete (docs/convex.md, "Certified piece sequence"):
+  /// between every two neighbouring exact columns K is shown to be one arc, or to have exactly
+  /// one break, from all candidate terms of the columns' walks and their crossings / structural
+  /// points. false: some gap was only sampled (`uncertified_gaps`, `uncertified_why`).
+  bool sequence_certified = false;
+  std::size_t certified_gaps = 0, uncertified_gaps = 0;
+  std::string uncertified_why;      // the first reason a gap was not certified
+  double seconds_certify = 0;       // reports only
   std::vector<ExactBreak> breaks;   // increasing; front/back: the ends of P[α]'s x-range
   std::vector<ExactPiece> pieces;   // pieces[i] lies over [breaks[i], breaks[i+1]]
   std::vector<Point2> polygon;      // P[α] (doubles, drawing)
@@ -172,6 +180,9 @@ struct ExactCurveOptions {
   std::size_t samples = 32;         // initial exactly identified columns over P[α]'s x-range
   int max_depth = 48;               // bisection depth in x when locating one break point
   std::size_t polyline_points = 16; // drawing points per piece (doubles)
+  bool certify = true;              // certify the piece sequence (docs/convex.md); false: the
+                                    // sampled search only (sequence_certified = false)
+  int certify_depth = 12;           // exact columns added per gap before giving up certifying
 };
 
 /// The reusable structure for (P, d): canonical space + two-finger equilibrium curves.
