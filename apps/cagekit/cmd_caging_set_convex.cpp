@@ -27,6 +27,7 @@ nlohmann::json exact_curve_json(const convex::ExactCagingCurve& k, bool with_pol
   j["swapped"] = k.swapped;
   j["area"] = k.area;
   j["column_walks"] = k.column_walks;
+  j["seconds"] = {{"columns", k.seconds_columns}, {"certify", k.seconds_certify}, {"breaks", k.seconds_breaks}};
   j["breaks"] = nlohmann::json::array();
   for (const auto& b : k.breaks) {
     nlohmann::json bj = {{"exact", b.exact}, {"how", b.how}, {"x", b.x.approx},
@@ -40,6 +41,31 @@ nlohmann::json exact_curve_json(const convex::ExactCagingCurve& k, bool with_pol
     else
       bj["bracket"] = {q_string(b.bracket_lo), q_string(b.bracket_hi)};
     j["breaks"].push_back(bj);
+  }
+  if (k.clipped) {
+    // C(q) itself (Theorem 6.3.4): exact x-cells, each with its runs between two named curves
+    nlohmann::json rg = nlohmann::json::array();
+    auto ax = [](const convex::AlgebraicX& x) {
+      return nlohmann::json{{"x", x.approx}, {"x_enclosure", {q_string(x.lo), q_string(x.hi)}},
+                            {"poly_u", x.poly}, {"u_interval", {q_string(x.u_lo), q_string(x.u_hi)}},
+                            {"x_num", x.xn}, {"x_den", x.xd}};
+    };
+    for (const auto& c : k.region) {
+      nlohmann::json cj = {{"from", ax(c.from)}, {"to", ax(c.to)}, {"runs", nlohmann::json::array()}};
+      for (const auto& r : c.runs) {
+        nlohmann::json rj = {{"bottom", r.bottom}, {"top", r.top}};
+        if (with_polyline) {
+          nlohmann::json bp = nlohmann::json::array(), tp = nlohmann::json::array();
+          for (const auto& q : r.bottom_polyline) bp.push_back({q.x, q.y});
+          for (const auto& q : r.top_polyline) tp.push_back({q.x, q.y});
+          rj["bottom_polyline"] = bp, rj["top_polyline"] = tp;
+        }
+        cj["runs"].push_back(rj);
+      }
+      rg.push_back(cj);
+    }
+    j["region"] = rg;
+    j["region_area"] = k.region_area;
   }
   j["pieces"] = nlohmann::json::array();
   for (std::size_t i = 0; i < k.pieces.size(); ++i) {

@@ -1509,10 +1509,14 @@ struct CagingSolver::Impl {
   // sequence"): every candidate term of both walks (not only the winner), the (interval, span
   // edge) pairs and events the walks visited, and the equilibrium circles with a root at x.
   // Collected by unpruned walks (every term up to the first x-only wall).
+  struct XCand;
   struct Structure {
     std::vector<Val> inst;
     std::vector<std::pair<std::size_t, std::size_t>> spans;
     std::vector<std::size_t> ivs, evs, circles;
+    // certification caches (independent of the gap): the structural candidates
+    mutable bool built = false, buildable = true;
+    mutable std::vector<XCand> cands;
   };
 
   // One direction of the column formula at x = X/Dx. M starts at the floor (∂P[α] over x).
@@ -1827,16 +1831,22 @@ struct CagingSolver::Impl {
     return zdeg(g) >= 1 && Sturm(g).count_open(c.u.lo, c.u.hi) > 0;
   }
   static int x_inside_strict(XCand& c, const Exact& xl, const Exact& xr, int open_ends = 0) {
-    if (x_equals(c, xl)) return (open_ends & 1) ? 0 : -1;
-    if (x_equals(c, xr)) return (open_ends & 2) ? 0 : -1;
     Val v;
     v.t = c.u, v.yn = c.xn, v.yd = c.xd;
-    const Exact narrow = Exact(1, 1 << 24) * (1 + abs(v.t.lo) + abs(v.t.hi));
-    for (int it = 0; it < 80 && !v.t.exact && v.t.hi - v.t.lo > narrow; ++it) v.t.refine();
+    bool tested = false;
     for (int it = 0; it < 300; ++it) {
       IV e;
       if (!enclose(v, e)) return -1;
-      if (e.hi < xl || e.lo > xr) return 0;
+      if (e.hi < xl || e.lo > xr) {
+        c.u = v.t;
+        return 0;
+      }
+      // still touching an end after some refinement: is x exactly that end?
+      if (!tested && (it >= 40 || v.t.exact) && ((e.lo <= xl && xl <= e.hi) || (e.lo <= xr && xr <= e.hi))) {
+        tested = true;
+        if (x_equals(c, xl)) return (open_ends & 1) ? 0 : -1;
+        if (x_equals(c, xr)) return (open_ends & 2) ? 0 : -1;
+      }
       // an end of P[α]'s x-range is not a sample: points exactly there are outside
       if (((open_ends & 1) && e.hi <= xl) || ((open_ends & 2) && e.lo >= xr)) return 0;
       if (e.lo > xl && e.hi < xr) {
@@ -2142,6 +2152,7 @@ struct CagingSolver::Impl {
     std::string why;
   };
   static std::string ckey(const Val& v) { return v.key + "#" + std::to_string(v.idx); }
+  mutable std::mutex cert_mutex;  // the certification caches below: one exact curve at a time
   mutable std::map<std::pair<std::string, std::string>, std::vector<XCand>> cross_cache;
   mutable std::map<std::string, std::vector<Root>> vt_roots_cache;
   const std::vector<Root>& vt_roots(const Val& A) const {
@@ -2224,7 +2235,7 @@ struct CagingSolver::Impl {
     return out;
   }
   // The crossing points of A's curve with B's curve (cached; x via A when A is parametric).
-  const std::vector<XCand>& cross_pair(const Val& A, const Val& B) const {
+  std::vector<XCand>& cross_pair(const Val& A, const Val& B) const {
     auto k = std::make_pair(ckey(A), ckey(B));
     auto it = cross_cache.find(k);
     if (it != cross_cache.end()) return it->second;
@@ -2295,7 +2306,7 @@ struct CagingSolver::Impl {
           if (C.key == A.key && !same_arc(A, C)) other = true;
         if (!other) continue;
       }
-      for (XCand c : cross_pair(A, B)) {
+      for (XCand& c : cross_pair(A, B)) {  // by reference: refinements persist
         if (c.how == "!degenerate") return false;
         if (param && c.xn == A.pc.X && c.xd == A.pc.W && !in_range(c.u, blo, bhi)) continue;
         const int k = x_inside_strict(c, xl, xr, open_ends);
@@ -2323,15 +2334,30 @@ struct CagingSolver::Impl {
     const int dw = zdeg(pc.W), dx = zdeg(pc.X);
     if (dx > dw) return std::nullopt;
     if (dx < dw) return Exact(0);
-    return Exact(pc.X.back(), pc.W.back());
+    Exact r(pc.X.back(), pc.W.back());
+    r.canonicalize();
+    return r;
   }
   // The structural points of S in (xl, xr) (see the claim above). false: undecidable.
   bool structural(const Structure& S, const std::vector<ExactPoint2>& poly_alpha, const Exact& xl, const Exact& xr,
                   std::vector<XCand>& out, int open_ends = 0) const {
-    std::vector<XCand> c;
+    if (!S.built) {
+      S.built = true;
+      S.buildable = build_structural(S, poly_alpha, S.cands);
+    }
+    if (!S.buildable) return false;
+    for (auto& x : S.cands) {
+      const int k = x_inside_strict(x, xl, xr, open_ends);
+      if (k < 0 && std::getenv("CK_DEBUG")) std::fprintf(stderr, "  undecided structural %s in [%g, %g]\n", x.how.c_str(), xl.get_d(), xr.get_d());
+      if (k < 0) return false;
+      if (k == 1) out.push_back(x);
+    }
+    return true;
+  }
+  bool build_structural(const Structure& S, const std::vector<ExactPoint2>& poly_alpha, std::vector<XCand>& c) const {
     const ZPoly ident{mpz_class(0), mpz_class(1)}, one{mpz_class(1)};
     auto rational = [&](const Exact& x, const std::string& how) {
-      if (x > xl && x < xr) c.push_back({exact_root(x), ident, one, how, "q:" + x.get_str()});
+      c.push_back({exact_root(x), ident, one, how, "q:" + x.get_str()});
     };
     // vertices of P[α]: the edge below the column at α, the enclosure at α
     for (std::size_t v = 0; v < poly_alpha.size(); ++v) rational(poly_alpha[v].x, "vertex " + std::to_string(v) + " of P[alpha]");
@@ -2412,12 +2438,6 @@ struct CagingSolver::Impl {
         for (auto& r : in_interval(iv, all_roots(g)))
           c.push_back({r, pc.X, pc.W, "equilibrium point meets edge " + std::to_string(j) + " of P[theta]", ""});
       }
-    }
-    for (auto& x : c) {
-      const int k = x_inside_strict(x, xl, xr, open_ends);
-      if (k < 0 && std::getenv("CK_DEBUG")) std::fprintf(stderr, "  undecided structural %s in [%g, %g]\n", x.how.c_str(), xl.get_d(), xr.get_d());
-      if (k < 0) return false;
-      if (k == 1) out.push_back(x);
     }
     return true;
   }
@@ -2587,7 +2607,7 @@ struct CagingSolver::Impl {
       if (A.key != B.key) {
         std::optional<Root> blo, bhi;
         if (A.type == 0) std::tie(blo, bhi) = branch(A);
-        for (XCand c : cross_pair(A, B)) {
+        for (XCand& c : cross_pair(A, B)) {
           if (c.how == "!degenerate") {
             out.why = "the two pieces share a component";
             return out;
@@ -2632,13 +2652,305 @@ struct CagingSolver::Impl {
     return out;
   }
 
+  // ---- C(q) for a non-canonical placement q (Theorem 6.3.4, Lemmas 6.3.1, 6.3.2) ----
+  //
+  // C(q) = { c ∈ C(q') : (q, c) vertically encloses P[q] } (q' the canonical placement of q).
+  // For fixed q the enclosure of `vertical_enclosure` changes only across: the upper chain of
+  // P[q] (c vertically above P[q]), the verticals at the vertices of P[q] (the edge below c, its
+  // triangularity with the base fingers' edges, the x-range), and the boundaries of the open
+  // cones {c : [b_i, c] meets int P[q]} — lines through b_i and a tangent vertex of P[q]
+  // (a convex P: the segment meets the interior iff c is strictly inside the cone of P seen
+  // from b_i, c being above P). C(q') changes across K(q') and ∂P[q']. So over an x-cell
+  // between consecutive points of B = {breaks of K, vertices of P[q] and P[q'], crossings of
+  // any two of these curves (K pieces × lines and edges: resultants; lines × lines: rational)}
+  // no two curves cross, their vertical order is constant, and membership is constant in each
+  // slot between consecutive curves: one exact test per slot at a rational sample decides
+  // the whole slot. Cells with equal descriptions are merged. Vertical boundary segments of
+  // C(q) are the cell ends where the description changes.
+  struct ClipCurve {
+    int type = 0;              // 0: K piece, 1: rational line a x + b y + c = 0 (b != 0)
+    std::size_t piece = 0;     // type 0
+    Exact a, b, c;             // type 1
+    std::string kind, features;
+  };
+  static Exact line_y(const ClipCurve& L, const Exact& x) { return -(L.a * x + L.c) / L.b; }
+  static Val line_as_val(const ClipCurve& L) {
+    Val v;
+    v.type = 1;
+    auto zc = [](const Exact& e, const mpz_class& s) { ZPoly z{mpz_class(e.get_num() * (s / e.get_den()))}; ztrim(z); return z; };
+    mpz_class s = 1;
+    for (const Exact* e : {&L.a, &L.b, &L.c}) mpz_lcm(s.get_mpz_t(), s.get_mpz_t(), e->get_den_mpz_t());
+    v.lt = {zc(L.a, s), zc(L.b, s), zc(L.c, s)};
+    v.tau_poly = ZPoly{mpz_class(0), mpz_class(1)};
+    v.key = "L " + L.a.get_str() + " " + L.b.get_str() + " " + L.c.get_str();
+    return v;
+  }
+  static XCand xcand_of(const AlgebraicX& a) {
+    XCand c;
+    auto z = [](const std::vector<std::string>& s) {
+      ZPoly p;
+      for (const auto& t : s) p.push_back(mpz_class(t));
+      ztrim(p);
+      return p;
+    };
+    const ZPoly p = z(a.poly);
+    if (a.u_exact) c.u = exact_root(a.u_lo);
+    else {
+      auto [pp, st] = prepare(p);
+      c.u.p = pp, c.u.st = st, c.u.lo = a.u_lo, c.u.hi = a.u_hi, c.u.slo = zsign(*pp, a.u_lo);
+    }
+    c.xn = z(a.xn), c.xd = z(a.xd);
+    c.how = "break of K(q')";
+    return c;
+  }
+  template <class PR>
+  void clip(ExactCagingCurve& out, const std::vector<PR>& pcs, const Orientation& o, const Located& L,
+            const ExactPlacement& q, const std::vector<ExactPoint2>& cpv) const {
+    const Polygon& P = space.polygon();
+    std::vector<ExactPoint2> w;
+    for (const auto& v : P.vertices()) w.push_back(q.apply(v));
+    const std::size_t m = w.size();
+    std::vector<ClipCurve> curves_c;
+    // upper-chain edges of P[q] and P[q'] (CCW: running leftwards)
+    auto add_edges = [&](const std::vector<ExactPoint2>& poly, const std::string& what) {
+      for (std::size_t j = 0; j < poly.size(); ++j) {
+        const auto& A = poly[j];
+        const auto& B = poly[(j + 1) % poly.size()];
+        if (!(B.x < A.x)) continue;
+        ClipCurve cc;
+        cc.type = 1, cc.a = B.y - A.y, cc.b = A.x - B.x, cc.c = -(cc.a * A.x + cc.b * A.y);
+        cc.kind = what, cc.features = "edge " + std::to_string(j);
+        curves_c.push_back(cc);
+      }
+    };
+    add_edges(w, "boundary_of_P_q");
+    add_edges(cpv, "boundary_of_P_canonical");
+    // cone boundaries from b1, b2: lines through b_i and a tangent vertex of P[q]
+    for (int bi = 1; bi <= 2; ++bi) {
+      const ExactPoint2 b{bi == 1 ? Exact(0) : d, Exact(0)};
+      for (std::size_t v = 0; v < m; ++v) {
+        const auto& V = w[v];
+        if (V == b) continue;
+        const int s1 = orient_sign(b, V, w[(v + m - 1) % m]), s2 = orient_sign(b, V, w[(v + 1) % m]);
+        if (s1 * s2 < 0) continue;  // not a tangent vertex
+        ClipCurve cc;
+        cc.type = 1, cc.a = V.y - b.y, cc.b = b.x - V.x, cc.c = -(cc.a * b.x + cc.b * b.y);
+        if (sgn(cc.b) == 0) continue;  // a vertical cone boundary: at a vertex x (a break already)
+        cc.kind = "enclosure_line";
+        cc.features = "b" + std::to_string(bi) + " - vertex " + std::to_string(v) + " of P[q] (Lemma 6.3.1)";
+        bool dup = false;
+        for (const auto& o2 : curves_c)
+          if (o2.type == 1 && o2.a * cc.b == cc.a * o2.b && o2.c * cc.b == cc.c * o2.b) dup = true;
+        if (!dup) curves_c.push_back(cc);
+      }
+    }
+    // the x-range: the canonical placement's (C(q') lies over it)
+    Exact xmin = cpv[0].x, xmax = xmin;
+    for (const auto& v : cpv) xmin = std::min(xmin, v.x), xmax = std::max(xmax, v.x);
+    std::vector<XCand> pts;
+    const ZPoly ident{mpz_class(0), mpz_class(1)}, one{mpz_class(1)};
+    auto rational = [&](const Exact& x, const std::string& how) {
+      if (x > xmin && x < xmax) pts.push_back({exact_root(x), ident, one, how, "q:" + x.get_str()});
+    };
+    for (std::size_t i = 1; i + 1 < out.breaks.size(); ++i) {
+      if (!out.breaks[i].exact) throw InputError(InputErrorCode::unsupported, "C(q): a break of K(q') is not exact");
+      pts.push_back(xcand_of(out.breaks[i].x));
+    }
+    for (const auto& v : w) rational(v.x, "vertex of P[q]");
+    for (const auto& v : cpv) rational(v.x, "vertex of P[q']");
+    for (std::size_t i = 0; i < curves_c.size(); ++i)
+      for (std::size_t j = i + 1; j < curves_c.size(); ++j) {
+        const auto& A = curves_c[i];
+        const auto& B = curves_c[j];
+        const Exact den = A.a * B.b - B.a * A.b;
+        if (sgn(den) == 0) continue;
+        rational((A.b * B.c - B.b * A.c) / den, "crossing of " + A.kind + " and " + B.kind);
+      }
+    for (std::size_t pi = 0; pi < pcs.size(); ++pi) {
+      const Val& K = pcs[pi].rep.c.v;
+      if (K.key == "F") continue;  // ∂P[q'] itself: its crossings are those of the edges
+      const Exact plo = out.breaks[pi].x.lo, phi = out.breaks[pi + 1].x.hi;
+      for (const auto& cc : curves_c) {
+        if (cc.kind == "boundary_of_P_canonical") continue;  // K >= ∂P[q']: meets it only at breaks
+        const Val Lv = line_as_val(cc);
+        std::vector<XCand> cr = K.type == 0 ? crossings(K, Lv) : line_crossings(K, Lv);
+        for (auto& c : cr) {
+          const int k = x_inside(c, plo, phi);
+          if (k < 0) throw InputError(InputErrorCode::unsupported, "C(q): a crossing of K(q') with an enclosure line not decided");
+          if (k == 1) c.how = "crossing of K(q') with " + cc.kind, pts.push_back(c);
+        }
+      }
+    }
+    std::vector<IV> enc;
+    if (!distinct_sorted(pts, enc)) throw InputError(InputErrorCode::unsupported, "C(q): two break points not separated");
+    // cells
+    struct Run {
+      std::string bottom, top;
+      int bot_i = -1, top_i = -1;  // index into the curve list at the sample (-1: K)
+    };
+    std::vector<Exact> cuts_lo{xmin}, cuts_hi{xmin};
+    for (auto& e : enc) cuts_lo.push_back(e.lo), cuts_hi.push_back(e.hi);
+    cuts_lo.push_back(xmax), cuts_hi.push_back(xmax);
+    std::vector<AlgebraicX> bx{rational_x(xmin)};
+    for (auto& c : pts) bx.push_back(to_algebraic(c));
+    bx.push_back(rational_x(xmax));
+    const Exact cs = o.cos(), sn = o.sin();
+    (void)cs, (void)sn;
+    for (std::size_t k = 0; k + 1 < cuts_lo.size(); ++k) {
+      const Exact xs = (cuts_hi[k] + cuts_lo[k + 1]) / 2;
+      ExactRegionCell cell;
+      cell.from = bx[k], cell.to = bx[k + 1];
+      // the K piece over xs
+      std::size_t pi = 0;
+      while (pi + 1 < pcs.size() && !(xs < out.breaks[pi + 1].x.lo)) ++pi;
+      ColumnEval ce = column(o, L, xs);
+      // vertical order at xs: K (enclosure) and the rational curves defined over xs
+      struct V {
+        Exact lo, hi;
+        std::string name;
+        int id;  // -1: K (or ∂P[q'] on an empty column), else the curve index
+      };
+      std::vector<V> vals;
+      {
+        Val kv = ce.v;
+        IV e;
+        for (int it = 0; it < 4000; ++it) {
+          if (!enclose(kv, e)) throw std::logic_error("C(q): enclosure failed");
+          bool sep = true;
+          for (const auto& cc : curves_c) {
+            const Exact y = line_y(cc, xs);
+            if (!(y < e.lo || y > e.hi)) sep = false;
+          }
+          if (sep || kv.t.exact) break;
+          kv.t.refine();
+        }
+        vals.push_back({e.lo, e.hi, ce.empty ? std::string("boundary_of_P_canonical") : "caging_curve piece " + std::to_string(pi) + " (" + pcs[pi].rep.c.v.kind + ")", -1});
+      }
+      auto over = [&](const std::vector<ExactPoint2>& poly, const ClipCurve& cc) {
+        // the edge's own x-range contains xs?
+        for (std::size_t j = 0; j < poly.size(); ++j) {
+          const auto& A = poly[j];
+          const auto& B = poly[(j + 1) % poly.size()];
+          if (!(B.x < A.x)) continue;
+          if (cc.features == "edge " + std::to_string(j)) return B.x < xs && xs < A.x;
+        }
+        return false;
+      };
+      for (std::size_t ci = 0; ci < curves_c.size(); ++ci) {
+        const auto& cc = curves_c[ci];
+        if (cc.kind == "boundary_of_P_q" && !over(w, cc)) continue;
+        if (cc.kind == "boundary_of_P_canonical" && !over(cpv, cc)) continue;
+        const Exact y = line_y(cc, xs);
+        vals.push_back({y, y, cc.kind + ": " + cc.features, static_cast<int>(ci)});
+      }
+      std::sort(vals.begin(), vals.end(), [](const V& a, const V& b) { return a.lo < b.lo; });
+      // slots: below the lowest, between consecutive, above the highest (membership bounded by K)
+      std::vector<std::pair<std::size_t, std::size_t>> runs;
+      bool in = false;
+      std::size_t run_bottom = 0;
+      for (std::size_t s = 0; s + 1 < vals.size(); ++s) {
+        if (!(vals[s].hi < vals[s + 1].lo)) continue;  // equal rational values: no slot
+        const Exact ys = (vals[s].hi + vals[s + 1].lo) / 2;
+        const ExactPoint2 c{xs, ys};
+        bool member = false;
+        // below K (K enclosure above ys), above ∂P[q'], enclosing at q, outside P[q]
+        member = !ce.empty && kbelow(ce, ys) && upper_of(cpv, xs) < ys && !inside_poly(w, c) &&
+                 vertical_enclosure(P, q, d, c).encloses;
+        if (member && !in) in = true, run_bottom = s;
+        if (!member && in) in = false, runs.push_back({run_bottom, s});
+      }
+      if (in) runs.push_back({run_bottom, vals.size() - 1});
+      // drawing (doubles): the bounding curves at evenly spaced x over the cell
+      const double xa = cell.from.approx, xb = cell.to.approx;
+      auto yd = [&](int id, double x) {
+        if (id < 0) return ce.empty ? upper_double(out.polygon, x) : draw_y(pcs[pi], x, out.polygon);
+        const auto& cc = curves_c[static_cast<std::size_t>(id)];
+        return -(cc.a.get_d() * x + cc.c.get_d()) / cc.b.get_d();
+      };
+      for (auto& r : runs) {
+        ExactRegionRun rr;
+        rr.bottom = vals[r.first].name, rr.top = vals[r.second].name;
+        for (int k2 = 0; k2 <= 8; ++k2) {
+          const double x = xa + (xb - xa) * k2 / 8.0;
+          rr.bottom_polyline.push_back({x, yd(vals[r.first].id, x)});
+          rr.top_polyline.push_back({x, yd(vals[r.second].id, x)});
+        }
+        cell.runs.push_back(std::move(rr));
+      }
+      out.region.push_back(std::move(cell));
+    }
+    // merge neighbouring cells with the same description; the area (doubles, reports only)
+    std::vector<ExactRegionCell> merged;
+    auto same_desc = [](const ExactRegionCell& a, const ExactRegionCell& b) {
+      if (a.runs.size() != b.runs.size()) return false;
+      for (std::size_t i = 0; i < a.runs.size(); ++i)
+        if (a.runs[i].bottom != b.runs[i].bottom || a.runs[i].top != b.runs[i].top) return false;
+      return true;
+    };
+    out.region_area = 0;
+    for (auto& c : out.region) {
+      for (const auto& r : c.runs)
+        for (std::size_t i = 1; i < r.top_polyline.size(); ++i) {
+          const double h0 = r.top_polyline[i - 1].y - r.bottom_polyline[i - 1].y;
+          const double h1 = r.top_polyline[i].y - r.bottom_polyline[i].y;
+          out.region_area += 0.5 * (std::max(h0, 0.0) + std::max(h1, 0.0)) * (r.top_polyline[i].x - r.top_polyline[i - 1].x);
+        }
+      if (!merged.empty() && same_desc(merged.back(), c)) {
+        merged.back().to = c.to;
+        for (std::size_t i = 0; i < c.runs.size(); ++i) {
+          auto& mr = merged.back().runs[i];
+          mr.bottom_polyline.insert(mr.bottom_polyline.end(), c.runs[i].bottom_polyline.begin() + 1, c.runs[i].bottom_polyline.end());
+          mr.top_polyline.insert(mr.top_polyline.end(), c.runs[i].top_polyline.begin() + 1, c.runs[i].top_polyline.end());
+        }
+      } else {
+        merged.push_back(c);
+      }
+    }
+    out.region = std::move(merged);
+    out.clipped = true;
+  }
+  // K above ys at the column? (ys strictly between the rational curves; K separated from them)
+  static bool kbelow(const ColumnEval& ce, const Exact& ys) {
+    Val kv = ce.v;
+    for (int it = 0; it < 4000; ++it) {
+      IV e;
+      if (!enclose(kv, e)) break;
+      if (ys < e.lo) return true;
+      if (ys > e.hi) return false;
+      if (kv.t.exact) return false;
+      kv.t.refine();
+    }
+    throw InputError(InputErrorCode::unsupported, "C(q): K at a sample not separated");
+  }
+  static Exact upper_of(const std::vector<ExactPoint2>& poly, const Exact& x) {
+    std::optional<Exact> best;
+    for (std::size_t j = 0; j < poly.size(); ++j) {
+      const auto& a = poly[j];
+      const auto& b = poly[(j + 1) % poly.size()];
+      if (a.x == b.x || x < std::min(a.x, b.x) || x > std::max(a.x, b.x)) continue;
+      const Exact y = a.y + (b.y - a.y) * (x - a.x) / (b.x - a.x);
+      if (!best || y > *best) best = y;
+    }
+    return best ? *best : Exact(0);
+  }
+  static bool inside_poly(const std::vector<ExactPoint2>& w, const ExactPoint2& c) {
+    for (std::size_t j = 0; j < w.size(); ++j)
+      if (orient_sign(w[j], w[(j + 1) % w.size()], c) <= 0) return false;
+    return true;
+  }
+  static int orient_sign(const ExactPoint2& a, const ExactPoint2& b, const ExactPoint2& c) {
+    return sgn((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
+  }
+
   // ---- assembly: samples, bisection, breaks, pieces ----
   struct Sample {
     Exact x;
     ColumnEval c;
     std::shared_ptr<Structure> st;  // certification only
   };
-  ExactCagingCurve exact_curve(const Orientation& o, const ExactCurveOptions& opt) const {
+  ExactCagingCurve exact_curve(const Orientation& o, const ExactCurveOptions& opt,
+                               const ExactPlacement* clip_q = nullptr) const {
+    std::lock_guard<std::mutex> cert_lock(cert_mutex);
     const auto cp = canonical_placement(space.polygon(), d, o);
     if (!cp) throw InputError(InputErrorCode::bad_parameter, "P[alpha] does not exist at this orientation (base diameter < d)");
     const Located L = locate(o);
@@ -2872,6 +3184,7 @@ struct CagingSolver::Impl {
         out.area += 0.5 * (std::max(h0, 0.0) + std::max(h1, 0.0)) * (pl[q].x - pl[q - 1].x);
       }
     }
+    if (clip_q) clip(out, pcs, o, L, *clip_q, cp->vertices);
     return out;
   }
   static double upper_double(const std::vector<Point2>& w, double x) {
@@ -2892,7 +3205,7 @@ struct CagingSolver::Impl {
   }
   template <class PR>
   double draw_y(PR& pr, double x, const std::vector<Point2>& poly) const {
-    Val& v = pr.rep.c.v;
+    const Val& v = pr.rep.c.v;
     if (v.key == "F") return upper_double(poly, x);
     if (v.type == 1) {
       const double t = to_double((v.t.lo + v.t.hi) / 2);
@@ -3056,7 +3369,7 @@ ExactCagingCurve CagingSolver::exact_caging_curve(const ExactPlacement& q_in, co
     throw InputError(InputErrorCode::unsupported,
                      "exact caging curve: the base line of P[q] meets the line of the base fingers (C(q) is empty)");
   // Theorem 6.3.4: C(q) = { c in C(q') : (q, c) vertically encloses P[q] }; K(q') is returned.
-  ExactCagingCurve k = impl_->exact_curve(orientation_of(q), options);
+  ExactCagingCurve k = impl_->exact_curve(orientation_of(q), options, &q);
   k.swapped = flipped;
   k.model = "K(q') of the canonical placement q' of q (thesis frame" +
             std::string(flipped ? ", base fingers renamed" : "") +

@@ -154,6 +154,21 @@ struct ExactPiece {
   std::vector<Point2> polyline;  // drawing only (doubles)
 };
 
+/// One vertical run of C(q) over an x-cell: between two bounding curves, named
+/// "caging_curve piece i (kind)" (K(q') of the canonical placement), "boundary_of_P_q: edge j",
+/// "boundary_of_P_canonical: edge j" (∂P[q']) or "enclosure_line: b_i - vertex v of P[q]" (the
+/// boundary of {c : [b_i, c] meets int P[q]}, Lemma 6.3.1). Polylines for drawing only.
+struct ExactRegionRun {
+  std::string bottom, top;
+  std::vector<Point2> bottom_polyline, top_polyline;
+};
+/// C(q) over the open x-interval (from, to): its runs (usually one; none: the column is empty).
+/// Vertical boundary segments of C(q) lie at the cell ends where the runs change.
+struct ExactRegionCell {
+  AlgebraicX from, to;
+  std::vector<ExactRegionRun> runs;
+};
+
 /// K(α) as an x-monotone sequence of exact pieces (docs/convex.md, "Exact caging curve").
 struct ExactCagingCurve {
   bool exact = true;                // every break exact AND the piece sequence certified
@@ -174,6 +189,11 @@ struct ExactCagingCurve {
                                     // fingers were renamed (thesis frame p -> (d - p.x, -p.y))
   std::string model;                // what the curve is (K of the canonical placement, ...)
   double area = 0;                  // area of C(α) from the polylines (reports only)
+  /// exact_caging_curve(q) only: C(q) itself (Theorem 6.3.4) as exact x-cells whose runs are
+  /// bounded by pieces of K(q'), ∂P[q], ∂P[q'] or the enclosure lines of Lemma 6.3.1.
+  bool clipped = false;
+  std::vector<ExactRegionCell> region;
+  double region_area = 0;           // area of C(q) (doubles, reports only)
 };
 
 struct ExactCurveOptions {
