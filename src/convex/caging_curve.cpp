@@ -2149,6 +2149,7 @@ struct CagingSolver::Impl {
     enum Kind { same, brk, split, fail } kind = fail;
     ExactBreak b;
     Exact m;
+    std::vector<Exact> ms;  // split: a rational between every two consecutive special points
     std::string why;
   };
   static std::string ckey(const Val& v) { return v.key + "#" + std::to_string(v.idx); }
@@ -2646,6 +2647,7 @@ struct CagingSolver::Impl {
     if (q.size() >= 2) {
       out.kind = Cert::split;
       out.m = (enc[0].hi + enc[1].lo) / 2;
+      for (std::size_t i = 0; i + 1 < q.size(); ++i) out.ms.push_back((enc[i].hi + enc[i + 1].lo) / 2);
       return out;
     }
     out.why = "different pieces without a special point between them";
@@ -3010,6 +3012,7 @@ struct CagingSolver::Impl {
         }
         const Exact xm = a.kind == Cert::split ? a.m : (xmin + c0.x) / 2;
         if (depth >= opt.certify_depth || !(xm > xmin && xm < c0.x)) {
+          if (a.why.empty()) a.why = "still special points after " + std::to_string(depth) + " exact columns at the end";
           ++out.uncertified_gaps;
           if (out.uncertified_why.empty()) out.uncertified_why = a.why;
           break;
@@ -3048,9 +3051,24 @@ struct CagingSolver::Impl {
       if (depth >= opt.certify_depth || !(xm > l.x && xm < r.x)) {
         // not certified: the sampled search decides this gap (sequence_certified = false)
         ++out.uncertified_gaps;
+        if (a.why.empty()) a.why = "still special points after " + std::to_string(depth) + " exact columns in the gap";
+        if (std::getenv("CK_DEBUG")) std::fprintf(stderr, "UNCERTIFIED [%g, %g]: %s\n", l.x.get_d(), r.x.get_d(), a.why.c_str());
         if (out.uncertified_why.empty()) out.uncertified_why = a.why;
         if (same_key) pcs.back().pts.push_back(r);
         else resolve(l, r, 0);
+        return;
+      }
+      if (a.kind == Cert::split && out.column_walks < opt.certify_columns) {
+        // exact columns between all consecutive special points: each new gap holds one point
+        // of the current lists (the new columns' structures may add more)
+        Sample prev = l;
+        for (const Exact& x : a.ms) {
+          if (!(x > prev.x && x < r.x)) continue;
+          Sample m = evals(x);
+          certify(prev, m, depth + 1);
+          prev = m;
+        }
+        certify(prev, r, depth + 1);
         return;
       }
       Sample m = evals(xm);
@@ -3134,6 +3152,7 @@ struct CagingSolver::Impl {
         }
         const Exact xm = a.kind == Cert::split ? a.m : (c0.x + xmax) / 2;
         if (depth >= opt.certify_depth || !(xm > c0.x && xm < xmax)) {
+          if (a.why.empty()) a.why = "still special points after " + std::to_string(depth) + " exact columns at the end";
           ++out.uncertified_gaps;
           if (out.uncertified_why.empty()) out.uncertified_why = a.why;
           break;

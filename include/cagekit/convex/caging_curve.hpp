@@ -202,7 +202,8 @@ struct ExactCurveOptions {
   std::size_t polyline_points = 16; // drawing points per piece (doubles)
   bool certify = true;              // certify the piece sequence (docs/convex.md); false: the
                                     // sampled search only (sequence_certified = false)
-  int certify_depth = 12;           // exact columns added per gap before giving up certifying
+  int certify_depth = 24;           // nested subdivisions of one gap before giving up certifying
+  std::size_t certify_columns = 20000;  // total exact columns before giving up certifying
 };
 
 /// The reusable structure for (P, d): canonical space + two-finger equilibrium curves.
