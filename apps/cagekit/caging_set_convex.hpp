@@ -29,4 +29,15 @@ std::string draw_exact_curve(const convex::ExactCagingCurve& k, double d, double
 int run_convex_caging_set(const Polygon& P, const Point2& a, const Point2& b, bool json,
                           const std::string& svg, double width = 900);
 
+/// The automatic convex path of `cagekit caging-set`: when P is convex, |b - a| rational, the
+/// polygon has no unsupported degeneracy and the exact K is certified (sequence and breaks),
+/// prints C(q) (JSON: "algorithm": "convex", regions, caging_curve, area, timings) and returns
+/// true. Otherwise returns false with the reason in convex_fallback_reason() (the general
+/// algorithm then runs and reports it as "convex_path"), or, with `force` (--convex), throws
+/// InputError(unsupported) naming the reason.
+bool try_convex_caging_set(const Polygon& P, const Point2& a, const Point2& b, bool json, const std::string& svg,
+                           bool force, double width = 900);
+/// Why the last try_convex_caging_set fell back (empty: it did not, or was not tried).
+std::string& convex_fallback_reason();
+
 }  // namespace cagekit::cli

@@ -155,6 +155,8 @@ void run_caging_set(const Polygon& P, const Point2& a, const Point2& b, bool jso
   if (json) {
     nlohmann::json j;
     j["polygon"] = {{"vertices", P.size()}, {"convex", P.is_convex()}};
+    j["algorithm"] = "general";
+    if (!convex_fallback_reason().empty()) j["convex_path"] = convex_fallback_reason();
     j["base"] = {{a.x, a.y}, {b.x, b.y}};
     j["base_pair_cages"] = cs.base_pair_cages;
     j["caging_area"] = cs.caging_area;
@@ -264,21 +266,23 @@ void add_caging_set_command(CLI::App& app) {
   sub->add_flag("--no-polyline", *no_polyline, "omit the drawing polylines from the JSON");
   sub->add_option("--tolerance", *tol, "polyline chordal tolerance (default: diagonal/2000)");
   sub->add_option("--svg", *svg, "write a drawing of P, the base fingers and the curves (SVG)");
-  auto convex_path = std::make_shared<bool>(false);
+  auto convex_path = std::make_shared<bool>(false), general = std::make_shared<bool>(false);
   sub->add_flag("--convex", *convex_path,
-                "convex polygons: the exact caging curve K(q') of the canonical placement q' of the base "
-                "fingers' placement q (thesis chapters 6-7, docs/convex.md) instead of the general "
-                "arrangement; C(q) is the part of it where (q, c) vertically encloses P (Theorem 6.3.4), "
-                "which is not clipped here; needs |b - a| rational");
+                "force the convex path (thesis chapters 6-7, docs/convex.md; the default for convex polygons "
+                "when it applies) and fail if it does not apply");
+  sub->add_flag("--general", *general, "force the general algorithm (chapter 5) also for convex polygons");
   set_example(sub, "cagekit caging-set examples/cup.json --base 3 3 7 3.5 --json --svg cup.svg");
   sub->callback([=] {
     const Polygon P = read_polygon(*path);
     const Point2 a{(*base)[0], (*base)[1]}, b{(*base)[2], (*base)[3]};
-    if (*convex_path) {
-      if (*curves_only) throw InputError(InputErrorCode::bad_parameter, "--convex and --curves-only exclude each other");
-      exit_code_slot() = run_convex_caging_set(P, a, b, *json, *svg);
+    if (*convex_path && (*curves_only || *general))
+      throw InputError(InputErrorCode::bad_parameter, "--convex excludes --curves-only and --general");
+    if (!*curves_only && !*general && (P.is_convex() || *convex_path) &&
+        try_convex_caging_set(P, a, b, *json, *svg, *convex_path)) {
+      exit_code_slot() = kExitOk;
       return;
     }
+    if (*general && P.is_convex()) convex_fallback_reason() = "not used (--general)";
     if (!*curves_only) {
       const double tolerance = *tol > 0 ? *tol : P.bbox().diagonal() / 2000;
       run_caging_set(P, a, b, *json, !*no_polyline, tolerance, *svg, *budget, *merge);

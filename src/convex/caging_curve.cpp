@@ -2910,6 +2910,7 @@ struct CagingSolver::Impl {
     }
     out.region = std::move(merged);
     out.clipped = true;
+    for (const auto& v : w) out.polygon_q.push_back({to_double(v.x), to_double(v.y)});
   }
   // K above ys at the column? (ys strictly between the rational curves; K separated from them)
   static bool kbelow(const ColumnEval& ce, const Exact& ys) {

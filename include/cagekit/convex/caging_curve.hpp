@@ -194,6 +194,7 @@ struct ExactCagingCurve {
   bool clipped = false;
   std::vector<ExactRegionCell> region;
   double region_area = 0;           // area of C(q) (doubles, reports only)
+  std::vector<Point2> polygon_q;    // P[q] (doubles, drawing; `polygon` is P[q'])
 };
 
 struct ExactCurveOptions {
