@@ -2241,8 +2241,13 @@ struct CagingSolver::Impl {
     auto it = cross_cache.find(k);
     if (it != cross_cache.end()) return it->second;
     std::vector<XCand> cr;
+    const bool identical = A.type == 0 && B.type == 0 && A.pc.X == B.pc.X && A.pc.Y == B.pc.Y && A.pc.W == B.pc.W;
     if (A.key == B.key) cr = A.type == 0 ? self_crossings(A) : std::vector<XCand>{};
-    else {
+    else if (identical) {
+      // one curve under two names (the same vertex or edge in two intervals with the same
+      // touched edges, split by an event that changes nothing for it): equal values, no
+      // crossing to find; the columns never hold both at once (that would be a tie)
+    } else {
       if (A.type == 0) cr = crossings(A, B);
       else if (B.type == 0) cr = crossings(B, A);
       else cr = line_crossings(A, B);
