@@ -112,15 +112,21 @@ void BM_CagingSet(benchmark::State& state) {
 void BM_ExactCurve(benchmark::State& state) {
   const Setup s = make(static_cast<std::size_t>(state.range(0)));
   const CagingSolver solver(s.P, s.d);
-  std::size_t pieces = 0, walks = 0, exact = 0;
-  double sc = 0, sb = 0;
+  std::size_t pieces = 0, walks = 0, exact = 0, certified = 0, uncert = 0;
+  double sc = 0, sb = 0, sz = 0;
+  ExactCurveOptions opt;
+  opt.certify = state.range(1) != 0;
   for (auto _ : state) {
-    const auto k = solver.exact_caging_curve(s.o);
+    const auto k = solver.exact_caging_curve(s.o, opt);
     pieces = k.pieces.size(), walks = k.column_walks, exact = k.exact;
-    sc = k.seconds_columns, sb = k.seconds_breaks;
+    certified = k.sequence_certified, uncert = k.uncertified_gaps;
+    sc = k.seconds_columns, sb = k.seconds_breaks, sz = k.seconds_certify;
   }
   state.counters["s_columns"] = sc;
   state.counters["s_breaks"] = sb;
+  state.counters["s_certify"] = sz;
+  state.counters["certified"] = static_cast<double>(certified);
+  state.counters["uncertified_gaps"] = static_cast<double>(uncert);
   state.counters["n"] = static_cast<double>(state.range(0));
   state.counters["pieces"] = static_cast<double>(pieces);
   state.counters["column_walks"] = static_cast<double>(walks);
@@ -183,7 +189,11 @@ void BM_ConvexVsGeneral_General(benchmark::State& state) {
 BENCHMARK(BM_Build)->RangeMultiplier(2)->Range(8, 256)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_Decide)->RangeMultiplier(2)->Range(8, 256)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_CagingSet)->RangeMultiplier(2)->Range(8, 256)->Unit(benchmark::kMillisecond)->Iterations(1);
-BENCHMARK(BM_ExactCurve)->RangeMultiplier(2)->Range(8, 128)->Arg(100)->Unit(benchmark::kMillisecond)->Iterations(1);
+// second argument: 1 = certified piece sequence (the default), 0 = sampled sequence only
+BENCHMARK(BM_ExactCurve)
+    ->ArgsProduct({{8, 16, 32, 64, 100, 128, 256}, {1, 0}})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 BENCHMARK(BM_ConvexVsGeneral_Convex)->Arg(8)->Arg(16)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_ConvexVsGeneral_General)->Arg(8)->Arg(16)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK_MAIN();

@@ -280,7 +280,7 @@ bool try_convex_caging_set(const Polygon& P, const Point2& a, const Point2& b, b
     std::cout << "algorithm: convex (certified exact caging curve, d = " << dd << ")\n"
               << k.model << "\n"
               << "pieces of K(q'): " << k.pieces.size() << " (all break points exact, sequence certified), "
-              << "C(q): " << k.region.size() << " cells, area " << k.region_area << "\n";
+              << "C(q): " << k.region.size() << " cells, caging area " << k.region_area << "\n";
     for (std::size_t i = 0; i < k.pieces.size(); ++i)
       std::cout << "  x in [" << k.breaks[i].x.approx << ", " << k.breaks[i + 1].x.approx << "]: "
                 << k.pieces[i].kind << " (" << k.pieces[i].features << ")\n";

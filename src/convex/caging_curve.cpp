@@ -1516,7 +1516,8 @@ struct CagingSolver::Impl {
     std::vector<std::size_t> ivs, evs, circles;
     // certification caches (independent of the gap): the structural candidates
     mutable bool built = false, buildable = true;
-    mutable std::vector<XCand> cands;
+    mutable std::vector<XCand*> cands;  // into the solver's block cache (stable map nodes) and `own`
+    mutable std::vector<XCand> own;
   };
 
   // One direction of the column formula at x = X/Dx. M starts at the floor (∂P[α] over x).
@@ -2352,7 +2353,9 @@ struct CagingSolver::Impl {
       S.buildable = build_structural(S, poly_alpha, S.cands);
     }
     if (!S.buildable) return false;
-    for (auto& x : S.cands) {
+    for (XCand* px : S.cands) {
+      XCand& x = *px;
+      if (x.how == "!degenerate") return false;
       const int k = x_inside_strict(x, xl, xr, open_ends);
       if (k < 0 && std::getenv("CK_DEBUG")) std::fprintf(stderr, "  undecided structural %s in [%g, %g]\n", x.how.c_str(), xl.get_d(), xr.get_d());
       if (k < 0) return false;
@@ -2360,90 +2363,125 @@ struct CagingSolver::Impl {
     }
     return true;
   }
-  bool build_structural(const Structure& S, const std::vector<ExactPoint2>& poly_alpha, std::vector<XCand>& c) const {
+  // The structural candidates, in blocks cached per (interval, vertex), (interval, span edge),
+  // circle, (circle, event) and (circle, interval, span edge): neighbouring columns share most
+  // blocks, and the refinements of their roots persist in the cache.
+  mutable std::map<std::string, std::vector<XCand>> sblocks;
+  bool build_structural(const Structure& S, const std::vector<ExactPoint2>& poly_alpha, std::vector<XCand*>& c) const {
     const ZPoly ident{mpz_class(0), mpz_class(1)}, one{mpz_class(1)};
-    auto rational = [&](const Exact& x, const std::string& how) {
-      c.push_back({exact_root(x), ident, one, how, "q:" + x.get_str()});
+    auto blk = [&](const std::string& key, auto&& make) {
+      auto it = sblocks.find(key);
+      if (it == sblocks.end()) {
+        std::vector<XCand> v;
+        make(v);
+        it = sblocks.emplace(key, std::move(v)).first;
+      }
+      for (auto& x : it->second) c.push_back(&x);
+    };
+    auto rational = [&](std::vector<XCand>& v, const Exact& x, const std::string& how) {
+      v.push_back({exact_root(x), ident, one, how, "q:" + x.get_str()});
+    };
+    auto bad = [](std::vector<XCand>& v) {
+      XCand b;
+      b.how = "!degenerate";
+      v.push_back(b);
     };
     // vertices of P[α]: the edge below the column at α, the enclosure at α
-    for (std::size_t v = 0; v < poly_alpha.size(); ++v) rational(poly_alpha[v].x, "vertex " + std::to_string(v) + " of P[alpha]");
+    S.own.clear();
+    S.own.reserve(poly_alpha.size());  // depends on α: kept with the structure (no reallocation after)
+    for (std::size_t i = 0; i < poly_alpha.size(); ++i) rational(S.own, poly_alpha[i].x, "vertex " + std::to_string(i) + " of P[alpha]");
+    for (auto& x : S.own) c.push_back(&x);
     // span-edge end vertices per visited interval
-    std::map<std::size_t, std::vector<std::size_t>> verts, spans_of;
-    for (auto [iv, j] : S.spans) {
-      verts[iv].push_back(j), verts[iv].push_back((j + 1) % n);
-      spans_of[iv].push_back(j);
-    }
+    std::map<std::size_t, std::vector<std::size_t>> verts;
+    for (auto [iv, j] : S.spans) verts[iv].push_back(j), verts[iv].push_back((j + 1) % n);
     for (auto& [iv, vs] : verts) {
       std::sort(vs.begin(), vs.end());
       vs.erase(std::unique(vs.begin(), vs.end()), vs.end());
     }
     const auto& ivs = space.intervals();
-    for (auto& [iv, vs] : verts) {
-      for (std::size_t v : vs) {
-        const PCurve pc = vertex_curve(iv, v);
-        // a passing appears / vanishes (vertical tangent of the vertex trajectory)
-        for (const auto& r : vertical_tangents(iv, v))
-          c.push_back({r, pc.X, pc.W, "vertical tangent of vertex " + std::to_string(v) + " (" + iv_features(iv) + ")", ""});
-        // a passing crosses an event (segment end) or alpha = pi
-        for (std::size_t evi : {ivs[iv].from_event, ivs[iv].to_event}) {
-          const auto& ev = space.events()[evi];
-          if (ev.angle.infinite) continue;
-          c.push_back({to_root(ev.angle), pc.X, pc.W, "vertex " + std::to_string(v) + " at event " + std::to_string(evi),
-                       "ev" + std::to_string(evi) + ":v" + std::to_string(v)});
-        }
-        if (has_infinity(iv))
-          if (auto x = x_at_infinity(pc)) rational(*x, "vertex " + std::to_string(v) + " at alpha = pi");
+    for (auto& [iv0, vs] : verts) {
+      const std::size_t iv = iv0;
+      for (std::size_t vx : vs) {
+        blk("V " + std::to_string(iv) + " " + std::to_string(vx), [&](std::vector<XCand>& v) {
+          const PCurve pc = vertex_curve(iv, vx);
+          // a passing appears / vanishes (vertical tangent of the vertex trajectory)
+          for (const auto& r : vertical_tangents(iv, vx))
+            v.push_back({r, pc.X, pc.W, "vertical tangent of vertex " + std::to_string(vx) + " (" + iv_features(iv) + ")", ""});
+          // a passing crosses an event (segment end) or alpha = pi
+          for (std::size_t evi : {ivs[iv].from_event, ivs[iv].to_event}) {
+            const auto& ev = space.events()[evi];
+            if (ev.angle.infinite) continue;
+            v.push_back({to_root(ev.angle), pc.X, pc.W, "vertex " + std::to_string(vx) + " at event " + std::to_string(evi),
+                         "ev" + std::to_string(evi) + ":v" + std::to_string(vx)});
+          }
+          if (has_infinity(iv))
+            if (auto x = x_at_infinity(pc)) rational(v, *x, "vertex " + std::to_string(vx) + " at alpha = pi");
+        });
       }
     }
     for (auto [iv, j] : S.spans) {
-      const PCurve ec = envelope_curve(iv, j);
-      if (ec.W.empty()) continue;
-      Val tmp;
-      tmp.pc = ec, tmp.key = "E " + std::to_string(iv) + " " + std::to_string(j), tmp.idx = j;
-      for (const auto& r : in_interval(iv, vt_roots(tmp)))
-        c.push_back({r, ec.X, ec.W, "vertical tangent of the envelope of edge " + std::to_string(j), ""});
-      for (std::size_t evi : {ivs[iv].from_event, ivs[iv].to_event}) {
-        const auto& ev = space.events()[evi];
-        if (ev.angle.infinite) continue;
-        c.push_back({to_root(ev.angle), ec.X, ec.W, "envelope of edge " + std::to_string(j) + " at event " + std::to_string(evi), ""});
-      }
-      // the critical point of U enters / leaves the edge at one of its end vertices
-      for (std::size_t v : {j, (j + 1) % n}) {
-        const PCurve vc = vertex_curve(iv, v);
-        ZPoly g = zsub(zmul(ec.X, vc.W), zmul(vc.X, ec.W));
-        if (g.empty()) return false;
-        for (const auto& r : in_interval(iv, all_roots(g)))
-          c.push_back({r, vc.X, vc.W, "three-finger equilibrium at vertex " + std::to_string(v), ""});
-      }
-      if (has_infinity(iv))
-        if (auto x = x_at_infinity(ec)) rational(*x, "envelope of edge " + std::to_string(j) + " at alpha = pi");
+      blk("E " + std::to_string(iv) + " " + std::to_string(j), [&](std::vector<XCand>& v) {
+        const PCurve ec = envelope_curve(iv, j);
+        if (ec.W.empty()) return;
+        Val tmp;
+        tmp.pc = ec, tmp.key = "E " + std::to_string(iv) + " " + std::to_string(j), tmp.idx = j;
+        for (const auto& r : in_interval(iv, vt_roots(tmp)))
+          v.push_back({r, ec.X, ec.W, "vertical tangent of the envelope of edge " + std::to_string(j), ""});
+        for (std::size_t evi : {ivs[iv].from_event, ivs[iv].to_event}) {
+          const auto& ev = space.events()[evi];
+          if (ev.angle.infinite) continue;
+          v.push_back({to_root(ev.angle), ec.X, ec.W, "envelope of edge " + std::to_string(j) + " at event " + std::to_string(evi), ""});
+        }
+        // the critical point of U enters / leaves the edge at one of its end vertices
+        for (std::size_t vx : {j, (j + 1) % n}) {
+          const PCurve vc = vertex_curve(iv, vx);
+          ZPoly g = zsub(zmul(ec.X, vc.W), zmul(vc.X, ec.W));
+          if (g.empty()) {
+            bad(v);
+            return;
+          }
+          for (const auto& r : in_interval(iv, all_roots(g)))
+            v.push_back({r, vc.X, vc.W, "three-finger equilibrium at vertex " + std::to_string(vx), ""});
+        }
+        if (has_infinity(iv))
+          if (auto x = x_at_infinity(ec)) rational(v, *x, "envelope of edge " + std::to_string(j) + " at alpha = pi");
+      });
     }
-    // equilibrium circles: extreme x (a root appears), piece ends, at α, at alpha = pi, at visited
+    // equilibrium circles: extreme x (a root appears), piece ends, at alpha = pi, at visited
     // events, and where the equilibrium point meets the span edge (the wall switches on / off)
-    for (std::size_t ci = 0; ci < curves.size(); ++ci) {
-      const auto& cv = curves[ci];
-      const Exact bx = cv.base_finger == 1 ? Exact(0) : d;
-      const ZPoly q = to_z(Poly{Exact(bx * bx - cv.radius_squared), Exact(-2 * bx), Exact(1)});
-      for (auto& r : all_roots(q)) c.push_back({r, ident, one, "extreme x of " + wall_name(cv), ""});
-    }
+    blk("extremes", [&](std::vector<XCand>& v) {
+      for (std::size_t ci = 0; ci < curves.size(); ++ci) {
+        const auto& cv = curves[ci];
+        const Exact bx = cv.base_finger == 1 ? Exact(0) : d;
+        const ZPoly q = to_z(Poly{Exact(bx * bx - cv.radius_squared), Exact(-2 * bx), Exact(1)});
+        for (auto& r : all_roots(q)) v.push_back({r, ident, one, "extreme x of " + wall_name(cv), ""});
+      }
+    });
     for (std::size_t ci : S.circles) {
       const auto& cv = curves[ci];
       const PCurve pc = circle_curve(ci);
-      for (const auto& p : cv.pieces)
-        for (const auto* r : {&p.from, &p.to})
-          if (!r->infinite) c.push_back({to_root(*r), pc.X, pc.W, "end of a piece of " + wall_name(cv), ""});
-      if (auto x = x_at_infinity(pc)) rational(*x, wall_name(cv) + " at alpha = pi");
-      for (std::size_t evi : S.evs) {
-        const auto& ev = space.events()[evi];
-        if (!ev.angle.infinite) c.push_back({to_root(ev.angle), pc.X, pc.W, wall_name(cv) + " at event " + std::to_string(evi), ""});
-      }
-      for (auto [iv, j] : S.spans) {
-        const LineT Lj = edge_line(iv, j);
-        const ZPoly g = zadd(zadd(zmul(Lj.a, pc.X), zmul(Lj.b, pc.Y)), zmul(Lj.c, pc.W));
-        if (g.empty()) return false;
-        for (auto& r : in_interval(iv, all_roots(g)))
-          c.push_back({r, pc.X, pc.W, "equilibrium point meets edge " + std::to_string(j) + " of P[theta]", ""});
-      }
+      blk("W " + std::to_string(ci), [&](std::vector<XCand>& v) {
+        for (const auto& p : cv.pieces)
+          for (const auto* r : {&p.from, &p.to})
+            if (!r->infinite) v.push_back({to_root(*r), pc.X, pc.W, "end of a piece of " + wall_name(cv), ""});
+        if (auto x = x_at_infinity(pc)) rational(v, *x, wall_name(cv) + " at alpha = pi");
+      });
+      for (std::size_t evi : S.evs)
+        blk("WE " + std::to_string(ci) + " " + std::to_string(evi), [&](std::vector<XCand>& v) {
+          const auto& ev = space.events()[evi];
+          if (!ev.angle.infinite) v.push_back({to_root(ev.angle), pc.X, pc.W, wall_name(cv) + " at event " + std::to_string(evi), ""});
+        });
+      for (auto [iv, j] : S.spans)
+        blk("WS " + std::to_string(ci) + " " + std::to_string(iv) + " " + std::to_string(j), [&](std::vector<XCand>& v) {
+          const LineT Lj = edge_line(iv, j);
+          const ZPoly g = zadd(zadd(zmul(Lj.a, pc.X), zmul(Lj.b, pc.Y)), zmul(Lj.c, pc.W));
+          if (g.empty()) {
+            bad(v);
+            return;
+          }
+          for (auto& r : in_interval(iv, all_roots(g)))
+            v.push_back({r, pc.X, pc.W, "equilibrium point meets edge " + std::to_string(j) + " of P[theta]", ""});
+        });
     }
     return true;
   }

@@ -87,10 +87,15 @@ TEST(ExactCurveGeneral, ConvexPathEqualsGeneralCagingSet) {
   std::mt19937_64 rng(test::test_seed(20261302));
   std::vector<Polygon> polys{Polygon::from_vertices({{0.995, 0.0799}, {0.3624, 0.7456}, {-0.4161, 0.7274},
                                                      {-0.99, 0.1129}, {-0.5748, -0.6546}, {0.4685, -0.7068}})};
-  for (std::size_t n = 3; n <= 8; ++n) polys.push_back(test::random_convex_polygon(rng, n));
+  // n = 7, 8 take most of the time of the general algorithm (about 90 s CPU for n = 3..8; all
+  // agreed, docs/convex.md); the suite runs n = 3..6, CAGEKIT_CONVEX_GENERAL_FULL=1 all of them
+  const std::size_t nmax = std::getenv("CAGEKIT_CONVEX_GENERAL_FULL") ? 8 : 6;
+  for (std::size_t n = 3; n <= 8; ++n) {
+    const Polygon P = test::random_convex_polygon(rng, n);  // drawn anyway: same polygons either way
+    if (n <= nmax) polys.push_back(P);
+  }
   std::size_t scenes = 0, compared = 0, caging = 0, skipped_near = 0;
   for (std::size_t pi = 0; pi < polys.size(); ++pi) {
-    if (const char* only = std::getenv("CK_ONLY"); only && std::to_string(pi) != only) continue;
     const Polygon& P = polys[pi];
     double ymin = 1e300, ymax = -1e300;
     for (const auto& v : P.vertices()) ymin = std::min(ymin, v.y), ymax = std::max(ymax, v.y);

@@ -37,9 +37,12 @@
 // algebraic curve K lies on (vertex trajectory, three-finger equilibrium envelope, two-finger
 // equilibrium circle, edge of P at an event / critical angle, or ∂P[α]: empty column); break
 // points between differently named columns are isolated exactly (resultants for crossings,
-// structural candidates for jumps) and checked by exact columns on both sides. The piece
-// sequence comes from sampled columns + bisection: a piece strictly between two samples naming
-// the same curve is not certified absent.
+// structural candidates for jumps). The piece sequence is certified (docs/convex.md, "Certified
+// piece sequence"): between two exact columns, all candidate terms of their unpruned walks, the
+// structural points where the walk can change and the crossings of the named arcs with every
+// candidate curve prove K to be one arc or to have exactly one break; otherwise exact columns
+// split the gap. `exact_caging_curve(q)` also returns C(q) for any placement q as exact x-cells
+// (Theorem 6.3.4: the vertical-enclosure clip of C(q')).
 #pragma once
 
 #include <cstddef>
@@ -238,9 +241,10 @@ class CagingSolver {
   /// polygon has degenerate equilibrium families; a break point that cannot be isolated is
   /// returned with exact = false (bracketed).
   ExactCagingCurve exact_caging_curve(const Orientation& o, const ExactCurveOptions& options = {}) const;
-  /// C(q) for any placement q (section 8.4.2, Theorem 6.3.4, Lemma 6.3.1): K of the canonical
-  /// placement q' of q, i.e. C(q) = { c ∈ C(q') : (q, c) vertically encloses P[q] } — the
-  /// returned curve is K(q') (exact); membership in C(q) adds the enclosure test (`decide`).
+  /// C(q) for any placement q (section 8.4.2, Theorem 6.3.4, Lemma 6.3.1): the pieces and breaks
+  /// are K(q') of the canonical placement q' of q, and `region` (clipped = true) is
+  /// C(q) = { c ∈ C(q') : (q, c) vertically encloses P[q] } as exact x-cells whose runs are
+  /// bounded by pieces of K(q'), ∂P[q], ∂P[q'] and the enclosure lines of Lemma 6.3.1.
   ExactCagingCurve exact_caging_curve(const ExactPlacement& q, const ExactCurveOptions& options = {}) const;
   /// The exact column top K(x) at rational x (testing): kind and features of the inducing
   /// piece, y enclosure [y_lo, y_hi] of width below `width`; empty = true when C(α) has no
