@@ -2466,11 +2466,9 @@ struct CagingSolver::Impl {
             if (!r->infinite) v.push_back({to_root(*r), pc.X, pc.W, "end of a piece of " + wall_name(cv), ""});
         if (auto x = x_at_infinity(pc)) rational(v, *x, wall_name(cv) + " at alpha = pi");
       });
-      for (std::size_t evi : S.evs)
-        blk("WE " + std::to_string(ci) + " " + std::to_string(evi), [&](std::vector<XCand>& v) {
-          const auto& ev = space.events()[evi];
-          if (!ev.angle.infinite) v.push_back({to_root(ev.angle), pc.X, pc.W, wall_name(cv) + " at event " + std::to_string(evi), ""});
-        });
+      // (an equilibrium wall crossing an event is not structural: the walk keeps its span edge
+      // across events, P[θ] is continuous there, and the pieces of the curve end at the events
+      // where its validity changes — those piece ends are listed above)
       for (auto [iv, j] : S.spans)
         blk("WS " + std::to_string(ci) + " " + std::to_string(iv) + " " + std::to_string(j), [&](std::vector<XCand>& v) {
           const LineT Lj = edge_line(iv, j);
