@@ -508,7 +508,9 @@ void add_canonical_command(CLI::App& app) {
       if (j.contains("exact_caging_curve")) {
         const auto& kj = j["exact_caging_curve"];
         std::cout << "exact caging curve: " << kj["pieces"].size() << " pieces"
-                  << (kj["exact"].get<bool>() ? " (all break points exact)" : " (some break points only bracketed)")
+                  << (kj["exact"].get<bool>() ? " (all break points exact, piece sequence certified)"
+                                              : kj["sequence_certified"].get<bool>() ? " (some break points only bracketed)"
+                                                                                     : " (piece sequence not certified)")
                   << ", area " << kj["area"].get<double>() << "\n";
         for (std::size_t i = 0; i < kj["pieces"].size(); ++i)
           std::cout << "  x in [" << kj["breaks"][i]["x"].get<double>() << ", " << kj["breaks"][i + 1]["x"].get<double>()
