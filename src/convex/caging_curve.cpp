@@ -1514,6 +1514,8 @@ struct CagingSolver::Impl {
     std::vector<Val> inst;
     std::vector<std::pair<std::size_t, std::size_t>> spans;
     std::vector<std::size_t> ivs, evs, circles;
+    // (interval, event, vertex / span edge): what can cross a segment end as x moves
+    std::vector<std::tuple<std::size_t, std::size_t, std::size_t>> ev_verts, ev_spans;
     // certification caches (independent of the gap): the structural candidates
     mutable bool built = false, buildable = true;
     mutable std::vector<XCand*> cands;  // into the solver's block cache (stable map nodes) and `own`
@@ -1645,6 +1647,11 @@ struct CagingSolver::Impl {
         if (pruned()) return K;
         if (mult_parity_sign_change(fp, *best)) {
           const std::size_t nj = kind == 1 ? jl : (span + n - 1) % n;
+          // the walk ends at this passing: it can reach an end of the segment (an event) as x
+          // moves only as itself (docs/convex.md, structural points)
+          if (stc && (!leftward(iv, nj) || !triangular_in(iv, nj)))
+            for (std::size_t evi : {space.intervals()[iv].from_event, space.intervals()[iv].to_event})
+              stc->ev_verts.push_back({iv, evi, vtx});
           if (!leftward(iv, nj)) {
             term(*M, "c leaves the x-range of P[theta] (vertex " + std::to_string(vtx) + ")");
             return K;
@@ -1674,6 +1681,9 @@ struct CagingSolver::Impl {
       } else {
         const std::size_t evi = dir > 0 ? space.intervals()[iv].to_event : space.intervals()[iv].from_event;
         if (vis_ev) vis_ev->push_back(evi);
+        // the span at the junction: only its end vertices (and its envelope) can pass this event
+        if (stc) stc->ev_verts.push_back({iv, evi, span}), stc->ev_verts.push_back({iv, evi, (span + 1) % n}),
+                 stc->ev_spans.push_back({iv, evi, span});
         const auto& ev = space.events()[evi];
         if (ev.angle.infinite)
           throw InputError(InputErrorCode::unsupported, "exact caging curve: an event at alpha = pi");
@@ -1785,6 +1795,10 @@ struct CagingSolver::Impl {
       auto& sp = stc->spans;
       std::sort(sp.begin(), sp.end());
       sp.erase(std::unique(sp.begin(), sp.end()), sp.end());
+      for (auto* t : {&stc->ev_verts, &stc->ev_spans}) {
+        std::sort(t->begin(), t->end());
+        t->erase(std::unique(t->begin(), t->end()), t->end());
+      }
     }
     if (!up && !dn) throw InputError(InputErrorCode::unsupported, "exact caging curve: no wall in either direction");
     Term K = up ? *up : *dn;
@@ -2407,13 +2421,7 @@ struct CagingSolver::Impl {
           // a passing appears / vanishes (vertical tangent of the vertex trajectory)
           for (const auto& r : vertical_tangents(iv, vx))
             v.push_back({r, pc.X, pc.W, "vertical tangent of vertex " + std::to_string(vx) + " (" + iv_features(iv) + ")", ""});
-          // a passing crosses an event (segment end) or alpha = pi
-          for (std::size_t evi : {ivs[iv].from_event, ivs[iv].to_event}) {
-            const auto& ev = space.events()[evi];
-            if (ev.angle.infinite) continue;
-            v.push_back({to_root(ev.angle), pc.X, pc.W, "vertex " + std::to_string(vx) + " at event " + std::to_string(evi),
-                         "ev" + std::to_string(evi) + ":v" + std::to_string(vx)});
-          }
+          // a passing crosses alpha = pi (segment ends at events: below, from the walk)
           if (has_infinity(iv))
             if (auto x = x_at_infinity(pc)) rational(v, *x, "vertex " + std::to_string(vx) + " at alpha = pi");
         });
@@ -2427,11 +2435,6 @@ struct CagingSolver::Impl {
         tmp.pc = ec, tmp.key = "E " + std::to_string(iv) + " " + std::to_string(j), tmp.idx = j;
         for (const auto& r : in_interval(iv, vt_roots(tmp)))
           v.push_back({r, ec.X, ec.W, "vertical tangent of the envelope of edge " + std::to_string(j), ""});
-        for (std::size_t evi : {ivs[iv].from_event, ivs[iv].to_event}) {
-          const auto& ev = space.events()[evi];
-          if (ev.angle.infinite) continue;
-          v.push_back({to_root(ev.angle), ec.X, ec.W, "envelope of edge " + std::to_string(j) + " at event " + std::to_string(evi), ""});
-        }
         // the critical point of U enters / leaves the edge at one of its end vertices
         for (std::size_t vx : {j, (j + 1) % n}) {
           const PCurve vc = vertex_curve(iv, vx);
@@ -2447,6 +2450,26 @@ struct CagingSolver::Impl {
           if (auto x = x_at_infinity(ec)) rational(v, *x, "envelope of edge " + std::to_string(j) + " at alpha = pi");
       });
     }
+    // a vertex passing or an envelope root crossing a segment end (an event): a passing near the
+    // event θ_e has the vertex at the column's x there, so the vertex is an end of the span edge
+    // at θ_e — the span the walk held at that junction — or the walk ended at that passing
+    // before the junction; an envelope root of another span would first meet a vertex of it
+    // (listed above). So only these pairs are structural.
+    for (auto [iv, evi, vx] : S.ev_verts)
+      blk("VE " + std::to_string(iv) + " " + std::to_string(evi) + " " + std::to_string(vx), [&, iv = iv, evi = evi, vx = vx](std::vector<XCand>& v) {
+        const auto& ev = space.events()[evi];
+        if (ev.angle.infinite) return;
+        const PCurve pc = vertex_curve(iv, vx);
+        v.push_back({to_root(ev.angle), pc.X, pc.W, "vertex " + std::to_string(vx) + " at event " + std::to_string(evi),
+                     "ev" + std::to_string(evi) + ":v" + std::to_string(vx)});
+      });
+    for (auto [iv, evi, j] : S.ev_spans)
+      blk("EE " + std::to_string(iv) + " " + std::to_string(evi) + " " + std::to_string(j), [&, iv = iv, evi = evi, j = j](std::vector<XCand>& v) {
+        const auto& ev = space.events()[evi];
+        const PCurve ec = envelope_curve(iv, j);
+        if (ev.angle.infinite || ec.W.empty()) return;
+        v.push_back({to_root(ev.angle), ec.X, ec.W, "envelope of edge " + std::to_string(j) + " at event " + std::to_string(evi), ""});
+      });
     // equilibrium circles: extreme x (a root appears), piece ends, at alpha = pi, at visited
     // events, and where the equilibrium point meets the span edge (the wall switches on / off)
     blk("extremes", [&](std::vector<XCand>& v) {
@@ -2847,6 +2870,8 @@ struct CagingSolver::Impl {
       std::size_t pi = 0;
       while (pi + 1 < pcs.size() && !(xs < out.breaks[pi + 1].x.lo)) ++pi;
       ColumnEval ce = column(o, L, xs);
+      if (ce.v.key != pcs[pi].rep.c.v.key)
+        throw InputError(InputErrorCode::unsupported, "C(q): the column at a cell sample does not name the piece of K(q') (sequence not certified?)");
       // vertical order at xs: K (enclosure) and the rational curves defined over xs
       struct V {
         Exact lo, hi;
