@@ -204,6 +204,14 @@ bool try_convex_caging_set(const Polygon& P, const Point2& a, const Point2& b, b
   convex::ExactCagingCurve k;
   double ms_solver = 0, ms_curve = 0;
   if (!P.is_convex()) why = "the polygon is not convex";
+  // invalid fingers: the general path reports them (the same error either way)
+  if (why.empty() && (P.locate(a) < 0 || P.locate(b) < 0)) {
+    if (!force) {
+      convex_fallback_reason() = "a base finger is inside P";
+      return false;
+    }
+    throw InputError(InputErrorCode::bad_finger, "a base finger is inside the polygon");
+  }
   if (why.empty()) why = thesis_frame(a, b, r, cph, sph);
   convex::ExactPlacement q;
   if (why.empty()) {
