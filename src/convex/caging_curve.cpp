@@ -5,8 +5,6 @@
 #include "cagekit/convex/caging_curve.hpp"
 
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
 #include <chrono>
 #include <cmath>
 #include <functional>
@@ -2331,7 +2329,6 @@ struct CagingSolver::Impl {
         if (c.how == "!degenerate") return false;
         if (param && c.xn == A.pc.X && c.xd == A.pc.W && !in_range(c.u, blo, bhi)) continue;
         const int k = x_inside_strict(c, xl, xr, open_ends);
-        if (k < 0 && std::getenv("CK_DEBUG")) std::fprintf(stderr, "  undecided crossing %s %s in [%g, %g]\n", A.key.c_str(), B.key.c_str(), xl.get_d(), xr.get_d());
         if (k < 0) return false;
         if (k == 1) out.push_back(c);
       }
@@ -2371,7 +2368,6 @@ struct CagingSolver::Impl {
       XCand& x = *px;
       if (x.how == "!degenerate") return false;
       const int k = x_inside_strict(x, xl, xr, open_ends);
-      if (k < 0 && std::getenv("CK_DEBUG")) std::fprintf(stderr, "  undecided structural %s in [%g, %g]\n", x.how.c_str(), xl.get_d(), xr.get_d());
       if (k < 0) return false;
       if (k == 1) out.push_back(x);
     }
@@ -2618,10 +2614,6 @@ struct CagingSolver::Impl {
         }
       if (ok) return true;
     }
-    if (std::getenv("CK_DEBUG"))
-      for (std::size_t i = 0; i + 1 < q.size(); ++i)
-        if (!(enc[i].hi < enc[i + 1].lo))
-          std::fprintf(stderr, "  not separated: %s | %s at %g\n", q[i].how.c_str(), q[i + 1].how.c_str(), enc[i].lo.get_d());
     return false;
   }
   // An end gap (xmin, x0] (left, open_ends = 1) or [x0, xmax) (right, 2) of P[α]'s x-range: K = A
@@ -2632,7 +2624,6 @@ struct CagingSolver::Impl {
     Cert out;
     std::vector<XCand> q;
     if (!structural(S, poly_alpha, xl, xr, q, open_ends) || !cross_set(A, S, "", xl, xr, q, open_ends)) {
-      if (std::getenv("CK_DEBUG")) std::fprintf(stderr, "end gap [%g, %g] %s undecided\n", xl.get_d(), xr.get_d(), A.key.c_str());
       out.why = "a special point at an end of the x-range not decided";
       return out;
     }
@@ -2691,10 +2682,6 @@ struct CagingSolver::Impl {
     if (!distinct_sorted(q, enc)) {
       out.why = "two special points not separated";
       return out;
-    }
-    if (std::getenv("CK_DEBUG")) {
-      std::fprintf(stderr, "gap [%g, %g] %s -> %s: %zu special\n", xl.get_d(), xr.get_d(), A.key.c_str(), B.key.c_str(), q.size());
-      for (std::size_t i = 0; i < q.size(); ++i) std::fprintf(stderr, "   %g %s\n", enc[i].lo.get_d(), q[i].how.c_str());
     }
     if (same && q.size() <= 1) {
       out.kind = Cert::same;
@@ -3119,7 +3106,6 @@ struct CagingSolver::Impl {
         // not certified: the sampled search decides this gap (sequence_certified = false)
         ++out.uncertified_gaps;
         if (a.why.empty()) a.why = "still special points after " + std::to_string(depth) + " exact columns in the gap";
-        if (std::getenv("CK_DEBUG")) std::fprintf(stderr, "UNCERTIFIED [%g, %g]: %s\n", l.x.get_d(), r.x.get_d(), a.why.c_str());
         if (out.uncertified_why.empty()) out.uncertified_why = a.why;
         if (same_key) pcs.back().pts.push_back(r);
         else resolve(l, r, 0);
