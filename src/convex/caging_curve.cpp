@@ -1503,11 +1503,28 @@ struct CagingSolver::Impl {
     std::string wall;
   };
 
+  // Everything the column formula of one column depends on (docs/convex.md, "Certified piece
+  // sequence"): every candidate term of both walks (not only the winner), the (interval, span
+  // edge) pairs and events the walks visited, and the equilibrium circles with a root at x.
+  // Collected by unpruned walks (every term up to the first x-only wall).
+  struct XCand;
+  struct Structure {
+    std::vector<Val> inst;
+    std::vector<std::pair<std::size_t, std::size_t>> spans;
+    std::vector<std::size_t> ivs, evs, circles;
+    // (interval, event, vertex / span edge): what can cross a segment end as x moves
+    std::vector<std::tuple<std::size_t, std::size_t, std::size_t>> ev_verts, ev_spans;
+    // certification caches (independent of the gap): the structural candidates
+    mutable bool built = false, buildable = true;
+    mutable std::vector<XCand*> cands;  // into the solver's block cache (stable map nodes) and `own`
+    mutable std::vector<XCand> own;
+  };
+
   // One direction of the column formula at x = X/Dx. M starts at the floor (∂P[α] over x).
   std::optional<Term> column_walk(int dir, std::size_t s0, const std::optional<Root>& t0, bool t0_is_inf_after,
                                   const Exact& x, std::size_t span0, std::vector<EqRoot>& eq,
                                   const Val& floor, std::vector<std::size_t>* vis_iv = nullptr,
-                                  std::vector<std::size_t>* vis_ev = nullptr) const {
+                                  std::vector<std::size_t>* vis_ev = nullptr, Structure* stc = nullptr) const {
     const mpz_class X = x.get_num(), Dx = x.get_den();
     const std::size_t m = segs.size();
     std::size_t span = span0;
@@ -1522,7 +1539,12 @@ struct CagingSolver::Impl {
       Val w = v;
       if (!K || cmp_vals(w, K->v) < 0) K = Term{w, side + wall};
     };
-    auto pruned = [&]() { return K && cmp_vals(*M, K->v) >= 0; };
+    // Pruning (every later term is >= M >= K) is off when collecting the structure.
+    auto pruned = [&]() { return !stc && K && cmp_vals(*M, K->v) >= 0; };
+    auto collect = [&](const Val& v) {
+      if (stc) stc->inst.push_back(v);
+    };
+    collect(floor);
     for (std::size_t laps = 0; laps <= 2 * m + 2; ++laps) {
       const Seg& sg = segs[s];
       const std::size_t iv = sg.interval;
@@ -1541,6 +1563,7 @@ struct CagingSolver::Impl {
         cur = exact_root(dir > 0 ? Exact(-bnd - 1) : Exact(bnd + 1));
       }
       for (;;) {
+        if (stc) stc->spans.push_back({iv, span});
         const std::size_t jl = (span + 1) % n;
         std::optional<Root> rl = nearest_root(lp.f(jl), cur, end, dir);
         std::optional<Root> rr = nearest_root(lp.f(span), cur, end, dir);
@@ -1584,13 +1607,21 @@ struct CagingSolver::Impl {
         for (std::size_t i = 1; i < evs.size(); ++i)
           for (std::size_t j = i; j > 0; --j) {
             const int k = compare_roots(evs[j].r, evs[j - 1].r);
-            if (k == 0) throw InputError(InputErrorCode::unsupported, "exact caging curve: simultaneous events on a column");
+            // equal orientations: two walls of one equilibrium point (curves of one circle), or a
+            // critical point of U at a wall — the order does not change the formula (a valid wall
+            // has y_e >= U there), critical points first
+            if (k == 0) {
+              if (evs[j].type < evs[j - 1].type) std::swap(evs[j], evs[j - 1]);
+              else break;
+              continue;
+            }
             if ((dir > 0 && k < 0) || (dir < 0 && k > 0)) std::swap(evs[j], evs[j - 1]);
             else break;
           }
         const CanonicalInterval& I = space.intervals()[iv];
         for (auto& ev : evs) {
           if (ev.type == 0) {
+            collect(envelope_val(iv, span, ev.r));
             raise(M, envelope_val(iv, span, ev.r));
             if (pruned()) return K;
           } else {
@@ -1598,8 +1629,9 @@ struct CagingSolver::Impl {
             const ExactPoint2 probe{x, Exact(cv.radius_squared + 1)};
             Val w = circle_val(eq[ev.i].curve, ev.r);
             // its term max(y_e, M) cannot lower K when y_e >= K already
-            if (K && cmp_vals(w, K->v) >= 0) continue;
+            if (!stc && K && cmp_vals(w, K->v) >= 0) continue;
             if (wall_at(cv, eq[ev.i].orr, I, static_cast<long>(span), probe) == 1) {
+              collect(w);
               if (cmp_vals(w, *M) < 0) w = *M;
               term(w, wall_name(cv));
             }
@@ -1608,10 +1640,16 @@ struct CagingSolver::Impl {
         if (!best) break;
         const ZPoly& fp = kind == 1 ? lp.f(jl) : lp.f(span);
         const std::size_t vtx = kind == 1 ? jl : span;
+        collect(vertex_val(iv, vtx, *best));
         raise(M, vertex_val(iv, vtx, *best));
         if (pruned()) return K;
         if (mult_parity_sign_change(fp, *best)) {
           const std::size_t nj = kind == 1 ? jl : (span + n - 1) % n;
+          // the walk ends at this passing: it can reach an end of the segment (an event) as x
+          // moves only as itself (docs/convex.md, structural points)
+          if (stc && (!leftward(iv, nj) || !triangular_in(iv, nj)))
+            for (std::size_t evi : {space.intervals()[iv].from_event, space.intervals()[iv].to_event})
+              stc->ev_verts.push_back({iv, evi, vtx});
           if (!leftward(iv, nj)) {
             term(*M, "c leaves the x-range of P[theta] (vertex " + std::to_string(vtx) + ")");
             return K;
@@ -1641,6 +1679,9 @@ struct CagingSolver::Impl {
       } else {
         const std::size_t evi = dir > 0 ? space.intervals()[iv].to_event : space.intervals()[iv].from_event;
         if (vis_ev) vis_ev->push_back(evi);
+        // the span at the junction: only its end vertices (and its envelope) can pass this event
+        if (stc) stc->ev_verts.push_back({iv, evi, span}), stc->ev_verts.push_back({iv, evi, (span + 1) % n}),
+                 stc->ev_spans.push_back({iv, evi, span});
         const auto& ev = space.events()[evi];
         if (ev.angle.infinite)
           throw InputError(InputErrorCode::unsupported, "exact caging curve: an event at alpha = pi");
@@ -1651,6 +1692,7 @@ struct CagingSolver::Impl {
         cval.key = "C " + std::to_string(evi) + " " + std::to_string(span);
         cval.features = "edge " + std::to_string(span) + " of P at event " + std::to_string(evi) +
                         " (alpha = " + std::to_string(ev.angle.alpha()) + ")";
+        collect(cval);
         raise(M, cval);
         if (pruned()) return K;
         if (!space.intervals()[niv].defined) {
@@ -1709,7 +1751,7 @@ struct CagingSolver::Impl {
   }
 
   // K at the column x (rational, strictly inside P[α]'s x-range).
-  ColumnEval column(const Orientation& o, const Located& L, const Exact& x) const {
+  ColumnEval column(const Orientation& o, const Located& L, const Exact& x, Structure* stc = nullptr) const {
     const Exact cs = o.cos(), sn = o.sin();
     // a point far above P[α] over x: its status gives the upper edge over x
     Exact big = 1;
@@ -1725,6 +1767,7 @@ struct CagingSolver::Impl {
     floor.features = "boundary of P[alpha] (the column of C(alpha) is empty)";
     if (st.kind != Kind::enclosing) {
       out.empty = true, out.v = floor, out.wall = "not enclosing at alpha (Lemma 6.3.1)";
+      if (stc) stc->inst.push_back(floor), stc->ivs.push_back(L.k);  // changes only at vertices of P[α]
       return out;
     }
     // equilibrium walls at this column: c_x(t) = x
@@ -1735,11 +1778,25 @@ struct CagingSolver::Impl {
         throw InputError(InputErrorCode::unsupported, "exact caging curve: an equilibrium wall exactly at alpha");
     }
     const std::size_t span = static_cast<std::size_t>(st.span);
-    auto up = column_walk(+1, L.s0, L.t0, L.inf_after, x, span, eq, floor, &out.ivs, &out.evs);
-    auto dn = column_walk(-1, L.s0, L.t0, L.inf_after, x, span, eq, floor, &out.ivs, &out.evs);
+    auto up = column_walk(+1, L.s0, L.t0, L.inf_after, x, span, eq, floor, &out.ivs, &out.evs, stc);
+    auto dn = column_walk(-1, L.s0, L.t0, L.inf_after, x, span, eq, floor, &out.ivs, &out.evs, stc);
     for (auto* v : {&out.ivs, &out.evs}) {
       std::sort(v->begin(), v->end());
       v->erase(std::unique(v->begin(), v->end()), v->end());
+    }
+    if (stc) {
+      stc->ivs = out.ivs, stc->evs = out.evs;
+      for (const auto& e : eq) stc->circles.push_back(e.curve);
+      auto& c = stc->circles;
+      std::sort(c.begin(), c.end());
+      c.erase(std::unique(c.begin(), c.end()), c.end());
+      auto& sp = stc->spans;
+      std::sort(sp.begin(), sp.end());
+      sp.erase(std::unique(sp.begin(), sp.end()), sp.end());
+      for (auto* t : {&stc->ev_verts, &stc->ev_spans}) {
+        std::sort(t->begin(), t->end());
+        t->erase(std::unique(t->begin(), t->end()), t->end());
+      }
     }
     if (!up && !dn) throw InputError(InputErrorCode::unsupported, "exact caging curve: no wall in either direction");
     Term K = up ? *up : *dn;
@@ -1767,6 +1824,44 @@ struct CagingSolver::Impl {
       IV e;
       if (!enclose(v, e)) return -1;
       if (e.hi <= xl || e.lo >= xr) return 0;
+      if (e.lo > xl && e.hi < xr) {
+        c.u = v.t;
+        return 1;
+      }
+      if (v.t.exact) return -1;
+      v.t.refine();
+    }
+    return -1;
+  }
+  // The same for the certification, closed: 0 only when x lies strictly outside [xl, xr]; a
+  // point exactly at a gap end is undecided (-1): the argument needs open cells.
+  // x(u) == e exactly? (gcd of u's polynomial and xn - e xd has the root u)
+  static bool x_equals(const XCand& c, const Exact& e) {
+    ZPoly h = zsub(zscale(c.xn, e.get_den()), zscale(c.xd, e.get_num()));
+    if (h.empty()) return true;
+    if (c.u.exact) return zsign(h, c.u.lo) == 0;
+    const ZPoly g = zgcd(*c.u.p, h);
+    return zdeg(g) >= 1 && Sturm(g).count_open(c.u.lo, c.u.hi) > 0;
+  }
+  static int x_inside_strict(XCand& c, const Exact& xl, const Exact& xr, int open_ends = 0) {
+    Val v;
+    v.t = c.u, v.yn = c.xn, v.yd = c.xd;
+    bool tested = false;
+    for (int it = 0; it < 300; ++it) {
+      IV e;
+      if (!enclose(v, e)) return -1;
+      if (e.hi < xl || e.lo > xr) {
+        c.u = v.t;
+        return 0;
+      }
+      // still touching an end after some refinement: is x exactly that end?
+      if (!tested && (it >= 40 || v.t.exact) && ((e.lo <= xl && xl <= e.hi) || (e.lo <= xr && xr <= e.hi))) {
+        tested = true;
+        if (x_equals(c, xl)) return (open_ends & 1) ? 0 : -1;
+        if (x_equals(c, xr)) return (open_ends & 2) ? 0 : -1;
+      }
+      // an end of P[α]'s x-range is not a sample: points exactly there are outside
+      if (((open_ends & 1) && e.hi <= xl) || ((open_ends & 2) && e.lo >= xr)) return 0;
       if (e.lo > xl && e.hi < xr) {
         c.u = v.t;
         return 1;
@@ -2037,12 +2132,881 @@ struct CagingSolver::Impl {
     if (k == 1) return br;
     return std::nullopt;
   }
+  // ---- certified piece sequence (docs/convex.md, "Certified piece sequence") ----
+  //
+  // Claim. Let l < r be two exact columns with structures S_l, S_r (every candidate term of the
+  // unpruned walks, the visited (interval, span edge) pairs, events and equilibrium circles).
+  // Let A be the arc (curve + monotone branch) naming K at l, B the one at r, and
+  //   P  = the structural points of S_l and S_r in (x_l, x_r): every x where the walk of S can
+  //        change combinatorially (a root of a vertex / envelope / circle polynomial appears,
+  //        vanishes, or crosses another or a sub-range end; the enclosure at α changes; an
+  //        equilibrium wall switches on or off) — `structural` lists them;
+  //   X_A = the crossings of arc A with the candidate curves of S_l (other curves and other
+  //        arcs of A's own curve), X_B likewise for B and S_r, X_AB the crossings of A and B.
+  // On [x_l, y) with y the first point of P ∪ X_A ∪ X_AB the walk keeps the structure S_l, so
+  // K(x) = min over walls of max(h_i, M(θ_i)) is a fixed min/max of the same candidate terms,
+  // each continuous in x (simple roots staying in their sub-ranges), and K is continuous (M is
+  // the running maximum of the continuous U(x, ·); the first x-only wall θ_w(x) and the valid
+  // equilibrium walls move continuously). At x_l the exact column separated every candidate
+  // from A (ties throw), so K = A near x_l; if K left A at some x' < y, candidates B' ≠ A equal
+  // to K would accumulate at x', so the curve of some B' passes through (x', A(x')): a point of
+  // X_A (or X_AB), contradiction. Hence K = A on [x_l, y), and symmetrically K = B on (y', x_r]
+  // with y' the last point of P ∪ X_B ∪ X_AB. So if A = B and P ∪ X_A ∪ X_B has at most one
+  // point, K = A on all of [x_l, x_r] (except possibly at that one point, where K may jump and
+  // come back: a single column, irrelevant for the region); if A ≠ B and the union has exactly
+  // one point b, the break is b, exactly. Otherwise an exact column between the first two points
+  // splits the gap. All tests are exact (enclosures of algebraic x, refinement, identical
+  // representations deduplicated); anything undecided falls back to bisection and, at the depth
+  // limit, to the uncertified search (the curve then says `sequence_certified = false`).
+  struct Cert {
+    enum Kind { same, brk, split, fail } kind = fail;
+    ExactBreak b;
+    Exact m;
+    std::vector<Exact> ms;  // split: a rational between every two consecutive special points
+    std::string why;
+  };
+  static std::string ckey(const Val& v) { return v.key + "#" + std::to_string(v.idx); }
+  mutable std::mutex cert_mutex;  // the certification caches below: one exact curve at a time
+  mutable std::map<std::pair<std::string, std::string>, std::vector<XCand>> cross_cache;
+  mutable std::map<std::string, std::vector<Root>> vt_roots_cache;
+  const std::vector<Root>& vt_roots(const Val& A) const {
+    const std::string k = ckey(A);
+    auto it = vt_roots_cache.find(k);
+    if (it != vt_roots_cache.end()) return it->second;
+    const ZPoly vt = zsub(zmul(zderiv(A.pc.X), A.pc.W), zmul(A.pc.X, zderiv(A.pc.W)));
+    return vt_roots_cache.emplace(k, all_roots(vt)).first->second;
+  }
+  // The open parameter range of the x-monotone branch of A through A.t (vertical tangents and,
+  // for curves of one interval, the segment ends bound it; nullopt: ±∞).
+  std::pair<std::optional<Root>, std::optional<Root>> branch(const Val& A) const {
+    std::optional<Root> lo, hi;
+    Root t = A.t;
+    if (A.has_iv)
+      for (const auto& sg : segs) {
+        if (sg.interval != A.iv) continue;
+        std::optional<Root> a = sg.lo, b = sg.hi;
+        if (a && compare_roots(*a, t) >= 0) continue;
+        if (b && compare_roots(t, *b) >= 0) continue;
+        lo = a, hi = b;
+        break;
+      }
+    for (Root r : vt_roots(A)) {
+      const int c = compare_roots(r, t);
+      if (c == 0) return {t, t};  // A.t at a vertical tangent: an empty branch
+      if (c < 0 && (!lo || compare_roots(*lo, r) < 0)) lo = r;
+      if (c > 0 && (!hi || compare_roots(r, *hi) < 0)) hi = r;
+    }
+    return {lo, hi};
+  }
+  static bool in_range(Root r, std::optional<Root> lo, std::optional<Root> hi) {
+    if (lo && compare_roots(*lo, r) >= 0) return false;
+    if (hi && compare_roots(r, *hi) >= 0) return false;
+    return true;
+  }
+  bool same_arc(const Val& A, const Val& B) const {
+    if (A.key != B.key) return false;
+    if (A.type == 1 || A.kind == "two_finger_equilibrium") return true;  // lines; upper semicircle
+    if (!(A.pc.X == B.pc.X && A.pc.Y == B.pc.Y && A.pc.W == B.pc.W)) return false;
+    auto [lo, hi] = branch(A);
+    return in_range(B.t, lo, hi);
+  }
+  // Self-crossings of a parametric curve: Res_t(F/(t - s), G/(t - s)) with
+  // F = X(t)W(s) - X(s)W(t), G = Y(t)W(s) - Y(s)W(t) (both vanish at t = s).
+  std::vector<XCand> self_crossings(const Val& A) const {
+    auto build = [&](const ZPoly& P) {
+      const std::size_t k = std::max(P.size(), A.pc.W.size());
+      BPoly F;
+      for (std::size_t i = 0; i < k; ++i) {
+        const ZPoly pi = i < P.size() ? ZPoly{P[i]} : ZPoly{};
+        const ZPoly wi = i < A.pc.W.size() ? ZPoly{A.pc.W[i]} : ZPoly{};
+        auto tz = [](ZPoly p) { ztrim(p); return p; };
+        F.push_back(zsub(zmul(tz(pi), A.pc.W), zmul(tz(wi), P)));
+      }
+      btrim(F);
+      // synthetic division by (t - s): q_{i-1} = f_i + s q_i
+      if (F.size() < 2) return BPoly{};
+      BPoly Q(F.size() - 1);
+      ZPoly carry;
+      for (std::size_t i = F.size() - 1; i >= 1; --i) {
+        carry = zadd(F[i], zmul(ZPoly{mpz_class(0), mpz_class(1)}, carry));
+        Q[i - 1] = carry;
+      }
+      btrim(Q);
+      return Q;
+    };
+    std::vector<XCand> out;
+    const BPoly F = build(A.pc.X), G = build(A.pc.Y);
+    if (F.empty() || G.empty()) return out;
+    ZPoly res = resultant(F, G);
+    if (res.empty()) {
+      XCand bad;
+      bad.how = "!degenerate";
+      out.push_back(bad);
+      return out;
+    }
+    zprimitive(res);
+    for (auto& r : all_roots(res)) out.push_back({r, A.pc.X, A.pc.W, "self-crossing of " + A.key, ""});
+    return out;
+  }
+  // The crossing points of A's curve with B's curve (cached; x via A when A is parametric).
+  std::vector<XCand>& cross_pair(const Val& A, const Val& B) const {
+    auto k = std::make_pair(ckey(A), ckey(B));
+    auto it = cross_cache.find(k);
+    if (it != cross_cache.end()) return it->second;
+    std::vector<XCand> cr;
+    const bool identical = A.type == 0 && B.type == 0 && A.pc.X == B.pc.X && A.pc.Y == B.pc.Y && A.pc.W == B.pc.W;
+    if (A.key == B.key) cr = A.type == 0 ? self_crossings(A) : std::vector<XCand>{};
+    else if (identical) {
+      // one curve under two names (the same vertex or edge in two intervals with the same
+      // touched edges, split by an event that changes nothing for it): equal values, no
+      // crossing to find; the columns never hold both at once (that would be a tie)
+    } else {
+      if (A.type == 0) cr = crossings(A, B);
+      else if (B.type == 0) cr = crossings(B, A);
+      else cr = line_crossings(A, B);
+      // crossings() returns nothing for a common component: not certifiable
+      bool common = false;
+      if (cr.empty()) {
+        if (A.type == 0 || B.type == 0) {
+          // distinguish "no crossing" from "identically zero resultant"
+          common = resultant_vanishes(A, B);
+        }
+      }
+      if (common) {
+        XCand bad;
+        bad.how = "!degenerate";
+        cr.push_back(bad);
+      }
+    }
+    return cross_cache.emplace(k, std::move(cr)).first->second;
+  }
+  bool resultant_vanishes(const Val& A0, const Val& B0) const {
+    const Val& A = A0.type == 0 ? A0 : B0;
+    const Val& B = A0.type == 0 ? B0 : A0;
+    if (B.type == 0) {
+      BPoly F, G;
+      const std::size_t k = std::max(B.pc.X.size(), std::max(B.pc.Y.size(), B.pc.W.size()));
+      for (std::size_t i = 0; i < k; ++i) {
+        auto tz = [](ZPoly p) { ztrim(p); return p; };
+        const ZPoly xb = tz(i < B.pc.X.size() ? ZPoly{B.pc.X[i]} : ZPoly{});
+        const ZPoly yb = tz(i < B.pc.Y.size() ? ZPoly{B.pc.Y[i]} : ZPoly{});
+        const ZPoly wb = tz(i < B.pc.W.size() ? ZPoly{B.pc.W[i]} : ZPoly{});
+        F.push_back(zsub(zmul(xb, A.pc.W), zmul(wb, A.pc.X)));
+        G.push_back(zsub(zmul(yb, A.pc.W), zmul(wb, A.pc.Y)));
+      }
+      return resultant(F, G).empty();
+    }
+    BPoly G;
+    const std::size_t k = std::max(B.lt.a.size(), std::max(B.lt.b.size(), B.lt.c.size()));
+    for (std::size_t i = 0; i < k; ++i) {
+      auto co = [&](const ZPoly& p) { return i < p.size() ? p[i] : mpz_class(0); };
+      G.push_back(zadd(zadd(zscale(A.pc.X, co(B.lt.a)), zscale(A.pc.Y, co(B.lt.b))), zscale(A.pc.W, co(B.lt.c))));
+    }
+    return resultant(as_b(B.tau_poly), G).empty();
+  }
+  // Crossings of arc A (the branch through A.t) with the candidate curves of S, x in (xl, xr).
+  // Returns false when undecidable.
+  bool cross_set(const Val& A, const Structure& S, const std::string& exclude, const Exact& xl, const Exact& xr,
+                 std::vector<XCand>& out, int open_ends = 0) const {
+    std::optional<Root> blo, bhi;
+    const bool param = A.type == 0;
+    if (param) std::tie(blo, bhi) = branch(A);
+    std::vector<std::string> seen;
+    for (const Val& B : S.inst) {
+      if (!exclude.empty() && B.key == exclude) continue;
+      if (B.key == A.key && (A.type == 1 || A.kind == "two_finger_equilibrium")) continue;
+      const std::string kb = ckey(B);
+      if (std::find(seen.begin(), seen.end(), kb) != seen.end()) continue;
+      seen.push_back(kb);
+      if (B.key == A.key) {
+        // another root of A's own curve in S? (a different branch can cross A's)
+        bool other = false;
+        for (const Val& C : S.inst)
+          if (C.key == A.key && !same_arc(A, C)) other = true;
+        if (!other) continue;
+      }
+      for (XCand& c : cross_pair(A, B)) {  // by reference: refinements persist
+        if (c.how == "!degenerate") return false;
+        if (param && c.xn == A.pc.X && c.xd == A.pc.W && !in_range(c.u, blo, bhi)) continue;
+        const int k = x_inside_strict(c, xl, xr, open_ends);
+        if (k < 0) return false;
+        if (k == 1) out.push_back(c);
+      }
+    }
+    return true;
+  }
+  bool in_interval_root(std::size_t iv, Root r) const {
+    for (const auto& sg : segs) {
+      if (sg.interval != iv) continue;
+      if (in_range(r, sg.lo, sg.hi)) return true;
+    }
+    return false;
+  }
+  bool has_infinity(std::size_t iv) const {
+    for (const auto& sg : segs)
+      if (sg.interval == iv && sg.next == Junction::infinity) return true;
+    return false;
+  }
+  static std::optional<Exact> x_at_infinity(const PCurve& pc) {
+    if (pc.W.empty()) return std::nullopt;
+    const int dw = zdeg(pc.W), dx = zdeg(pc.X);
+    if (dx > dw) return std::nullopt;
+    if (dx < dw) return Exact(0);
+    Exact r(pc.X.back(), pc.W.back());
+    r.canonicalize();
+    return r;
+  }
+  // The structural points of S in (xl, xr) (see the claim above). false: undecidable.
+  bool structural(const Structure& S, const std::vector<ExactPoint2>& poly_alpha, const Exact& xl, const Exact& xr,
+                  std::vector<XCand>& out, int open_ends = 0) const {
+    if (!S.built) {
+      S.built = true;
+      S.buildable = build_structural(S, poly_alpha, S.cands);
+    }
+    if (!S.buildable) return false;
+    for (XCand* px : S.cands) {
+      XCand& x = *px;
+      if (x.how == "!degenerate") return false;
+      const int k = x_inside_strict(x, xl, xr, open_ends);
+      if (k < 0) return false;
+      if (k == 1) out.push_back(x);
+    }
+    return true;
+  }
+  // The structural candidates, in blocks cached per (interval, vertex), (interval, span edge),
+  // circle, (circle, event) and (circle, interval, span edge): neighbouring columns share most
+  // blocks, and the refinements of their roots persist in the cache.
+  mutable std::map<std::string, std::vector<XCand>> sblocks;
+  bool build_structural(const Structure& S, const std::vector<ExactPoint2>& poly_alpha, std::vector<XCand*>& c) const {
+    const ZPoly ident{mpz_class(0), mpz_class(1)}, one{mpz_class(1)};
+    auto blk = [&](const std::string& key, auto&& make) {
+      auto it = sblocks.find(key);
+      if (it == sblocks.end()) {
+        std::vector<XCand> v;
+        make(v);
+        it = sblocks.emplace(key, std::move(v)).first;
+      }
+      for (auto& x : it->second) c.push_back(&x);
+    };
+    auto rational = [&](std::vector<XCand>& v, const Exact& x, const std::string& how) {
+      v.push_back({exact_root(x), ident, one, how, "q:" + x.get_str()});
+    };
+    auto bad = [](std::vector<XCand>& v) {
+      XCand b;
+      b.how = "!degenerate";
+      v.push_back(b);
+    };
+    // vertices of P[α]: the edge below the column at α, the enclosure at α
+    S.own.clear();
+    S.own.reserve(poly_alpha.size());  // depends on α: kept with the structure (no reallocation after)
+    for (std::size_t i = 0; i < poly_alpha.size(); ++i) rational(S.own, poly_alpha[i].x, "vertex " + std::to_string(i) + " of P[alpha]");
+    for (auto& x : S.own) c.push_back(&x);
+    // span-edge end vertices per visited interval
+    std::map<std::size_t, std::vector<std::size_t>> verts;
+    for (auto [iv, j] : S.spans) verts[iv].push_back(j), verts[iv].push_back((j + 1) % n);
+    for (auto& [iv, vs] : verts) {
+      std::sort(vs.begin(), vs.end());
+      vs.erase(std::unique(vs.begin(), vs.end()), vs.end());
+    }
+    const auto& ivs = space.intervals();
+    for (auto& [iv0, vs] : verts) {
+      const std::size_t iv = iv0;
+      for (std::size_t vx : vs) {
+        blk("V " + std::to_string(iv) + " " + std::to_string(vx), [&](std::vector<XCand>& v) {
+          const PCurve pc = vertex_curve(iv, vx);
+          // a passing appears / vanishes (vertical tangent of the vertex trajectory)
+          for (const auto& r : vertical_tangents(iv, vx))
+            v.push_back({r, pc.X, pc.W, "vertical tangent of vertex " + std::to_string(vx) + " (" + iv_features(iv) + ")", ""});
+          // a passing crosses alpha = pi (segment ends at events: below, from the walk)
+          if (has_infinity(iv))
+            if (auto x = x_at_infinity(pc)) rational(v, *x, "vertex " + std::to_string(vx) + " at alpha = pi");
+        });
+      }
+    }
+    for (auto [iv, j] : S.spans) {
+      blk("E " + std::to_string(iv) + " " + std::to_string(j), [&](std::vector<XCand>& v) {
+        const PCurve ec = envelope_curve(iv, j);
+        if (ec.W.empty()) return;
+        Val tmp;
+        tmp.pc = ec, tmp.key = "E " + std::to_string(iv) + " " + std::to_string(j), tmp.idx = j;
+        for (const auto& r : in_interval(iv, vt_roots(tmp)))
+          v.push_back({r, ec.X, ec.W, "vertical tangent of the envelope of edge " + std::to_string(j), ""});
+        // the critical point of U enters / leaves the edge at one of its end vertices
+        for (std::size_t vx : {j, (j + 1) % n}) {
+          const PCurve vc = vertex_curve(iv, vx);
+          ZPoly g = zsub(zmul(ec.X, vc.W), zmul(vc.X, ec.W));
+          if (g.empty()) {
+            bad(v);
+            return;
+          }
+          for (const auto& r : in_interval(iv, all_roots(g)))
+            v.push_back({r, vc.X, vc.W, "three-finger equilibrium at vertex " + std::to_string(vx), ""});
+        }
+        if (has_infinity(iv))
+          if (auto x = x_at_infinity(ec)) rational(v, *x, "envelope of edge " + std::to_string(j) + " at alpha = pi");
+      });
+    }
+    // a vertex passing or an envelope root crossing a segment end (an event): a passing near the
+    // event θ_e has the vertex at the column's x there, so the vertex is an end of the span edge
+    // at θ_e — the span the walk held at that junction — or the walk ended at that passing
+    // before the junction; an envelope root of another span would first meet a vertex of it
+    // (listed above). So only these pairs are structural.
+    for (auto [iv, evi, vx] : S.ev_verts)
+      blk("VE " + std::to_string(iv) + " " + std::to_string(evi) + " " + std::to_string(vx), [&, iv = iv, evi = evi, vx = vx](std::vector<XCand>& v) {
+        const auto& ev = space.events()[evi];
+        if (ev.angle.infinite) return;
+        const PCurve pc = vertex_curve(iv, vx);
+        v.push_back({to_root(ev.angle), pc.X, pc.W, "vertex " + std::to_string(vx) + " at event " + std::to_string(evi),
+                     "ev" + std::to_string(evi) + ":v" + std::to_string(vx)});
+      });
+    for (auto [iv, evi, j] : S.ev_spans)
+      blk("EE " + std::to_string(iv) + " " + std::to_string(evi) + " " + std::to_string(j), [&, iv = iv, evi = evi, j = j](std::vector<XCand>& v) {
+        const auto& ev = space.events()[evi];
+        const PCurve ec = envelope_curve(iv, j);
+        if (ev.angle.infinite || ec.W.empty()) return;
+        v.push_back({to_root(ev.angle), ec.X, ec.W, "envelope of edge " + std::to_string(j) + " at event " + std::to_string(evi), ""});
+      });
+    // equilibrium circles: extreme x (a root appears), piece ends, at alpha = pi, at visited
+    // events, and where the equilibrium point meets the span edge (the wall switches on / off)
+    blk("extremes", [&](std::vector<XCand>& v) {
+      for (std::size_t ci = 0; ci < curves.size(); ++ci) {
+        const auto& cv = curves[ci];
+        const Exact bx = cv.base_finger == 1 ? Exact(0) : d;
+        const ZPoly q = to_z(Poly{Exact(bx * bx - cv.radius_squared), Exact(-2 * bx), Exact(1)});
+        for (auto& r : all_roots(q)) v.push_back({r, ident, one, "extreme x of " + wall_name(cv), ""});
+      }
+    });
+    for (std::size_t ci : S.circles) {
+      const auto& cv = curves[ci];
+      const PCurve pc = circle_curve(ci);
+      blk("W " + std::to_string(ci), [&](std::vector<XCand>& v) {
+        for (const auto& p : cv.pieces)
+          for (const auto* r : {&p.from, &p.to})
+            if (!r->infinite) v.push_back({to_root(*r), pc.X, pc.W, "end of a piece of " + wall_name(cv), ""});
+        if (auto x = x_at_infinity(pc)) rational(v, *x, wall_name(cv) + " at alpha = pi");
+      });
+      // (an equilibrium wall crossing an event is not structural: the walk keeps its span edge
+      // across events, P[θ] is continuous there, and the pieces of the curve end at the events
+      // where its validity changes — those piece ends are listed above)
+      for (auto [iv, j] : S.spans)
+        blk("WS " + std::to_string(ci) + " " + std::to_string(iv) + " " + std::to_string(j), [&](std::vector<XCand>& v) {
+          const LineT Lj = edge_line(iv, j);
+          const ZPoly g = zadd(zadd(zmul(Lj.a, pc.X), zmul(Lj.b, pc.Y)), zmul(Lj.c, pc.W));
+          if (g.empty()) {
+            bad(v);
+            return;
+          }
+          for (auto& r : in_interval(iv, all_roots(g)))
+            v.push_back({r, pc.X, pc.W, "equilibrium point meets edge " + std::to_string(j) + " of P[theta]", ""});
+        });
+    }
+    return true;
+  }
+  static IV xenc(XCand& c) {
+    Val v;
+    v.t = c.u, v.yn = c.xn, v.yd = c.xd;
+    IV e;
+    if (!enclose(v, e)) return {Exact(0), Exact(-1)};
+    c.u = v.t;
+    return e;
+  }
+  static bool same_repr(const XCand& a, const XCand& b) {
+    if (a.xn != b.xn || a.xd != b.xd) return false;
+    if (!(a.u.p && b.u.p) || !(*a.u.p == *b.u.p)) return false;
+    if (a.u.exact && b.u.exact) return a.u.lo == b.u.lo;
+    return !(a.u.hi < b.u.lo || b.u.hi < a.u.lo) && !(a.u.exact != b.u.exact);
+  }
+  // The polynomial of x = xn(u)/xd(u): Res_u(p(u), xd(u) X - xn(u)).
+  static ZPoly x_poly(const XCand& c) {
+    BPoly G;
+    const std::size_t k = std::max(c.xn.size(), c.xd.size());
+    for (std::size_t i = 0; i < k; ++i) {
+      ZPoly z{i < c.xn.size() ? mpz_class(-c.xn[i]) : mpz_class(0), i < c.xd.size() ? c.xd[i] : mpz_class(0)};
+      ztrim(z);
+      G.push_back(z);
+    }
+    ZPoly r = resultant(as_b(*c.u.p), G);
+    if (!r.empty()) zprimitive(r);
+    return r;
+  }
+  static int roots_closed(const ZPoly& p, const Exact& lo, const Exact& hi) {
+    if (lo == hi) return zsign(p, lo) == 0 ? 1 : 0;
+    return Sturm(p).count_open(lo, hi) + (zsign(p, lo) == 0) + (zsign(p, hi) == 0);
+  }
+  // Two special points at exactly the same x (different representations)? Exact: x_a is the
+  // only root of its polynomial in its enclosure, likewise x_b; equal iff the gcd of the two
+  // polynomials has a root in the intersection of the enclosures.
+  static bool x_same(XCand a, XCand b) {
+    auto rational_x = [](const XCand& c) {
+      Exact num = 0, den = 0;
+      for (std::size_t i = c.xn.size(); i-- > 0;) num = num * c.u.lo + Exact(c.xn[i]);
+      for (std::size_t i = c.xd.size(); i-- > 0;) den = den * c.u.lo + Exact(c.xd[i]);
+      return std::optional<Exact>(sgn(den) == 0 ? std::optional<Exact>() : std::optional<Exact>(num / den));
+    };
+    if (a.u.exact) {
+      auto v = rational_x(a);
+      return v && x_equals(b, *v);
+    }
+    if (b.u.exact) {
+      auto v = rational_x(b);
+      return v && x_equals(a, *v);
+    }
+    ZPoly pa = x_poly(a), pb = x_poly(b);
+    if (zdeg(pa) < 1 || zdeg(pb) < 1) return false;
+    const ZPoly g = zgcd(pa, pb);
+    if (zdeg(g) < 1) return false;
+    pa = *prepare(pa).first, pb = *prepare(pb).first;
+    IV ea{}, eb{};
+    for (int it = 0; it < 400; ++it) {
+      ea = xenc(a), eb = xenc(b);
+      if (ea.lo > ea.hi || eb.lo > eb.hi) return false;
+      if (roots_closed(pa, ea.lo, ea.hi) == 1 && roots_closed(pb, eb.lo, eb.hi) == 1) break;
+      if (it == 399) return false;
+      a.u.refine(), b.u.refine();
+    }
+    const Exact lo = std::max(ea.lo, eb.lo), hi = std::min(ea.hi, eb.hi);
+    if (lo > hi) return false;
+    return roots_closed(*prepare(g).first, lo, hi) > 0;
+  }
+  // Sort and deduplicate special points; false when two cannot be separated or identified.
+  static bool distinct_sorted(std::vector<XCand>& q, std::vector<IV>& enc) {
+    // identical representations first
+    std::vector<XCand> u;
+    for (auto& c : q) {
+      bool dup = false;
+      for (auto& o : u) {
+        if (!c.tag.empty() && c.tag == o.tag) dup = true;
+        else if (same_repr(c, o)) {
+          Root a = c.u, b = o.u;
+          if (compare_roots(a, b) == 0) dup = true;
+        }
+        if (dup) break;
+      }
+      if (!dup) u.push_back(c);
+    }
+    q = u;
+    for (int round = 0; round < 200; ++round) {
+      enc.clear();
+      for (auto& c : q) {
+        IV e = xenc(c);
+        if (e.lo > e.hi) return false;
+        enc.push_back(e);
+      }
+      std::vector<std::size_t> idx(q.size());
+      for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = i;
+      std::sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) { return enc[a].lo < enc[b].lo; });
+      std::vector<XCand> q2;
+      std::vector<IV> e2;
+      for (auto i : idx) q2.push_back(q[i]), e2.push_back(enc[i]);
+      q = q2, enc = e2;
+      bool ok = true;
+      for (std::size_t i = 0; i + 1 < q.size(); ++i)
+        if (!(enc[i].hi < enc[i + 1].lo)) {
+          ok = false;
+          // after some refinement, test exact equality (then one of the two is dropped)
+          if ((round >= 24 || (q[i].u.exact && q[i + 1].u.exact)) && x_same(q[i], q[i + 1])) {
+            q.erase(q.begin() + static_cast<long>(i) + 1);
+            break;
+          }
+          if (q[i].u.exact && q[i + 1].u.exact) return false;
+          q[i].u.refine();
+          q[i + 1].u.refine();
+        }
+      if (ok) return true;
+    }
+    return false;
+  }
+  // An end gap (xmin, x0] (left, open_ends = 1) or [x0, xmax) (right, 2) of P[α]'s x-range: K = A
+  // on it when no special point of S lies inside (the claim above, from one side only);
+  // otherwise `split` at an exact column beyond the special points towards the range end.
+  Cert analyze_end(const Val& A, const Structure& S, const Exact& xl, const Exact& xr, int open_ends,
+                   const std::vector<ExactPoint2>& poly_alpha) const {
+    Cert out;
+    std::vector<XCand> q;
+    if (!structural(S, poly_alpha, xl, xr, q, open_ends) || !cross_set(A, S, "", xl, xr, q, open_ends)) {
+      out.why = "a special point at an end of the x-range not decided";
+      return out;
+    }
+    std::vector<IV> enc;
+    if (!distinct_sorted(q, enc)) {
+      out.why = "two special points not separated";
+      return out;
+    }
+    if (q.empty()) {
+      out.kind = Cert::same;
+      return out;
+    }
+    out.kind = Cert::split;
+    out.m = open_ends == 1 ? (xl + std::max(xl, enc.front().lo)) / 2 : (std::min(xr, enc.back().hi) + xr) / 2;
+    return out;
+  }
+  Cert analyze(const Val& A, const Structure& Sl, const Exact& xl, const Val& B, const Structure& Sr,
+               const Exact& xr, const std::vector<ExactPoint2>& poly_alpha) const {
+    Cert out;
+    std::vector<XCand> q;
+    if (!structural(Sl, poly_alpha, xl, xr, q) || !structural(Sr, poly_alpha, xl, xr, q)) {
+      out.why = "a structural point not separated from the gap ends";
+      return out;
+    }
+    const bool same = same_arc(A, B);
+    if (same) {
+      if (!cross_set(A, Sl, "", xl, xr, q) || !cross_set(B, Sr, "", xl, xr, q)) {
+        out.why = "a crossing not decided";
+        return out;
+      }
+    } else {
+      // A and B both exclude the other's key; their own crossing is added once
+      if (!cross_set(A, Sl, B.key, xl, xr, q) || !cross_set(B, Sr, A.key, xl, xr, q)) {
+        out.why = "a crossing not decided";
+        return out;
+      }
+      if (A.key != B.key) {
+        std::optional<Root> blo, bhi;
+        if (A.type == 0) std::tie(blo, bhi) = branch(A);
+        for (XCand& c : cross_pair(A, B)) {
+          if (c.how == "!degenerate") {
+            out.why = "the two pieces share a component";
+            return out;
+          }
+          if (A.type == 0 && c.xn == A.pc.X && c.xd == A.pc.W && !in_range(c.u, blo, bhi)) continue;
+          const int k = x_inside_strict(c, xl, xr);
+          if (k < 0) {
+            out.why = "a crossing not decided";
+            return out;
+          }
+          if (k == 1) q.push_back(c);
+        }
+      }
+    }
+    std::vector<IV> enc;
+    if (!distinct_sorted(q, enc)) {
+      out.why = "two special points not separated";
+      return out;
+    }
+    if (same && q.size() <= 1) {
+      out.kind = Cert::same;
+      return out;
+    }
+    if (!same && q.size() == 1) {
+      out.kind = Cert::brk;
+      out.b.exact = true;
+      out.b.how = q[0].how;
+      out.b.x = to_algebraic(q[0]);
+      out.b.bracket_lo = xl, out.b.bracket_hi = xr;
+      return out;
+    }
+    if (q.size() >= 2) {
+      out.kind = Cert::split;
+      out.m = (enc[0].hi + enc[1].lo) / 2;
+      for (std::size_t i = 0; i + 1 < q.size(); ++i) out.ms.push_back((enc[i].hi + enc[i + 1].lo) / 2);
+      return out;
+    }
+    out.why = "different pieces without a special point between them";
+    return out;
+  }
+
+  // ---- C(q) for a non-canonical placement q (Theorem 6.3.4, Lemmas 6.3.1, 6.3.2) ----
+  //
+  // C(q) = { c ∈ C(q') : (q, c) vertically encloses P[q] } (q' the canonical placement of q).
+  // For fixed q the enclosure of `vertical_enclosure` changes only across: the upper chain of
+  // P[q] (c vertically above P[q]), the verticals at the vertices of P[q] (the edge below c, its
+  // triangularity with the base fingers' edges, the x-range), and the boundaries of the open
+  // cones {c : [b_i, c] meets int P[q]} — lines through b_i and a tangent vertex of P[q]
+  // (a convex P: the segment meets the interior iff c is strictly inside the cone of P seen
+  // from b_i, c being above P). C(q') changes across K(q') and ∂P[q']. So over an x-cell
+  // between consecutive points of B = {breaks of K, vertices of P[q] and P[q'], crossings of
+  // any two of these curves (K pieces × lines and edges: resultants; lines × lines: rational)}
+  // no two curves cross, their vertical order is constant, and membership is constant in each
+  // slot between consecutive curves: one exact test per slot at a rational sample decides
+  // the whole slot. Cells with equal descriptions are merged. Vertical boundary segments of
+  // C(q) are the cell ends where the description changes.
+  struct ClipCurve {
+    int type = 0;              // 0: K piece, 1: rational line a x + b y + c = 0 (b != 0)
+    std::size_t piece = 0;     // type 0
+    Exact a, b, c;             // type 1
+    std::string kind, features;
+  };
+  static Exact line_y(const ClipCurve& L, const Exact& x) { return -(L.a * x + L.c) / L.b; }
+  static Val line_as_val(const ClipCurve& L) {
+    Val v;
+    v.type = 1;
+    auto zc = [](const Exact& e, const mpz_class& s) { ZPoly z{mpz_class(e.get_num() * (s / e.get_den()))}; ztrim(z); return z; };
+    mpz_class s = 1;
+    for (const Exact* e : {&L.a, &L.b, &L.c}) mpz_lcm(s.get_mpz_t(), s.get_mpz_t(), e->get_den_mpz_t());
+    v.lt = {zc(L.a, s), zc(L.b, s), zc(L.c, s)};
+    v.tau_poly = ZPoly{mpz_class(0), mpz_class(1)};
+    v.key = "L " + L.a.get_str() + " " + L.b.get_str() + " " + L.c.get_str();
+    return v;
+  }
+  static XCand xcand_of(const AlgebraicX& a) {
+    XCand c;
+    auto z = [](const std::vector<std::string>& s) {
+      ZPoly p;
+      for (const auto& t : s) p.push_back(mpz_class(t));
+      ztrim(p);
+      return p;
+    };
+    const ZPoly p = z(a.poly);
+    if (a.u_exact) c.u = exact_root(a.u_lo);
+    else {
+      auto [pp, st] = prepare(p);
+      c.u.p = pp, c.u.st = st, c.u.lo = a.u_lo, c.u.hi = a.u_hi, c.u.slo = zsign(*pp, a.u_lo);
+    }
+    c.xn = z(a.xn), c.xd = z(a.xd);
+    c.how = "break of K(q')";
+    return c;
+  }
+  template <class PR>
+  void clip(ExactCagingCurve& out, const std::vector<PR>& pcs, const Orientation& o, const Located& L,
+            const ExactPlacement& q, const std::vector<ExactPoint2>& cpv) const {
+    const Polygon& P = space.polygon();
+    std::vector<ExactPoint2> w;
+    for (const auto& v : P.vertices()) w.push_back(q.apply(v));
+    const std::size_t m = w.size();
+    std::vector<ClipCurve> curves_c;
+    // upper-chain edges of P[q] and P[q'] (CCW: running leftwards)
+    auto add_edges = [&](const std::vector<ExactPoint2>& poly, const std::string& what) {
+      for (std::size_t j = 0; j < poly.size(); ++j) {
+        const auto& A = poly[j];
+        const auto& B = poly[(j + 1) % poly.size()];
+        if (!(B.x < A.x)) continue;
+        ClipCurve cc;
+        cc.type = 1, cc.a = B.y - A.y, cc.b = A.x - B.x, cc.c = -(cc.a * A.x + cc.b * A.y);
+        cc.kind = what, cc.features = "edge " + std::to_string(j);
+        curves_c.push_back(cc);
+      }
+    };
+    add_edges(w, "boundary_of_P_q");
+    add_edges(cpv, "boundary_of_P_canonical");
+    // cone boundaries from b1, b2: lines through b_i and a tangent vertex of P[q]
+    for (int bi = 1; bi <= 2; ++bi) {
+      const ExactPoint2 b{bi == 1 ? Exact(0) : d, Exact(0)};
+      for (std::size_t v = 0; v < m; ++v) {
+        const auto& V = w[v];
+        if (V == b) continue;
+        const int s1 = orient_sign(b, V, w[(v + m - 1) % m]), s2 = orient_sign(b, V, w[(v + 1) % m]);
+        if (s1 * s2 < 0) continue;  // not a tangent vertex
+        ClipCurve cc;
+        cc.type = 1, cc.a = V.y - b.y, cc.b = b.x - V.x, cc.c = -(cc.a * b.x + cc.b * b.y);
+        if (sgn(cc.b) == 0) continue;  // a vertical cone boundary: at a vertex x (a break already)
+        cc.kind = "enclosure_line";
+        cc.features = "b" + std::to_string(bi) + " - vertex " + std::to_string(v) + " of P[q] (Lemma 6.3.1)";
+        bool dup = false;
+        for (const auto& o2 : curves_c)
+          if (o2.type == 1 && o2.a * cc.b == cc.a * o2.b && o2.c * cc.b == cc.c * o2.b) dup = true;
+        if (!dup) curves_c.push_back(cc);
+      }
+    }
+    // the x-range: the canonical placement's (C(q') lies over it)
+    Exact xmin = cpv[0].x, xmax = xmin;
+    for (const auto& v : cpv) xmin = std::min(xmin, v.x), xmax = std::max(xmax, v.x);
+    std::vector<XCand> pts;
+    const ZPoly ident{mpz_class(0), mpz_class(1)}, one{mpz_class(1)};
+    auto rational = [&](const Exact& x, const std::string& how) {
+      if (x > xmin && x < xmax) pts.push_back({exact_root(x), ident, one, how, "q:" + x.get_str()});
+    };
+    for (std::size_t i = 1; i + 1 < out.breaks.size(); ++i) {
+      if (!out.breaks[i].exact) throw InputError(InputErrorCode::unsupported, "C(q): a break of K(q') is not exact");
+      pts.push_back(xcand_of(out.breaks[i].x));
+    }
+    for (const auto& v : w) rational(v.x, "vertex of P[q]");
+    for (const auto& v : cpv) rational(v.x, "vertex of P[q']");
+    for (std::size_t i = 0; i < curves_c.size(); ++i)
+      for (std::size_t j = i + 1; j < curves_c.size(); ++j) {
+        const auto& A = curves_c[i];
+        const auto& B = curves_c[j];
+        const Exact den = A.a * B.b - B.a * A.b;
+        if (sgn(den) == 0) continue;
+        rational((A.b * B.c - B.b * A.c) / den, "crossing of " + A.kind + " and " + B.kind);
+      }
+    for (std::size_t pi = 0; pi < pcs.size(); ++pi) {
+      const Val& K = pcs[pi].rep.c.v;
+      if (K.key == "F") continue;  // ∂P[q'] itself: its crossings are those of the edges
+      const Exact plo = out.breaks[pi].x.lo, phi = out.breaks[pi + 1].x.hi;
+      for (const auto& cc : curves_c) {
+        if (cc.kind == "boundary_of_P_canonical") continue;  // K >= ∂P[q']: meets it only at breaks
+        const Val Lv = line_as_val(cc);
+        std::vector<XCand> cr = K.type == 0 ? crossings(K, Lv) : line_crossings(K, Lv);
+        for (auto& c : cr) {
+          const int k = x_inside(c, plo, phi);
+          if (k < 0) throw InputError(InputErrorCode::unsupported, "C(q): a crossing of K(q') with an enclosure line not decided");
+          if (k == 1) c.how = "crossing of K(q') with " + cc.kind, pts.push_back(c);
+        }
+      }
+    }
+    std::vector<IV> enc;
+    if (!distinct_sorted(pts, enc)) throw InputError(InputErrorCode::unsupported, "C(q): two break points not separated");
+    // cells
+    struct Run {
+      std::string bottom, top;
+      int bot_i = -1, top_i = -1;  // index into the curve list at the sample (-1: K)
+    };
+    std::vector<Exact> cuts_lo{xmin}, cuts_hi{xmin};
+    for (auto& e : enc) cuts_lo.push_back(e.lo), cuts_hi.push_back(e.hi);
+    cuts_lo.push_back(xmax), cuts_hi.push_back(xmax);
+    std::vector<AlgebraicX> bx{rational_x(xmin)};
+    for (auto& c : pts) bx.push_back(to_algebraic(c));
+    bx.push_back(rational_x(xmax));
+    const Exact cs = o.cos(), sn = o.sin();
+    (void)cs, (void)sn;
+    for (std::size_t k = 0; k + 1 < cuts_lo.size(); ++k) {
+      const Exact xs = (cuts_hi[k] + cuts_lo[k + 1]) / 2;
+      ExactRegionCell cell;
+      cell.from = bx[k], cell.to = bx[k + 1];
+      // the K piece over xs
+      std::size_t pi = 0;
+      while (pi + 1 < pcs.size() && !(xs < out.breaks[pi + 1].x.lo)) ++pi;
+      ColumnEval ce = column(o, L, xs);
+      if (ce.v.key != pcs[pi].rep.c.v.key)
+        throw InputError(InputErrorCode::unsupported, "C(q): the column at a cell sample does not name the piece of K(q') (sequence not certified?)");
+      // vertical order at xs: K (enclosure) and the rational curves defined over xs
+      struct V {
+        Exact lo, hi;
+        std::string name;
+        int id;  // -1: K (or ∂P[q'] on an empty column), else the curve index
+      };
+      std::vector<V> vals;
+      {
+        Val kv = ce.v;
+        IV e;
+        for (int it = 0; it < 4000; ++it) {
+          if (!enclose(kv, e)) throw std::logic_error("C(q): enclosure failed");
+          bool sep = true;
+          for (const auto& cc : curves_c) {
+            const Exact y = line_y(cc, xs);
+            if (!(y < e.lo || y > e.hi)) sep = false;
+          }
+          if (sep || kv.t.exact) break;
+          kv.t.refine();
+        }
+        vals.push_back({e.lo, e.hi, ce.empty ? std::string("boundary_of_P_canonical") : "caging_curve piece " + std::to_string(pi) + " (" + pcs[pi].rep.c.v.kind + ")", -1});
+      }
+      auto over = [&](const std::vector<ExactPoint2>& poly, const ClipCurve& cc) {
+        // the edge's own x-range contains xs?
+        for (std::size_t j = 0; j < poly.size(); ++j) {
+          const auto& A = poly[j];
+          const auto& B = poly[(j + 1) % poly.size()];
+          if (!(B.x < A.x)) continue;
+          if (cc.features == "edge " + std::to_string(j)) return B.x < xs && xs < A.x;
+        }
+        return false;
+      };
+      for (std::size_t ci = 0; ci < curves_c.size(); ++ci) {
+        const auto& cc = curves_c[ci];
+        if (cc.kind == "boundary_of_P_q" && !over(w, cc)) continue;
+        if (cc.kind == "boundary_of_P_canonical" && !over(cpv, cc)) continue;
+        const Exact y = line_y(cc, xs);
+        vals.push_back({y, y, cc.kind + ": " + cc.features, static_cast<int>(ci)});
+      }
+      std::sort(vals.begin(), vals.end(), [](const V& a, const V& b) { return a.lo < b.lo; });
+      // slots: below the lowest, between consecutive, above the highest (membership bounded by K)
+      std::vector<std::pair<std::size_t, std::size_t>> runs;
+      bool in = false;
+      std::size_t run_bottom = 0;
+      for (std::size_t s = 0; s + 1 < vals.size(); ++s) {
+        if (!(vals[s].hi < vals[s + 1].lo)) continue;  // equal rational values: no slot
+        const Exact ys = (vals[s].hi + vals[s + 1].lo) / 2;
+        const ExactPoint2 c{xs, ys};
+        bool member = false;
+        // below K (K enclosure above ys), above ∂P[q'], enclosing at q, outside P[q]
+        member = !ce.empty && kbelow(ce, ys) && upper_of(cpv, xs) < ys && !inside_poly(w, c) &&
+                 vertical_enclosure(P, q, d, c).encloses;
+        if (member && !in) in = true, run_bottom = s;
+        if (!member && in) in = false, runs.push_back({run_bottom, s});
+      }
+      if (in) runs.push_back({run_bottom, vals.size() - 1});
+      // drawing (doubles): the bounding curves at evenly spaced x over the cell
+      const double xa = cell.from.approx, xb = cell.to.approx;
+      auto yd = [&](int id, double x) {
+        if (id < 0) return ce.empty ? upper_double(out.polygon, x) : draw_y(pcs[pi], x, out.polygon);
+        const auto& cc = curves_c[static_cast<std::size_t>(id)];
+        return -(cc.a.get_d() * x + cc.c.get_d()) / cc.b.get_d();
+      };
+      for (auto& r : runs) {
+        ExactRegionRun rr;
+        rr.bottom = vals[r.first].name, rr.top = vals[r.second].name;
+        for (int k2 = 0; k2 <= 8; ++k2) {
+          const double x = xa + (xb - xa) * k2 / 8.0;
+          rr.bottom_polyline.push_back({x, yd(vals[r.first].id, x)});
+          rr.top_polyline.push_back({x, yd(vals[r.second].id, x)});
+        }
+        cell.runs.push_back(std::move(rr));
+      }
+      out.region.push_back(std::move(cell));
+    }
+    // merge neighbouring cells with the same description; the area (doubles, reports only)
+    std::vector<ExactRegionCell> merged;
+    auto same_desc = [](const ExactRegionCell& a, const ExactRegionCell& b) {
+      if (a.runs.size() != b.runs.size()) return false;
+      for (std::size_t i = 0; i < a.runs.size(); ++i)
+        if (a.runs[i].bottom != b.runs[i].bottom || a.runs[i].top != b.runs[i].top) return false;
+      return true;
+    };
+    out.region_area = 0;
+    for (auto& c : out.region) {
+      for (const auto& r : c.runs)
+        for (std::size_t i = 1; i < r.top_polyline.size(); ++i) {
+          const double h0 = r.top_polyline[i - 1].y - r.bottom_polyline[i - 1].y;
+          const double h1 = r.top_polyline[i].y - r.bottom_polyline[i].y;
+          out.region_area += 0.5 * (std::max(h0, 0.0) + std::max(h1, 0.0)) * (r.top_polyline[i].x - r.top_polyline[i - 1].x);
+        }
+      if (!merged.empty() && same_desc(merged.back(), c)) {
+        merged.back().to = c.to;
+        for (std::size_t i = 0; i < c.runs.size(); ++i) {
+          auto& mr = merged.back().runs[i];
+          mr.bottom_polyline.insert(mr.bottom_polyline.end(), c.runs[i].bottom_polyline.begin() + 1, c.runs[i].bottom_polyline.end());
+          mr.top_polyline.insert(mr.top_polyline.end(), c.runs[i].top_polyline.begin() + 1, c.runs[i].top_polyline.end());
+        }
+      } else {
+        merged.push_back(c);
+      }
+    }
+    out.region = std::move(merged);
+    out.clipped = true;
+    for (const auto& v : w) out.polygon_q.push_back({to_double(v.x), to_double(v.y)});
+  }
+  // K above ys at the column? (ys strictly between the rational curves; K separated from them)
+  static bool kbelow(const ColumnEval& ce, const Exact& ys) {
+    Val kv = ce.v;
+    for (int it = 0; it < 4000; ++it) {
+      IV e;
+      if (!enclose(kv, e)) break;
+      if (ys < e.lo) return true;
+      if (ys > e.hi) return false;
+      if (kv.t.exact) return false;
+      kv.t.refine();
+    }
+    throw InputError(InputErrorCode::unsupported, "C(q): K at a sample not separated");
+  }
+  static Exact upper_of(const std::vector<ExactPoint2>& poly, const Exact& x) {
+    std::optional<Exact> best;
+    for (std::size_t j = 0; j < poly.size(); ++j) {
+      const auto& a = poly[j];
+      const auto& b = poly[(j + 1) % poly.size()];
+      if (a.x == b.x || x < std::min(a.x, b.x) || x > std::max(a.x, b.x)) continue;
+      const Exact y = a.y + (b.y - a.y) * (x - a.x) / (b.x - a.x);
+      if (!best || y > *best) best = y;
+    }
+    return best ? *best : Exact(0);
+  }
+  static bool inside_poly(const std::vector<ExactPoint2>& w, const ExactPoint2& c) {
+    for (std::size_t j = 0; j < w.size(); ++j)
+      if (orient_sign(w[j], w[(j + 1) % w.size()], c) <= 0) return false;
+    return true;
+  }
+  static int orient_sign(const ExactPoint2& a, const ExactPoint2& b, const ExactPoint2& c) {
+    return sgn((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
+  }
+
   // ---- assembly: samples, bisection, breaks, pieces ----
   struct Sample {
     Exact x;
     ColumnEval c;
+    std::shared_ptr<Structure> st;  // certification only
   };
-  ExactCagingCurve exact_curve(const Orientation& o, const ExactCurveOptions& opt) const {
+  ExactCagingCurve exact_curve(const Orientation& o, const ExactCurveOptions& opt,
+                               const ExactPlacement* clip_q = nullptr) const {
+    std::lock_guard<std::mutex> cert_lock(cert_mutex);
     const auto cp = canonical_placement(space.polygon(), d, o);
     if (!cp) throw InputError(InputErrorCode::bad_parameter, "P[alpha] does not exist at this orientation (base diameter < d)");
     const Located L = locate(o);
@@ -2059,9 +3023,23 @@ struct CagingSolver::Impl {
       out.seconds_columns += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       return c;
     };
+    // an exact column with its structure (unpruned walks) for the certification
+    auto evals = [&](const Exact& x) {
+      ++out.column_walks;
+      const auto t0 = std::chrono::steady_clock::now();
+      Sample sm;
+      sm.x = x;
+      sm.st = std::make_shared<Structure>();
+      sm.c = column(o, L, x, opt.certify ? sm.st.get() : nullptr);
+      out.seconds_columns += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      return sm;
+    };
+    // samples slightly off the regular grid (a symmetric polygon puts special points at
+    // simple fractions of its x-range; a sample exactly at one cannot be certified)
     for (std::size_t i = 0; i < N; ++i) {
-      const Exact x = xmin + (xmax - xmin) * Exact(2 * static_cast<long>(i) + 1, 2 * static_cast<long>(N));
-      smp.push_back({x, eval(x)});
+      const Exact x = xmin + (xmax - xmin) * (Exact(2 * static_cast<long>(i) + 1, 2 * static_cast<long>(N)) +
+                                              Exact(1, 7919 * static_cast<long>(N)));
+      smp.push_back(evals(x));
     }
     // pieces: (representative sample, x-range by breaks)
     struct PieceRec {
@@ -2074,9 +3052,83 @@ struct CagingSolver::Impl {
     first.exact = true, first.how = "x-range end", first.x = rational_x(xmin);
     first.bracket_lo = first.bracket_hi = xmin;
     brk.push_back(first);
+    // the left end (xmin, smp[0]]: prepend exact columns until the end gap is certified
+    if (opt.certify) {
+      std::vector<Sample> chain{smp[0]};
+      for (int depth = 0;; ++depth) {
+        const Sample& c0 = chain.front();
+        const auto tb = std::chrono::steady_clock::now();
+        Cert a = analyze_end(c0.c.v, *c0.st, xmin, c0.x, 1, cp->vertices);
+        out.seconds_certify += std::chrono::duration<double>(std::chrono::steady_clock::now() - tb).count();
+        if (a.kind == Cert::same) {
+          ++out.certified_gaps;
+          break;
+        }
+        const Exact xm = a.kind == Cert::split ? a.m : (xmin + c0.x) / 2;
+        if (depth >= opt.certify_depth || !(xm > xmin && xm < c0.x)) {
+          if (a.why.empty()) a.why = "still special points after " + std::to_string(depth) + " exact columns at the end";
+          ++out.uncertified_gaps;
+          if (out.uncertified_why.empty()) out.uncertified_why = a.why;
+          break;
+        }
+        chain.insert(chain.begin(), evals(xm));
+      }
+      smp.insert(smp.begin(), chain.begin(), chain.end() - 1);
+    }
     pcs.push_back({smp[0], {smp[0]}});
     // resolve the piece sequence between two differently identified samples
-    std::function<void(const Sample&, const Sample&, int)> resolve = [&](const Sample& l, const Sample& r, int depth) {
+    std::function<void(const Sample&, const Sample&, int)> resolve;
+    // The certified search (see `analyze`): between l and r either K is one arc, or one exact
+    // break, or an exact column between the first two special points splits the gap.
+    std::function<void(const Sample&, const Sample&, int)> certify = [&](const Sample& l, const Sample& r, int depth) {
+      const bool same_key = l.c.v.key == r.c.v.key;
+      if (!opt.certify) {
+        if (same_key) pcs.back().pts.push_back(r);
+        else resolve(l, r, 0);
+        return;
+      }
+      const auto tb = std::chrono::steady_clock::now();
+      Cert a = analyze(l.c.v, *l.st, l.x, r.c.v, *r.st, r.x, cp->vertices);
+      out.seconds_certify += std::chrono::duration<double>(std::chrono::steady_clock::now() - tb).count();
+      if (a.kind == Cert::same) {
+        ++out.certified_gaps;
+        pcs.back().pts.push_back(r);
+        return;
+      }
+      if (a.kind == Cert::brk) {
+        ++out.certified_gaps;
+        brk.push_back(a.b);
+        pcs.push_back({r, {r}});
+        return;
+      }
+      Exact xm = a.kind == Cert::split ? a.m : (l.x + r.x) / 2 + (r.x - l.x) / 997;
+      if (depth >= opt.certify_depth || !(xm > l.x && xm < r.x)) {
+        // not certified: the sampled search decides this gap (sequence_certified = false)
+        ++out.uncertified_gaps;
+        if (a.why.empty()) a.why = "still special points after " + std::to_string(depth) + " exact columns in the gap";
+        if (out.uncertified_why.empty()) out.uncertified_why = a.why;
+        if (same_key) pcs.back().pts.push_back(r);
+        else resolve(l, r, 0);
+        return;
+      }
+      if (a.kind == Cert::split && out.column_walks < opt.certify_columns) {
+        // exact columns between all consecutive special points: each new gap holds one point
+        // of the current lists (the new columns' structures may add more)
+        Sample prev = l;
+        for (const Exact& x : a.ms) {
+          if (!(x > prev.x && x < r.x)) continue;
+          Sample m = evals(x);
+          certify(prev, m, depth + 1);
+          prev = m;
+        }
+        certify(prev, r, depth + 1);
+        return;
+      }
+      Sample m = evals(xm);
+      certify(l, m, depth + 1);
+      certify(m, r, depth + 1);
+    };
+    resolve = [&](const Sample& l, const Sample& r, int depth) {
       if (l.c.v.key == r.c.v.key) {
         pcs.back().pts.push_back(r);
         return;
@@ -2095,7 +3147,7 @@ struct CagingSolver::Impl {
         // Check: exactly identified columns just left and right of the break must be l's and r's
         // pieces (otherwise another piece lies in between: split there and continue).
         const Exact pl = b->x.lo - (b->x.lo - l.x) / 1048576, pr = b->x.hi + (r.x - b->x.hi) / 1048576;
-        Sample sl{pl, eval(pl)}, sr{pr, eval(pr)};
+        Sample sl{pl, eval(pl), nullptr}, sr{pr, eval(pr), nullptr};
         if (sl.c.v.key == l.c.v.key && sr.c.v.key == r.c.v.key) {
           pcs.back().pts.push_back(sl);
           brk.push_back(*b);
@@ -2122,7 +3174,7 @@ struct CagingSolver::Impl {
         return;
       }
       const Exact xm = (l.x + r.x) / 2;
-      Sample m{xm, eval(xm)};
+      Sample m{xm, eval(xm), nullptr};
       if (m.c.v.key == l.c.v.key) {
         pcs.back().pts.push_back(m);
         resolve(m, r, depth + 1);
@@ -2134,14 +3186,38 @@ struct CagingSolver::Impl {
         resolve(m, r, depth + 1);
       }
     };
+    // the ends of P[α]'s x-range: K = ∂P[α] there (empty columns next to the vertices); the
+    // first and last gaps are certified like the others from exact columns at the ends' sides
     for (std::size_t i = 1; i < smp.size(); ++i) {
-      if (smp[i].c.v.key == smp[i - 1].c.v.key) {
-        pcs.back().pts.push_back(smp[i]);
-        continue;
-      }
-      resolve(smp[i - 1], smp[i], 0);
+      certify(smp[i - 1], smp[i], 0);
       if (pcs.back().pts.back().x != smp[i].x) pcs.back().pts.push_back(smp[i]);
     }
+    // the right end [smp.back(), xmax)
+    if (opt.certify) {
+      Sample c0 = smp.back();
+      for (int depth = 0;; ++depth) {
+        const auto tb = std::chrono::steady_clock::now();
+        Cert a = analyze_end(c0.c.v, *c0.st, c0.x, xmax, 2, cp->vertices);
+        out.seconds_certify += std::chrono::duration<double>(std::chrono::steady_clock::now() - tb).count();
+        if (a.kind == Cert::same) {
+          ++out.certified_gaps;
+          break;
+        }
+        const Exact xm = a.kind == Cert::split ? a.m : (c0.x + xmax) / 2;
+        if (depth >= opt.certify_depth || !(xm > c0.x && xm < xmax)) {
+          if (a.why.empty()) a.why = "still special points after " + std::to_string(depth) + " exact columns at the end";
+          ++out.uncertified_gaps;
+          if (out.uncertified_why.empty()) out.uncertified_why = a.why;
+          break;
+        }
+        Sample m = evals(xm);
+        certify(c0, m, 0);
+        if (pcs.back().pts.back().x != m.x) pcs.back().pts.push_back(m);
+        c0 = m;
+      }
+    }
+    out.sequence_certified = opt.certify && out.uncertified_gaps == 0;
+    if (!out.sequence_certified) out.exact = false;
     ExactBreak last;
     last.exact = true, last.how = "x-range end", last.x = rational_x(xmax);
     last.bracket_lo = last.bracket_hi = xmax;
@@ -2180,6 +3256,7 @@ struct CagingSolver::Impl {
         out.area += 0.5 * (std::max(h0, 0.0) + std::max(h1, 0.0)) * (pl[q].x - pl[q - 1].x);
       }
     }
+    if (clip_q) clip(out, pcs, o, L, *clip_q, cp->vertices);
     return out;
   }
   static double upper_double(const std::vector<Point2>& w, double x) {
@@ -2200,7 +3277,7 @@ struct CagingSolver::Impl {
   }
   template <class PR>
   double draw_y(PR& pr, double x, const std::vector<Point2>& poly) const {
-    Val& v = pr.rep.c.v;
+    const Val& v = pr.rep.c.v;
     if (v.key == "F") return upper_double(poly, x);
     if (v.type == 1) {
       const double t = to_double((v.t.lo + v.t.hi) / 2);
@@ -2364,7 +3441,7 @@ ExactCagingCurve CagingSolver::exact_caging_curve(const ExactPlacement& q_in, co
     throw InputError(InputErrorCode::unsupported,
                      "exact caging curve: the base line of P[q] meets the line of the base fingers (C(q) is empty)");
   // Theorem 6.3.4: C(q) = { c in C(q') : (q, c) vertically encloses P[q] }; K(q') is returned.
-  ExactCagingCurve k = impl_->exact_curve(orientation_of(q), options);
+  ExactCagingCurve k = impl_->exact_curve(orientation_of(q), options, &q);
   k.swapped = flipped;
   k.model = "K(q') of the canonical placement q' of q (thesis frame" +
             std::string(flipped ? ", base fingers renamed" : "") +

@@ -37,9 +37,12 @@
 // algebraic curve K lies on (vertex trajectory, three-finger equilibrium envelope, two-finger
 // equilibrium circle, edge of P at an event / critical angle, or ∂P[α]: empty column); break
 // points between differently named columns are isolated exactly (resultants for crossings,
-// structural candidates for jumps) and checked by exact columns on both sides. The piece
-// sequence comes from sampled columns + bisection: a piece strictly between two samples naming
-// the same curve is not certified absent.
+// structural candidates for jumps). The piece sequence is certified (docs/convex.md, "Certified
+// piece sequence"): between two exact columns, all candidate terms of their unpruned walks, the
+// structural points where the walk can change and the crossings of the named arcs with every
+// candidate curve prove K to be one arc or to have exactly one break; otherwise exact columns
+// split the gap. `exact_caging_curve(q)` also returns C(q) for any placement q as exact x-cells
+// (Theorem 6.3.4: the vertical-enclosure clip of C(q')).
 #pragma once
 
 #include <cstddef>
@@ -154,9 +157,32 @@ struct ExactPiece {
   std::vector<Point2> polyline;  // drawing only (doubles)
 };
 
+/// One vertical run of C(q) over an x-cell: between two bounding curves, named
+/// "caging_curve piece i (kind)" (K(q') of the canonical placement), "boundary_of_P_q: edge j",
+/// "boundary_of_P_canonical: edge j" (∂P[q']) or "enclosure_line: b_i - vertex v of P[q]" (the
+/// boundary of {c : [b_i, c] meets int P[q]}, Lemma 6.3.1). Polylines for drawing only.
+struct ExactRegionRun {
+  std::string bottom, top;
+  std::vector<Point2> bottom_polyline, top_polyline;
+};
+/// C(q) over the open x-interval (from, to): its runs (usually one; none: the column is empty).
+/// Vertical boundary segments of C(q) lie at the cell ends where the runs change.
+struct ExactRegionCell {
+  AlgebraicX from, to;
+  std::vector<ExactRegionRun> runs;
+};
+
 /// K(α) as an x-monotone sequence of exact pieces (docs/convex.md, "Exact caging curve").
 struct ExactCagingCurve {
-  bool exact = true;                // every break exact (otherwise see ExactBreak::how)
+  bool exact = true;                // every break exact AND the piece sequence certified
+  /// The piece sequence is proven complete (docs/convex.md, "Certified piece sequence"):
+  /// between every two neighbouring exact columns K is shown to be one arc, or to have exactly
+  /// one break, from all candidate terms of the columns' walks and their crossings / structural
+  /// points. false: some gap was only sampled (`uncertified_gaps`, `uncertified_why`).
+  bool sequence_certified = false;
+  std::size_t certified_gaps = 0, uncertified_gaps = 0;
+  std::string uncertified_why;      // the first reason a gap was not certified
+  double seconds_certify = 0;       // reports only
   std::vector<ExactBreak> breaks;   // increasing; front/back: the ends of P[α]'s x-range
   std::vector<ExactPiece> pieces;   // pieces[i] lies over [breaks[i], breaks[i+1]]
   std::vector<Point2> polygon;      // P[α] (doubles, drawing)
@@ -166,12 +192,22 @@ struct ExactCagingCurve {
                                     // fingers were renamed (thesis frame p -> (d - p.x, -p.y))
   std::string model;                // what the curve is (K of the canonical placement, ...)
   double area = 0;                  // area of C(α) from the polylines (reports only)
+  /// exact_caging_curve(q) only: C(q) itself (Theorem 6.3.4) as exact x-cells whose runs are
+  /// bounded by pieces of K(q'), ∂P[q], ∂P[q'] or the enclosure lines of Lemma 6.3.1.
+  bool clipped = false;
+  std::vector<ExactRegionCell> region;
+  double region_area = 0;           // area of C(q) (doubles, reports only)
+  std::vector<Point2> polygon_q;    // P[q] (doubles, drawing; `polygon` is P[q'])
 };
 
 struct ExactCurveOptions {
   std::size_t samples = 32;         // initial exactly identified columns over P[α]'s x-range
   int max_depth = 48;               // bisection depth in x when locating one break point
   std::size_t polyline_points = 16; // drawing points per piece (doubles)
+  bool certify = true;              // certify the piece sequence (docs/convex.md); false: the
+                                    // sampled search only (sequence_certified = false)
+  int certify_depth = 24;           // nested subdivisions of one gap before giving up certifying
+  std::size_t certify_columns = 20000;  // total exact columns before giving up certifying
 };
 
 /// The reusable structure for (P, d): canonical space + two-finger equilibrium curves.
@@ -205,9 +241,10 @@ class CagingSolver {
   /// polygon has degenerate equilibrium families; a break point that cannot be isolated is
   /// returned with exact = false (bracketed).
   ExactCagingCurve exact_caging_curve(const Orientation& o, const ExactCurveOptions& options = {}) const;
-  /// C(q) for any placement q (section 8.4.2, Theorem 6.3.4, Lemma 6.3.1): K of the canonical
-  /// placement q' of q, i.e. C(q) = { c ∈ C(q') : (q, c) vertically encloses P[q] } — the
-  /// returned curve is K(q') (exact); membership in C(q) adds the enclosure test (`decide`).
+  /// C(q) for any placement q (section 8.4.2, Theorem 6.3.4, Lemma 6.3.1): the pieces and breaks
+  /// are K(q') of the canonical placement q' of q, and `region` (clipped = true) is
+  /// C(q) = { c ∈ C(q') : (q, c) vertically encloses P[q] } as exact x-cells whose runs are
+  /// bounded by pieces of K(q'), ∂P[q], ∂P[q'] and the enclosure lines of Lemma 6.3.1.
   ExactCagingCurve exact_caging_curve(const ExactPlacement& q, const ExactCurveOptions& options = {}) const;
   /// The exact column top K(x) at rational x (testing): kind and features of the inducing
   /// piece, y enclosure [y_lo, y_hi] of width below `width`; empty = true when C(α) has no
