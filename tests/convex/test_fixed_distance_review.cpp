@@ -1,0 +1,432 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Review / attack of FixedDistanceStructure (thesis chapter 8; docs/convex.md, "Fixed base
+// distance (chapter 8)"): its verdicts (certified filters, interval θ-walk, exact fallback) must
+// EQUAL the direct exact decision CagingSolver::decide (same base pair, independent frame map) and
+// G_δ (three_finger::PlacementDecider). Awkward inputs: tiny / huge scales, thin polygons (near-
+// parallel and antiparallel edges), nearly collinear vertices, many vertices on a circle, lattice
+// polygons with axis-parallel and 3-4-5 edges (event orientations), base fingers on vertices and on
+// lines through vertices, c on ∂P and next to it, c next to K (exact bisection), α = π, the
+// renamed / swapped base pairs, |ab| = d in axis, 3-4-5 and 5-12-13 directions and |ab| = d ± 1 ulp
+// (must not answer), the file loader on hostile files, and the CLI.
+// CAGEKIT_REVIEW_SCALE=k multiplies the sweep sizes (bigger runs outside the suite).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <optional>
+#include <random>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "cagekit/convex/caging_curve.hpp"
+#include "cagekit/convex/fixed_distance.hpp"
+#include "cagekit/geometry/errors.hpp"
+#include "cagekit/three_finger/placement.hpp"
+#include "convex/fixed_distance_support.hpp"
+#include "support/test_support.hpp"
+
+using namespace cagekit;
+using namespace cagekit::convex;
+
+namespace {
+
+int review_scale() {
+  if (const char* e = std::getenv("CAGEKIT_REVIEW_SCALE")) return std::max(1, std::atoi(e));
+  return 1;
+}
+
+std::string g17(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+std::string pt_str(const Point2& p) { return "(" + g17(p.x) + ", " + g17(p.y) + ")"; }
+std::string poly_str(const Polygon& P) {
+  std::string s = "[";
+  for (const auto& v : P.vertices()) s += "[" + g17(v.x) + ", " + g17(v.y) + "], ";
+  return s + "]";
+}
+
+// Base directions (p, q) / den: axis, 3-4-5, 5-12-13 (each with all signs / swaps).
+struct Dir {
+  int p, q, den;
+};
+const std::vector<Dir>& dirs() {
+  static const std::vector<Dir> v = [] {
+    std::vector<Dir> r{{1, 0, 1}, {0, 1, 1}, {-1, 0, 1}, {0, -1, 1}};
+    for (int sx : {1, -1})
+      for (int sy : {1, -1}) {
+        r.push_back({3 * sx, 4 * sy, 5});
+        r.push_back({4 * sx, 3 * sy, 5});
+        r.push_back({5 * sx, 12 * sy, 13});
+        r.push_back({12 * sx, 5 * sy, 13});
+      }
+    return r;
+  }();
+  return v;
+}
+
+Polygon scaled(const Polygon& P, double s, double ox = 0, double oy = 0) {
+  std::vector<Point2> v;
+  for (const auto& p : P.vertices()) v.push_back({p.x * s + ox, p.y * s + oy});
+  return Polygon::from_vertices(v);
+}
+
+std::optional<Polygon> try_convex(const std::vector<Point2>& v) {
+  try {
+    Polygon p = Polygon::from_vertices(v);
+    if (p.is_convex() && p.size() == v.size()) return p;
+  } catch (const InputError&) {
+  }
+  return std::nullopt;
+}
+
+// Polygon families (kind 0..5).
+std::optional<Polygon> make_polygon(std::mt19937_64& rng, int kind, std::size_t n) {
+  std::uniform_real_distribution<double> U(0, 1);
+  switch (kind) {
+    case 0: return test::random_convex_polygon(rng, n);
+    case 1: {  // many vertices on a circle (doubles of cos/sin: nearly collinear neighbours at big n)
+      std::vector<Point2> v;
+      const double r0 = U(rng) * 6.283;
+      for (std::size_t k = 0; k < n; ++k)
+        v.push_back({std::cos(r0 + 6.283185307179586 * k / n), std::sin(r0 + 6.283185307179586 * k / n)});
+      return try_convex(v);
+    }
+    case 2: {  // thin ellipse: near-parallel / near-antiparallel edges
+      std::vector<double> ang(n);
+      for (auto& a : ang) a = U(rng) * 6.283185307179586;
+      std::sort(ang.begin(), ang.end());
+      const double th = U(rng) < 0.5 ? 1e-3 : 0.05, rot = U(rng) * 6.283;
+      std::vector<Point2> v;
+      for (double a : ang) {
+        const double x = std::cos(a), y = th * std::sin(a);
+        v.push_back({x * std::cos(rot) - y * std::sin(rot), x * std::sin(rot) + y * std::cos(rot)});
+      }
+      return try_convex(v);
+    }
+    case 3: {  // nearly collinear: a vertex pushed out of an edge midpoint by a relative 1e-9
+      const Polygon P = test::random_convex_polygon(rng, std::max<std::size_t>(3, n - 1));
+      std::vector<Point2> v = P.vertices();
+      const std::size_t i = rng() % v.size();
+      const Point2 a = v[i], b = v[(i + 1) % v.size()];
+      const double ex = b.x - a.x, ey = b.y - a.y;
+      const double eps = U(rng) < 0.5 ? 1e-9 : 1e-13;
+      const Point2 m{0.5 * (a.x + b.x) + eps * ey, 0.5 * (a.y + b.y) - eps * ex};  // outward (CCW: right)
+      v.insert(v.begin() + static_cast<long>(i) + 1, m);
+      return try_convex(v);
+    }
+    case 4: {  // lattice polygon (axis-parallel, 3-4-5 and antiparallel edges): hull of lattice points
+      std::vector<Point2> base{{0, 0}, {4, 0}, {7, 4}, {7, 8}, {3, 11}, {-1, 8}, {-3, 4}};
+      std::vector<Point2> v;
+      for (const auto& p : base)
+        if (U(rng) < 0.8) v.push_back(p);
+      if (U(rng) < 0.5) v = {{0, 0}, {6, 0}, {9, 4}, {5, 7}, {0, 7}};  // one pair of parallel edges
+      if (U(rng) < 0.3) v = {{0, 0}, {5, 0}, {8, 4}, {3, 4}};           // parallelogram (antiparallel)
+      return try_convex(v);
+    }
+    default: {  // random convex with a 3-4-5 edge and an axis-parallel edge (events at rational t)
+      std::vector<Point2> v{{0, 0}, {3, 0}};
+      v.push_back({3 + 3 * 0.5, 4 * 0.5});
+      v.push_back({2.0 - U(rng) * 0.5, 3.0 + U(rng)});
+      v.push_back({-1.0 - U(rng), 1.5 + U(rng)});
+      return try_convex(v);
+    }
+  }
+}
+
+struct Stats {
+  long placements = 0, answered = 0, caging = 0, filtered = 0, walked = 0, exact = 0, na = 0, gdelta = 0,
+       mismatches = 0, ulp_checked = 0, perms = 0, polygons = 0, refused = 0;
+};
+
+struct Checker {
+  const Polygon& P;
+  double d;
+  Exact de;
+  const FixedDistanceStructure& S;
+  const CagingSolver& solver;
+  const three_finger::PlacementDecider* gd;
+  Stats& st;
+  std::vector<std::string>& fails;
+
+  void fail(const std::string& what) {
+    ++st.mismatches;
+    if (fails.size() < 20) fails.push_back(what + "\n  P = " + poly_str(P) + ", d = " + g17(d));
+  }
+
+  bool at_d(const Point2& p, const Point2& q) const {
+    const Exact ex = Exact(q.x) - Exact(p.x), ey = Exact(q.y) - Exact(p.y);
+    return ex * ex + ey * ey == de * de;
+  }
+
+  // structure == direct decide (same base pair); G_δ when `with_gd`. Returns the answer.
+  std::optional<FixedDistanceAnswer> check(const Point2& a, const Point2& b, const Point2& c, const std::string& tag,
+                                           bool with_gd) {
+    if (P.locate(a) < 0 || P.locate(b) < 0 || P.locate(c) < 0) return std::nullopt;
+    ++st.placements;
+    const std::string where = tag + ": a = " + pt_str(a) + ", b = " + pt_str(b) + ", c = " + pt_str(c);
+    FixedDistanceAnswer ans;
+    try {
+      ans = S.query(a, b, c);
+    } catch (const std::exception& e) {
+      fail(where + ": query threw " + e.what());
+      return std::nullopt;
+    }
+    const Point2 f[3] = {a, b, c};
+    if (ans.base_pair < 0) {
+      if (at_d(a, b) || at_d(b, c) || at_d(c, a)) fail(where + ": a pair is at distance d but no base pair used");
+      if (ans.verdict != FixedDistanceVerdict::not_applicable) fail(where + ": answered without a base pair");
+      ++st.na;
+      return ans;
+    }
+    const Point2 &p = f[ans.base_pair], &q = f[(ans.base_pair + 1) % 3], &r = f[(ans.base_pair + 2) % 3];
+    if (!at_d(p, q)) fail(where + ": base pair not at distance d");
+    std::optional<CageVerdict> direct;
+    std::string dwhy;
+    try {
+      direct = fixed_test::direct_decide(solver, p, q, r, de);
+    } catch (const InputError& e) {
+      dwhy = e.what();
+      if (e.code() == InputErrorCode::bad_finger) fail(where + ": direct says bad finger: " + dwhy);
+    } catch (const std::exception& e) {
+      fail(where + ": direct threw " + e.what());
+    }
+    if (ans.verdict == FixedDistanceVerdict::not_applicable) {
+      ++st.na;
+      if (direct && *direct != CageVerdict::boundary)
+        fail(where + ": structure not applicable (" + ans.method + ") but direct decides " +
+             (*direct == CageVerdict::caging ? "caging" : "not caging"));
+      return ans;
+    }
+    ++st.answered;
+    if (ans.verdict == FixedDistanceVerdict::caging) ++st.caging;
+    if (ans.exact) ++st.exact;
+    else if (ans.method.rfind("filter", 0) == 0) ++st.filtered;
+    else ++st.walked;
+    if (!direct) {
+      fail(where + ": structure answers (" + ans.method + ") but direct refuses: " + dwhy);
+    } else if (*direct == CageVerdict::boundary) {
+      fail(where + ": structure answers " + to_string(ans.verdict) + " (" + ans.method + ") but direct says boundary");
+    } else if ((*direct == CageVerdict::caging) != (ans.verdict == FixedDistanceVerdict::caging)) {
+      fail(where + ": structure " + to_string(ans.verdict) + " (" + ans.method + "; " + ans.reason +
+           ") vs direct " + (*direct == CageVerdict::caging ? "caging" : "not caging"));
+    }
+    if (with_gd && gd) {
+      try {
+        const auto g = gd->decide(a, b, c);
+        if (g.verdict != three_finger::PlacementVerdict::undecided) {
+          ++st.gdelta;
+          if ((g.verdict == three_finger::PlacementVerdict::caging) != (ans.verdict == FixedDistanceVerdict::caging))
+            fail(where + ": structure " + to_string(ans.verdict) + " (" + ans.method + ") vs G_delta (" + g.method + ")");
+        }
+      } catch (const std::exception& e) {
+        // G_δ refusing (e.g. a finger on ∂P it does not model) is not a structure bug
+      }
+    }
+    return ans;
+  }
+};
+
+// far boundary of P along w from p (double; generation only)
+std::optional<Point2> push_out(const Polygon& P, const Point2& p, const Point2& w, double h) {
+  const auto t = fixed_test::far_boundary(P, p, w);
+  if (!t) return std::nullopt;
+  return Point2{p.x + (*t + h) * w.x, p.y + (*t + h) * w.y};
+}
+
+// One polygon: random bases in all directions, awkward third fingers.
+void sweep_polygon(const Polygon& P, std::mt19937_64& rng, int bases, bool with_gd, bool near_k, Stats& st,
+                   std::vector<std::string>& fails) {
+  std::uniform_real_distribution<double> U(0, 1);
+  double xmin = 1e300, xmax = -1e300, ymin = 1e300, ymax = -1e300;
+  for (const auto& v : P.vertices())
+    xmin = std::min(xmin, v.x), xmax = std::max(xmax, v.x), ymin = std::min(ymin, v.y), ymax = std::max(ymax, v.y);
+  const double size = std::max(xmax - xmin, ymax - ymin);
+  // minimum width over the directions
+  double wmin = 1e300;
+  for (const auto& dr : dirs()) {
+    const double nx = -double(dr.q) / dr.den, ny = double(dr.p) / dr.den;
+    double lo = 1e300, hi = -1e300;
+    for (const auto& v : P.vertices()) lo = std::min(lo, v.x * nx + v.y * ny), hi = std::max(hi, v.x * nx + v.y * ny);
+    wmin = std::min(wmin, hi - lo);
+  }
+  // d = 65 j 2^k (so d p / den is exact for den = 1, 5, 13), j in [8, 16)
+  const double target = (0.35 + 0.5 * U(rng)) * std::max(wmin, size * 0.02);
+  const int k = static_cast<int>(std::floor(std::log2(target / (65.0 * 8))));
+  const double unit = std::ldexp(65.0, k);
+  const double d = unit * std::max(1.0, std::round(target / unit));
+  std::optional<FixedDistanceStructure> S;
+  std::optional<CagingSolver> solver;
+  try {
+    S.emplace(P, d);
+    solver.emplace(P, d);
+  } catch (const InputError& e) {
+    if (e.code() != InputErrorCode::unsupported) fails.push_back(std::string("build refused: ") + e.what() + " P = " + poly_str(P));
+    ++st.refused;
+    return;
+  }
+  ++st.polygons;
+  std::unique_ptr<three_finger::PlacementDecider> gd;
+  if (with_gd) {
+    three_finger::PlacementOptions po;
+    po.method = three_finger::PlacementMethod::connectivity_graph;
+    gd = std::make_unique<three_finger::PlacementDecider>(P, po);
+  }
+  Checker ck{P, d, Exact(d), *S, *solver, gd.get(), st, fails};
+  const double grid = std::ldexp(1.0, k - 12);
+  auto snap = [&](double v) { return std::round(v / grid) * grid; };
+  int gd_count = 0;
+  for (int bi = 0; bi < bases; ++bi) {
+    const Dir dr = dirs()[rng() % dirs().size()];
+    const Point2 u{double(dr.p) / dr.den, double(dr.q) / dr.den};
+    const Point2 nrm{-u.y, u.x};
+    const double step = d / dr.den;  // exact
+    auto other = [&](const Point2& a) { return Point2{a.x + step * dr.p, a.y + step * dr.q}; };
+    double smin = 1e300, smax = -1e300;
+    for (const auto& v : P.vertices()) smin = std::min(smin, v.x * nrm.x + v.y * nrm.y), smax = std::max(smax, v.x * nrm.x + v.y * nrm.y);
+    Point2 a;
+    const int mode = static_cast<int>(rng() % 4);
+    if (mode == 0) {  // a on a vertex
+      a = P.vertices()[rng() % P.size()];
+      if (U(rng) < 0.5) {  // b on the far side along -u instead: use a as the second finger
+        a = Point2{a.x - step * dr.p, a.y - step * dr.q};
+      }
+    } else {
+      // the base line through a vertex (mode 1) or random
+      double s = smin + (smax - smin) * (0.02 + 0.96 * U(rng));
+      const Point2 v = P.vertices()[rng() % P.size()];
+      if (mode == 1) s = v.x * nrm.x + v.y * nrm.y;
+      double lo, hi;
+      if (!fixed_test::chord(P, u, s, lo, hi)) continue;
+      const double slack = d - (hi - lo);
+      const double start = slack > 0 ? lo - slack * U(rng) : lo - d * 0.1 * U(rng);
+      a = Point2{snap(start * u.x + s * nrm.x), snap(start * u.y + s * nrm.y)};
+      if (mode == 1 && U(rng) < 0.5) {  // put the base line exactly through the vertex when u is axis-parallel
+        if (dr.q == 0) a.y = v.y;
+        if (dr.p == 0) a.x = v.x;
+      }
+    }
+    const Point2 b = other(a);
+    if (!ck.at_d(a, b)) continue;  // generation lost exactness (huge offsets)
+    if (P.locate(a) < 0 || P.locate(b) < 0) continue;
+    // third fingers
+    std::vector<std::pair<Point2, std::string>> cs;
+    for (int sidei = 0; sidei < 2; ++sidei) {
+      const Point2 w = sidei == 0 ? nrm : Point2{-nrm.x, -nrm.y};
+      for (int j = 0; j < 3; ++j) {
+        const double fr = j == 0 ? 0.5 : U(rng);
+        const Point2 col{a.x + (b.x - a.x) * fr, a.y + (b.y - a.y) * fr};
+        for (double h : {0.0, 1e-12, 1e-7, 1e-3, 0.05 * U(rng), 0.5 * U(rng)})
+          if (auto c = push_out(P, col, w, h * size)) cs.push_back({*c, "above h=" + g17(h)});
+      }
+    }
+    for (int j = 0; j < 4; ++j)
+      cs.push_back({{xmin - 0.3 * size + 1.6 * size * U(rng), ymin - 0.3 * size + 1.6 * size * U(rng)}, "box"});
+    for (int j = 0; j < 3; ++j) {  // c on a vertex, next to it, on a column through it
+      const Point2 v = P.vertices()[rng() % P.size()];
+      cs.push_back({v, "c on vertex"});
+      cs.push_back({{v.x + 1e-9 * size * nrm.x, v.y + 1e-9 * size * nrm.y}, "c next to vertex"});
+      cs.push_back({{v.x + 0.2 * size * nrm.x, v.y + 0.2 * size * nrm.y}, "c on vertex column"});
+      cs.push_back({{v.x - 0.2 * size * nrm.x, v.y - 0.2 * size * nrm.y}, "c on vertex column (below)"});
+    }
+    for (const auto& [c, tag] : cs) {
+      const bool g = with_gd && (gd_count++ % 4 == 0);
+      const auto r = ck.check(a, b, c, tag, g);
+      if (!r) continue;
+      // renamed fingers, and the base pair swapped (b, a): the frame turned by π
+      if (rng() % 3 == 0) {
+        ++st.perms;
+        for (int perm = 0; perm < 3; ++perm) {
+          std::optional<FixedDistanceAnswer> r2;
+          if (perm == 0) r2 = ck.check(b, a, c, tag + " [swapped b,a]", false);
+          if (perm == 1) r2 = ck.check(c, a, b, tag + " [renamed c,a,b]", false);
+          if (perm == 2) r2 = ck.check(b, c, a, tag + " [renamed b,c,a]", false);
+          if (r2 && r->verdict != FixedDistanceVerdict::not_applicable && r2->verdict != FixedDistanceVerdict::not_applicable &&
+              r2->verdict != r->verdict)
+            ck.fail(tag + ": renaming changed the verdict: " + to_string(r->verdict) + " (" + r->method + ") vs " +
+                    to_string(r2->verdict) + " (" + r2->method + ") a = " + pt_str(a) + " b = " + pt_str(b) +
+                    " c = " + pt_str(c) + " perm " + std::to_string(perm));
+        }
+      }
+    }
+    // |ab| = d ± 1 ulp: must not be answered through (a, b)
+    for (int s = 0; s < 4; ++s) {
+      Point2 b2 = b;
+      if (s < 2) b2.x = std::nextafter(b.x, s == 0 ? INFINITY : -INFINITY);
+      else b2.y = std::nextafter(b.y, s == 2 ? INFINITY : -INFINITY);
+      if (P.locate(b2) < 0 || cs.empty()) continue;
+      const Point2 c = cs.front().first;
+      if (P.locate(c) < 0) continue;
+      const auto r = S->query(a, b2, c);
+      ++st.ulp_checked;
+      if (r.base_pair == 0) ck.fail("ulp: |ab| != d answered through (a, b): a = " + pt_str(a) + " b = " + pt_str(b2));
+      if (r.base_pair < 0 && r.verdict != FixedDistanceVerdict::not_applicable) ck.fail("ulp: answered without base pair");
+    }
+    // next to K: exact bisection along the column at the middle, then c stepped across
+    if (near_k) {
+      fixed_test::Base B;
+      B.a = a, B.b = b, B.u = u;
+      B.s = a.x * nrm.x + a.y * nrm.y;
+      for (int sidei = 0; sidei < 2; ++sidei) {
+        B.up = sidei == 0 ? nrm : Point2{-nrm.x, -nrm.y};
+        const auto hb = fixed_test::boundary_heights(P, *solver, B, 0.5, ck.de, 1e-11 * size);
+        if (!hb) continue;
+        for (double h : {hb->first, hb->second, hb->first - 1e-9 * size, hb->second + 1e-9 * size})
+          if (auto c = fixed_test::third_above(P, B, 0.5, h)) ck.check(a, b, *c, "near K h=" + g17(h), gd_count++ % 3 == 0);
+      }
+    }
+  }
+}
+
+void report(const char* name, const Stats& st, const std::vector<std::string>& fails) {
+  std::cout << "[review " << name << "] polygons " << st.polygons << " (refused " << st.refused << "), placements "
+            << st.placements << ", answered " << st.answered << " (caging " << st.caging << "; filter " << st.filtered
+            << ", interval walk " << st.walked << ", exact " << st.exact << "), not applicable " << st.na
+            << ", G_delta compared " << st.gdelta << ", renamings " << st.perms << ", ulp probes " << st.ulp_checked
+            << ", MISMATCHES " << st.mismatches << "\n";
+  for (const auto& f : fails) std::cout << "  FAIL " << f << "\n";
+}
+
+}  // namespace
+
+// Random convex polygons of every family, n = 3..64, at scales 1e-6 .. 1e6 and offset far from
+// the origin; structure vs direct decide vs G_δ.
+TEST(FixedDistanceReview, AwkwardPolygonsAndPlacements) {
+  const std::uint64_t seed = test::test_seed(777001);
+  std::mt19937_64 rng(seed);
+  const int scale = review_scale();
+  Stats st;
+  std::vector<std::string> fails;
+  const std::vector<std::size_t> ns{3, 4, 5, 6, 8, 12, 16, 24, 32, 48, 64};
+  const double scales[] = {1e-6, 1.0 / 3, 1.0, 1e3, 1e6};
+  for (int rep = 0; rep < scale; ++rep)
+    for (int kind = 0; kind < 6; ++kind)
+      for (std::size_t ni = 0; ni < ns.size(); ++ni) {
+        const std::size_t n = ns[ni];
+        if (kind >= 4 && ni > 0) continue;  // fixed vertex counts
+        if ((kind == 1 || kind == 2 || kind == 3) && (ni % 2 == 1)) continue;
+        auto P0 = make_polygon(rng, kind, n);
+        if (!P0) continue;
+        const double s = scales[rng() % 5];
+        const double off = (rng() % 3 == 0) ? 1e3 * s : 0.0;
+        std::optional<Polygon> P;
+        try {
+          P = scaled(*P0, s, off, -off);
+          if (!P->is_convex()) continue;
+        } catch (const InputError&) {
+          continue;
+        }
+        SCOPED_TRACE("seed " + std::to_string(seed) + " kind " + std::to_string(kind) + " n " + std::to_string(n));
+        sweep_polygon(*P, rng, n <= 16 ? 6 : 3, /*with_gd=*/n <= 16, /*near_k=*/n <= 24 && rep == 0, st, fails);
+      }
+  report("awkward", st, fails);
+  EXPECT_EQ(st.mismatches, 0);
+  EXPECT_GT(st.answered, 200);
+  EXPECT_GT(st.caging, 10);
+  EXPECT_GT(st.walked, 10);
+}
