@@ -430,3 +430,134 @@ TEST(FixedDistanceReview, AwkwardPolygonsAndPlacements) {
   EXPECT_GT(st.caging, 10);
   EXPECT_GT(st.walked, 10);
 }
+
+// Exact scale / translation invariance: placements found at unit scale (base fingers below a
+// chord shorter than d, c above P and next to K by exact bisection) are replayed with P, d and
+// the fingers scaled by 2^k (exact in doubles) for k from -520 (products underflow: the filters
+// must give up, never misjudge) to +500 (squares overflow), and translated by a dyadic offset. The
+// verdict must equal the unit-scale direct decision.
+TEST(FixedDistanceReview, DyadicScalesUnderflowOverflowTranslation) {
+  const std::uint64_t seed = test::test_seed(777002);
+  std::mt19937_64 rng(seed);
+  const int scale = review_scale();
+  std::uniform_real_distribution<double> U(0, 1);
+  struct Case {
+    Point2 a, b, c;
+    CageVerdict v;
+  };
+  Stats st;
+  std::vector<std::string> fails;
+  long replays = 0, replay_answered = 0;
+  const int ks[] = {-500, -300, -40, 0, 37, 250};
+  for (int rep = 0; rep < scale; ++rep)
+    for (std::size_t n : {3, 4, 5, 6, 8, 12, 16}) {
+      for (int kind : {0, 3, 5}) {
+        auto P0 = make_polygon(rng, kind, n);
+        if (!P0) continue;
+        const double d = fixed_test::pick_distance(*P0, 0.55 + 0.25 * U(rng));
+        std::optional<CagingSolver> solver;
+        try {
+          solver.emplace(*P0, d);
+        } catch (const InputError&) {
+          continue;
+        }
+        const Exact de(d);
+        std::vector<Case> cases;
+        for (int bi = 0; bi < 5; ++bi) {
+          const auto B = fixed_test::random_base(*P0, d, rng);
+          if (!B) continue;
+          auto add = [&](const Point2& c) {
+            if (P0->locate(c) < 0) return;
+            try {
+              cases.push_back({B->a, B->b, c, fixed_test::direct_decide(*solver, B->a, B->b, c, de)});
+            } catch (const InputError&) {
+            }
+          };
+          for (double h : {1e-9, 1e-4, 0.01, 0.05, 0.2})
+            if (auto c = fixed_test::third_above(*P0, *B, 0.1 + 0.8 * U(rng), h)) add(*c);
+          for (double frac : {0.35, 0.6}) {
+            const auto hb = fixed_test::boundary_heights(*P0, *solver, *B, frac, de, 1e-12);
+            if (!hb) continue;
+            for (double h : {hb->first, hb->second})
+              if (auto c = fixed_test::third_above(*P0, *B, frac, h)) add(*c);
+          }
+        }
+        for (int k : ks) {
+          const double s = std::ldexp(1.0, k);
+          const bool shift = rng() % 2 == 0;
+          const double T = shift ? std::ldexp(3.0, k + 3) : 0.0;  // a dyadic offset
+          auto map = [&](const Point2& p) { return Point2{p.x * s + T, p.y * s - T}; };
+          std::optional<Polygon> P;
+          std::optional<FixedDistanceStructure> S;
+          try {
+            P = scaled(*P0, s, T, -T);
+            S.emplace(*P, d * s);
+          } catch (const InputError& e) {
+            fails.push_back(std::string("scaled build refused (k = ") + std::to_string(k) + "): " + e.what());
+            ++st.mismatches;
+            continue;
+          }
+          for (const auto& cs : cases) {
+            const Point2 a = map(cs.a), b = map(cs.b), c = map(cs.c);
+            if (!S->at_distance(a, b)) continue;  // the translation rounded (not exact)
+            ++replays;
+            FixedDistanceAnswer r;
+            try {
+              r = S->query(a, b, c);
+            } catch (const std::exception& e) {
+              ++st.mismatches;
+              fails.push_back(std::string("query threw at k = ") + std::to_string(k) + ": " + e.what());
+              continue;
+            }
+            const std::string where = "k = " + std::to_string(k) + " T = " + g17(T) + " unit a = " + pt_str(cs.a) +
+                                      " b = " + pt_str(cs.b) + " c = " + pt_str(cs.c) + " P = " + poly_str(*P0) +
+                                      " d = " + g17(d) + ": " + to_string(r.verdict) + " (" + r.method + ")";
+            if (r.verdict == FixedDistanceVerdict::not_applicable) {
+              if (cs.v != CageVerdict::boundary && r.base_pair == 0 && S->skipped().empty() &&
+                  r.method.find("unsupported") == std::string::npos) {
+                ++st.mismatches;
+                if (fails.size() < 20) fails.push_back(where + " but unit direct decides");
+              }
+              continue;
+            }
+            ++replay_answered;
+            r.exact ? ++st.exact : (r.method.rfind("filter", 0) == 0 ? ++st.filtered : ++st.walked);
+            if (cs.v == CageVerdict::caging) ++st.caging;
+            if (cs.v == CageVerdict::boundary || (cs.v == CageVerdict::caging) != (r.verdict == FixedDistanceVerdict::caging)) {
+              ++st.mismatches;
+              if (fails.size() < 20) fails.push_back(where + " vs unit direct " + (cs.v == CageVerdict::caging ? "caging" : cs.v == CageVerdict::boundary ? "boundary" : "not caging"));
+            }
+          }
+        }
+      }
+    }
+  st.placements = replays;
+  st.answered = replay_answered;
+  report("dyadic scales", st, fails);
+  EXPECT_EQ(st.mismatches, 0);
+  EXPECT_GT(replay_answered, 200);
+  EXPECT_GT(st.walked, 10);
+}
+
+// BUG (fixed-distance structure, found by review): building the structure for a polygon with
+// huge or tiny coordinates (here a quadrilateral scaled by 2^300 ~ 2e90, or by 2^-520 ~ 3e-157)
+// kills the process with SIGFPE instead of an InputError: FixedDistanceStructure -> CagingSolver
+// -> two_finger_equilibrium_curves -> rational_between -> bracket (src/convex/orientation.cpp)
+// converts OrientationRoot::t_double() = inf/NaN to mpq (mpq_set_d -> __gmp_invalid_operation).
+// `cagekit preprocess` crashes (exit 136); `cagekit query` on the same polygon gives a clear
+// "error: ... coordinates up to 1e+60" (2^300) or answers (2^-520). Repro:
+//   {"vertices": [[0,0],[4,0],[5,3],[1,4]]} * 2^300, cagekit preprocess P.json --distance 1.5*2^300 -o S.json
+// Run through the CLI (a crash would kill the test binary). Expected: exit 2 with "error:".
+TEST(FixedDistanceReviewKnownBugs, DISABLED_HugeOrTinyPolygonCrashesPreprocess) {
+  for (int k : {300, -520}) {
+    const double s = std::ldexp(1.0, k);
+    std::string json = "{\"vertices\": [";
+    const double v[4][2] = {{0, 0}, {4, 0}, {5, 3}, {1, 4}};
+    for (int i = 0; i < 4; ++i) json += std::string(i ? ", " : "") + "[" + g17(v[i][0] * s) + ", " + g17(v[i][1] * s) + "]";
+    json += "]}";
+    const std::string poly = test::temp_file(json);
+    const auto r = test::run_cli({"preprocess", poly, "--distance", g17(1.5 * s), "-o", test::temp_file("", ".cks.json")});
+    EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 2) << "k = " << k << ": exit " << r.exit_code << " " << r.err;
+    if (r.exit_code == 2) EXPECT_NE(r.err.find("error:"), std::string::npos) << r.err;
+  }
+}
