@@ -621,3 +621,188 @@ TEST(FixedDistanceReviewKnownBugs, DISABLED_TinyScaleChangesVerdict) {
     EXPECT_EQ(r.verdict, r0.verdict) << "k = " << k << ": " << r.method;
   }
 }
+
+// The file loader on hostile files: every mutation of a valid file is refused with an InputError
+// (never another exception, never a crash), and the untouched file loads to the same answers.
+TEST(FixedDistanceReview, LoaderRefusesHostileFiles) {
+  std::mt19937_64 rng(777003);
+  const Polygon P = test::random_convex_polygon(rng, 7);
+  const double d = fixed_test::pick_distance(P, 0.6);
+  const FixedDistanceStructure S(P, d);
+  std::ostringstream os;
+  S.save(os);
+  const std::string good = os.str();
+  const nlohmann::json J = nlohmann::json::parse(good);
+  {
+    std::istringstream in(good);
+    const auto L = FixedDistanceStructure::load(in, P);
+    EXPECT_EQ(L.event_count(), S.event_count());
+  }
+  std::vector<std::pair<std::string, std::string>> bad;  // (what, text)
+  bad.push_back({"empty", ""});
+  bad.push_back({"null", "null"});
+  bad.push_back({"array", "[]"});
+  bad.push_back({"object", "{}"});
+  bad.push_back({"garbage", "\x01\x02\xff"});
+  for (double f : {0.1, 0.5, 0.9, 0.999}) bad.push_back({"truncated " + g17(f), good.substr(0, static_cast<std::size_t>(f * good.size()))});
+  auto mut = [&](const std::string& what, auto fn) {
+    nlohmann::json j = J;
+    fn(j);
+    bad.push_back({what, j.dump()});
+  };
+  mut("version 2", [](auto& j) { j["version"] = 2; });
+  mut("version string", [](auto& j) { j["version"] = "1"; });
+  mut("version float", [](auto& j) { j["version"] = 1.5; });
+  mut("version huge", [](auto& j) { j["version"] = 18446744073709551615ull; });
+  mut("version -1", [](auto& j) { j["version"] = -1; });
+  mut("no version", [](auto& j) { j.erase("version"); });
+  mut("format", [](auto& j) { j["format"] = "cagekit-fixed-distanc"; });
+  mut("vertex ulp", [](auto& j) { j["polygon"][2][0] = std::nextafter(j["polygon"][2][0].template get<double>(), 1e300); });
+  mut("vertex string", [](auto& j) { j["polygon"][1][1] = "0.5"; });
+  mut("vertex 3 coords", [](auto& j) { j["polygon"][1].push_back(0.0); });
+  mut("extra vertex", [](auto& j) { j["polygon"].push_back(j["polygon"][0]); });
+  mut("rotated vertices", [](auto& j) {
+    auto v = j["polygon"];
+    nlohmann::json w = nlohmann::json::array();
+    for (std::size_t i = 1; i <= v.size(); ++i) w.push_back(v[i % v.size()]);
+    j["polygon"] = w;
+  });
+  mut("d null (NaN)", [](auto& j) { j["d"] = nullptr; });
+  mut("d negative", [](auto& j) { j["d"] = -j["d"].template get<double>(); });
+  mut("d zero", [](auto& j) { j["d"] = 0.0; });
+  mut("d ulp", [](auto& j) { j["d"] = std::nextafter(j["d"].template get<double>(), 1e300); });
+  mut("d and d_exact changed", [&](auto& j) {
+    const double d2 = d * 1.25;
+    j["d"] = d2;
+    Exact e(d2);
+    e.canonicalize();
+    j["d_exact"] = e.get_str();
+  });
+  mut("d_exact number", [](auto& j) { j["d_exact"] = 1; });
+  mut("events removed", [](auto& j) { j["events"].erase(j["events"].size() - 1); });
+  mut("events empty", [](auto& j) {
+    j["events"] = nlohmann::json::array();
+    j["intervals"] = nlohmann::json::array();
+  });
+  mut("event t changed", [](auto& j) {
+    for (auto& e : j["events"])
+      if (!e["infinite"].template get<bool>()) {
+        e["t"] = std::nextafter(e["t"].template get<double>(), 1e300);
+        break;
+      }
+  });
+  mut("event t string", [](auto& j) { j["events"][0]["t"] = "0"; });
+  mut("event infinite string", [](auto& j) { j["events"][0]["infinite"] = "no"; });
+  mut("event exact changed", [](auto& j) { j["events"][0]["exact"] = "t = 0"; });
+  mut("events unsorted", [](auto& j) {
+    if (j["events"].size() >= 2) std::swap(j["events"][0], j["events"][1]);
+  });
+  mut("events doubled", [&](auto& j) {
+    auto e = j["events"], i = j["intervals"];
+    for (const auto& x : J["events"]) e.push_back(x);
+    for (const auto& x : J["intervals"]) i.push_back(x);
+    j["events"] = e;
+    j["intervals"] = i;
+  });
+  mut("interval e1 huge", [](auto& j) { j["intervals"][0]["e1"] = 1e20; });
+  mut("interval e1 -1", [](auto& j) { j["intervals"][0]["e1"] = -1; });
+  mut("interval e2 float", [](auto& j) { j["intervals"][0]["e2"] = 1.5; });
+  mut("interval e1 other", [&](auto& j) { j["intervals"][0]["e1"] = (j["intervals"][0]["e1"].template get<std::size_t>() + 1) % P.size(); });
+  mut("interval from_event out of range", [](auto& j) { j["intervals"][0]["from_event"] = j["events"].size(); });
+  mut("interval upper_edges huge", [](auto& j) { j["intervals"][0]["upper_edges"].push_back(1u << 31); });
+  mut("interval triangular changed", [](auto& j) {
+    auto& t = j["intervals"][0]["triangular_edges"];
+    if (t.empty()) t.push_back(0);
+    else t.erase(t.size() - 1);
+  });
+  mut("interval defined flipped", [](auto& j) { j["intervals"][0]["defined"] = !j["intervals"][0]["defined"].template get<bool>(); });
+  mut("interval sample changed", [](auto& j) { j["intervals"][0]["sample_t"] = "12345/7"; });
+  mut("interval not object", [](auto& j) { j["intervals"][0] = 5; });
+  mut("intervals missing key", [](auto& j) { j["intervals"][0].erase("sample_t"); });
+  bad.push_back({"deep nesting", std::string(200000, '[') + std::string(200000, ']')});
+  bad.push_back({"huge number", "{\"format\": \"cagekit-fixed-distance\", \"version\": 1e999999}"});
+  int refused = 0;
+  for (const auto& [what, text] : bad) {
+    std::istringstream in(text);
+    try {
+      (void)FixedDistanceStructure::load(in, P);
+      ADD_FAILURE() << what << ": accepted";
+    } catch (const InputError& e) {
+      ++refused;
+      EXPECT_NE(std::string(e.what()), "") << what;
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << what << ": not an InputError: " << e.what();
+    }
+  }
+  std::cout << "[review loader] " << refused << " of " << bad.size() << " hostile files refused with InputError\n";
+  // the wrong polygon
+  {
+    std::vector<Point2> v = P.vertices();
+    v[0].x = std::nextafter(v[0].x, -1e300);
+    if (auto Q = try_convex(v)) {
+      std::istringstream in(good);
+      EXPECT_THROW((void)FixedDistanceStructure::load(in, *Q), InputError);
+    }
+  }
+}
+
+// The CLI: preprocess, then query --structure on a stdin batch of generated lines (caging, not
+// caging, near K, ±1 ulp, fingers inside / on ∂P, renamed fingers, two-finger lines) must print
+// exactly what plain query prints.
+TEST(FixedDistanceReview, CliStructureEqualsPlainQuery) {
+  std::mt19937_64 rng(777004);
+  std::uniform_real_distribution<double> U(0, 1);
+  const Polygon P = test::random_convex_polygon(rng, 9);
+  const double d = fixed_test::pick_distance(P, 0.62);
+  const CagingSolver solver(P, d);
+  std::string poly = "{\"vertices\": [";
+  for (std::size_t i = 0; i < P.size(); ++i)
+    poly += std::string(i ? ", " : "") + "[" + g17(P.vertices()[i].x) + ", " + g17(P.vertices()[i].y) + "]";
+  poly += "]}";
+  const std::string pf = test::temp_file(poly), sf = test::temp_file("", ".cks.json");
+  auto r = test::run_cli({"preprocess", pf, "--distance", g17(d), "-o", sf});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::string lines;
+  int n3 = 0;
+  auto line = [&](std::initializer_list<Point2> f) {
+    for (const auto& p : f) lines += g17(p.x) + " " + g17(p.y) + " ";
+    lines += "\n";
+    ++n3;
+  };
+  for (int bi = 0; bi < 14 && n3 < 160; ++bi) {
+    const auto B = fixed_test::random_base(P, d, rng);
+    if (!B) continue;
+    for (double h : {1e-9, 1e-3, 0.02, 0.3})
+      if (auto c = fixed_test::third_above(P, *B, 0.15 + 0.7 * U(rng), h)) {
+        line({B->a, B->b, *c});
+        if (h == 0.02) line({*c, B->a, B->b}), line({B->b, B->a, *c});
+      }
+    if (const auto hb = fixed_test::boundary_heights(P, solver, *B, 0.5, Exact(d), 1e-10))
+      for (double h : {hb->first, hb->second})
+        if (auto c = fixed_test::third_above(P, *B, 0.5, h)) line({B->a, B->b, *c});
+    const Point2 b2{std::nextafter(B->b.x, 1e300), B->b.y};
+    if (auto c = fixed_test::third_above(P, *B, 0.5, 0.01)) line({B->a, b2, *c});
+    line({B->a, B->b, P.vertices()[rng() % P.size()]});  // c on ∂P
+    line({B->a, B->b, {0.0, 0.0}});                       // c inside (random polygons contain 0)
+    line({B->a, B->b});                                   // two fingers
+  }
+  const auto plain = test::run_cli({"query", pf}, lines);
+  const auto with = test::run_cli({"query", pf, "--structure", sf}, lines);
+  const auto withj = test::run_cli({"query", pf, "--structure", sf, "--json"}, lines);
+  EXPECT_EQ(with.exit_code, plain.exit_code) << with.err << plain.err;
+  // line by line, to name the first difference
+  std::istringstream a(plain.out), b(with.out), in(lines), jj(withj.out);
+  std::string la, lb, li, lj;
+  int k = 0, diffs = 0, by_structure = 0;
+  while (std::getline(a, la)) {
+    std::getline(b, lb);
+    std::getline(in, li);
+    std::getline(jj, lj);
+    ++k;
+    if (lj.find("\"structure\"") != std::string::npos) ++by_structure;
+    if (la != lb && diffs++ < 5) ADD_FAILURE() << "line " << k << " '" << li << "': plain '" << la << "' vs structure '" << lb << "' (" << lj << ")";
+  }
+  std::cout << "[review cli] " << k << " lines, " << by_structure << " answered by the structure, " << diffs << " differences\n";
+  EXPECT_EQ(with.out, plain.out);
+  EXPECT_GT(by_structure, 20);
+}
