@@ -806,3 +806,105 @@ TEST(FixedDistanceReview, CliStructureEqualsPlainQuery) {
   EXPECT_EQ(with.out, plain.out);
   EXPECT_GT(by_structure, 20);
 }
+
+// Orientations next to the events of the canonical space: base directions with rational
+// tan(α/2) = r / s within 0, ±1/s of an event's t (s = 2^8 .. 2^24; Pythagorean directions
+// ((s² - r²), ∓2rs) / (r² + s²), d = (r² + s²) 2^-e so that b = a + d u is exact), both
+// orientations of the base line and both sides; c above P, next to ∂P and next to K. This
+// drives locate() and the walk's first event next to t0.
+TEST(FixedDistanceReview, NearEventOrientations) {
+  const std::uint64_t seed = test::test_seed(777005);
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> U(0, 1);
+  const int scale = review_scale();
+  Stats st;
+  std::vector<std::string> fails;
+  for (int rep = 0; rep < scale; ++rep)
+    for (std::size_t n : {3, 4, 5, 6, 8, 12}) {
+      const Polygon P = test::random_convex_polygon(rng, n);
+      double wmin = 1e300;
+      for (int k = 0; k < 16; ++k) {
+        const double an = M_PI * k / 16, nx = std::cos(an), ny = std::sin(an);
+        double lo = 1e300, hi = -1e300;
+        for (const auto& v : P.vertices()) lo = std::min(lo, v.x * nx + v.y * ny), hi = std::max(hi, v.x * nx + v.y * ny);
+        wmin = std::min(wmin, hi - lo);
+      }
+      const double target = (0.5 + 0.3 * U(rng)) * wmin;
+      for (double sden : {256.0, 65536.0, 16777216.0}) {
+        // d = den 2^-e with den = r² + s² ~ s² (1 + t²): pick e from the first event's den below
+        std::optional<CagingSolver> probe;
+        // the events depend on d: fix d from s alone (den ≈ s² (1 + t²) varies per event, so
+        // each event gets its own structure)
+        const double dd0 = target;
+        try {
+          probe.emplace(P, dd0);
+        } catch (const InputError&) {
+          continue;
+        }
+        std::vector<double> evts;
+        for (const auto& e : probe->space().events())
+          if (!e.angle.infinite && std::fabs(e.angle.t_double()) < 50) evts.push_back(e.angle.t_double());
+        std::shuffle(evts.begin(), evts.end(), rng);
+        if (evts.size() > 3) evts.resize(3);
+        for (double tev : evts) {
+          const double r0 = std::round(tev * sden);
+          for (double delta : {-1.0, 0.0, 1.0}) {
+            const double r = r0 + delta, s = sden;
+            const double den = r * r + s * s;  // exact (< 2^53)
+            const int e = static_cast<int>(std::ceil(std::log2(den / target)));
+            const double d = std::ldexp(den, -e);
+            if (!(d > 0.3 * target && d < 1.01 * target)) continue;
+            std::optional<FixedDistanceStructure> S;
+            std::optional<CagingSolver> solver;
+            try {
+              S.emplace(P, d);
+              solver.emplace(P, d);
+            } catch (const InputError&) {
+              continue;
+            }
+            ++st.polygons;
+            Checker ck{P, d, Exact(d), *S, *solver, nullptr, st, fails};
+            std::unique_ptr<three_finger::PlacementDecider> gd;
+            if (n <= 8) {
+              three_finger::PlacementOptions po;
+              po.method = three_finger::PlacementMethod::connectivity_graph;
+              gd = std::make_unique<three_finger::PlacementDecider>(P, po);
+              ck.gd = gd.get();
+            }
+            // cos α = (s² - r²)/den, sin α = 2rs/den; u = (cos α, -sin α) (σ = +1) or -u
+            const double px = s * s - r * r, py = -2 * r * s;  // exact integers
+            for (int sg : {1, -1}) {
+              const Point2 step{sg * std::ldexp(px, -e), sg * std::ldexp(py, -e)};  // = d u, exact
+              const Point2 u{step.x / d, step.y / d};
+              const Point2 nrm{-u.y, u.x};
+              double smin = 1e300, smax = -1e300;
+              for (const auto& v : P.vertices()) smin = std::min(smin, v.x * nrm.x + v.y * nrm.y), smax = std::max(smax, v.x * nrm.x + v.y * nrm.y);
+              for (int bi = 0; bi < 3; ++bi) {
+                const double off = smin + (smax - smin) * (0.05 + 0.9 * U(rng));
+                double lo, hi;
+                if (!fixed_test::chord(P, u, off, lo, hi) || hi - lo >= d) continue;
+                const double start = lo - (d - (hi - lo)) * (0.1 + 0.8 * U(rng));
+                const double g = std::ldexp(1.0, -e);
+                const Point2 a{std::round((start * u.x + off * nrm.x) / g) * g, std::round((start * u.y + off * nrm.y) / g) * g};
+                const Point2 b{a.x + step.x, a.y + step.y};
+                if (!ck.at_d(a, b) || P.locate(a) < 0 || P.locate(b) < 0) continue;
+                fixed_test::Base B;
+                B.a = a, B.b = b, B.u = u, B.s = a.x * nrm.x + a.y * nrm.y;
+                for (int side = 0; side < 2; ++side) {
+                  B.up = side == 0 ? nrm : Point2{-nrm.x, -nrm.y};
+                  for (double h : {1e-10, 1e-5, 0.01, 0.1})
+                    if (auto c = fixed_test::third_above(P, B, 0.1 + 0.8 * U(rng), h)) ck.check(a, b, *c, "near event", bi == 0);
+                  if (const auto hb = fixed_test::boundary_heights(P, *solver, B, 0.5, Exact(d), 1e-11))
+                    for (double h : {hb->first, hb->second})
+                      if (auto c = fixed_test::third_above(P, B, 0.5, h)) ck.check(a, b, *c, "near event, near K", true);
+                }
+              }
+            }
+          }
+        }
+      }
+    }
+  report("near events", st, fails);
+  EXPECT_EQ(st.mismatches, 0);
+  EXPECT_GT(st.answered, 100);
+}
