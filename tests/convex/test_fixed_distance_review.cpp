@@ -908,3 +908,55 @@ TEST(FixedDistanceReview, NearEventOrientations) {
   EXPECT_EQ(st.mismatches, 0);
   EXPECT_GT(st.answered, 100);
 }
+
+// α = π exactly (t = ∞): a horizontal base above P's widest horizontal chord (either finger
+// order), c below P, next to ∂P and next to K; and the same scene mirrored (α = 0) for contrast.
+TEST(FixedDistanceReview, AlphaPi) {
+  const std::uint64_t seed = test::test_seed(777006);
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> U(0, 1);
+  Stats st;
+  std::vector<std::string> fails;
+  for (int rep = 0; rep < 3 * review_scale(); ++rep)
+    for (std::size_t n : {3, 4, 5, 7, 10, 16}) {
+      const Polygon P = test::random_convex_polygon(rng, n);
+      double ymin = 1e300, ymax = -1e300;
+      for (const auto& v : P.vertices()) ymin = std::min(ymin, v.y), ymax = std::max(ymax, v.y);
+      const double d = fixed_test::pick_distance(P, 0.5 + 0.3 * U(rng));
+      std::optional<FixedDistanceStructure> S;
+      std::optional<CagingSolver> solver;
+      try {
+        S.emplace(P, d);
+        solver.emplace(P, d);
+      } catch (const InputError&) {
+        continue;
+      }
+      ++st.polygons;
+      three_finger::PlacementOptions po;
+      po.method = three_finger::PlacementMethod::connectivity_graph;
+      const three_finger::PlacementDecider gd(P, po);
+      Checker ck{P, d, Exact(d), *S, *solver, &gd, st, fails};
+      for (int bi = 0; bi < 8; ++bi) {
+        const bool top = bi % 2 == 0;  // top: α = π; bottom: α = 0
+        const double y = fixed_test::grid(top ? ymax - (ymax - ymin) * 0.3 * U(rng) : ymin + (ymax - ymin) * 0.3 * U(rng));
+        double lo, hi;
+        if (!fixed_test::chord(P, {1, 0}, y, lo, hi) || hi - lo >= d) continue;
+        const double x0 = fixed_test::grid(lo - (d - (hi - lo)) * (0.1 + 0.8 * U(rng)));
+        Point2 a{x0, y}, b{x0 + d, y};
+        if (bi % 4 >= 2) std::swap(a, b);
+        if (P.locate(a) < 0 || P.locate(b) < 0) continue;
+        fixed_test::Base B;
+        B.a = a, B.b = b, B.u = {b.x > a.x ? 1.0 : -1.0, 0.0};
+        B.s = a.x * -B.u.y + a.y * B.u.x;
+        B.up = {0, top ? -1.0 : 1.0};
+        for (double h : {1e-10, 1e-4, 0.02, 0.2})
+          if (auto c = fixed_test::third_above(P, B, 0.1 + 0.8 * U(rng), h)) ck.check(a, b, *c, top ? "alpha = pi" : "alpha = 0", true);
+        if (const auto hb = fixed_test::boundary_heights(P, *solver, B, 0.5, Exact(d), 1e-11))
+          for (double h : {hb->first, hb->second})
+            if (auto c = fixed_test::third_above(P, B, 0.5, h)) ck.check(a, b, *c, top ? "alpha = pi, near K" : "alpha = 0, near K", true);
+      }
+    }
+  report("alpha = pi", st, fails);
+  EXPECT_EQ(st.mismatches, 0);
+  EXPECT_GT(st.caging, 5);
+}
