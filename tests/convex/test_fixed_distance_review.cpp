@@ -334,6 +334,16 @@ void sweep_polygon(const Polygon& P, std::mt19937_64& rng, int bases, bool with_
       cs.push_back({{v.x + 0.2 * size * nrm.x, v.y + 0.2 * size * nrm.y}, "c on vertex column"});
       cs.push_back({{v.x - 0.2 * size * nrm.x, v.y - 0.2 * size * nrm.y}, "c on vertex column (below)"});
     }
+    {  // c exactly on the column (in the thesis frame) through a vertex: v + m 2^j (-q, p)
+      const double unit_n = std::ldexp(1.0, static_cast<int>(std::floor(std::log2(size / (4.0 * dr.den)))));
+      for (int j = 0; j < 3; ++j) {
+        const Point2 v = P.vertices()[rng() % P.size()];
+        for (int m : {1, -1, 3, -3}) {
+          const Point2 c{v.x + m * unit_n * -dr.q, v.y + m * unit_n * dr.p};
+          cs.push_back({c, "c on the exact column of a vertex"});
+        }
+      }
+    }
     for (const auto& [c, tag] : cs) {
       const bool g = with_gd && (gd_count++ % 4 == 0);
       const auto r = ck.check(a, b, c, tag, g);
