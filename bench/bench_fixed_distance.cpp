@@ -59,7 +59,7 @@ Scene& scene(std::size_t n) {
       xmin = std::min(xmin, v.x), xmax = std::max(xmax, v.x), ymin = std::min(ymin, v.y), ymax = std::max(ymax, v.y);
     const double size = std::max(xmax - xmin, ymax - ymin);
     const Exact de(sc->d);
-    for (int k = 0; k < 400 && (sc->random.size() < 200 || sc->near.size() < 40); ++k) {
+    for (int k = 0; k < 3000 && (sc->random.size() < 200 || (sc->near.size() < 40 && k < 600)); ++k) {
       const auto B = random_base(sc->P, sc->d, rng);
       if (!B) continue;
       // random set: half just above P (where caging placements are), half anywhere in the box
@@ -69,11 +69,12 @@ Scene& scene(std::size_t n) {
         else c = Point2{xmin - 0.3 * size + 1.6 * size * U(rng), ymin - 0.3 * size + 1.6 * size * U(rng)};
         if (c && sc->P.locate(*c) >= 0) sc->random.push_back({B->a, B->b, *c});
       }
-      if (sc->near.size() < 40) {
-        const auto hb = boundary_heights(sc->P, *sc->solver, *B, 0.2 + 0.6 * U(rng), de, 1e-9 * size);
+      for (double frac : {0.3, 0.5, 0.7}) {
+        if (sc->near.size() >= 40) break;
+        const auto hb = boundary_heights(sc->P, *sc->solver, *B, frac, de, 1e-9 * size);
         if (hb)
           for (double off : {-1e-9, 1e-9}) {
-            const auto c = third_above(sc->P, *B, 0.5, 0.5 * (hb->first + hb->second) + off * size);
+            const auto c = third_above(sc->P, *B, frac, 0.5 * (hb->first + hb->second) + off * size);
             if (c && sc->P.locate(*c) >= 0) sc->near.push_back({B->a, B->b, *c});
           }
       }
