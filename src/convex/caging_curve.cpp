@@ -854,16 +854,9 @@ struct CagingSolver::Impl {
   // double has absolute error below 16 eps (|p| + |q| sqrt(D)) (each of the conversions, the
   // square root, the product and the sum adds at most about one eps relative to its operand);
   // the exact comparison runs only when the error intervals overlap.
-  static bool approx(const OrientationRoot& r, double& v, double& e) {
-    if (r.infinite) return false;
-    const double p = r.p.get_d(), q = r.q.get_d(), D = r.D.get_d();
-    if (!std::isfinite(p) || !std::isfinite(q) || !std::isfinite(D)) return false;
-    const double sq = std::sqrt(D);
-    v = p + q * sq;
-    e = 16 * std::numeric_limits<double>::epsilon() * (std::fabs(p) + std::fabs(q) * sq) +
-        4 * std::numeric_limits<double>::denorm_min();
-    return std::isfinite(v) && std::isfinite(e);
-  }
+  // The shared root filter (orientation.hpp): it refuses underflowing p, q, D, where a fixed
+  // absolute slack is no bound (review of the fixed-distance structure, scale 2^-300).
+  static bool approx(const OrientationRoot& r, double& v, double& e) { return approx_root(r, v, e); }
   static int fcompare(const OrientationRoot& x, const OrientationRoot& y) {
     double vx, ex, vy, ey;
     if (approx(x, vx, ex) && approx(y, vy, ey)) {
@@ -2408,7 +2401,6 @@ struct CagingSolver::Impl {
       std::sort(vs.begin(), vs.end());
       vs.erase(std::unique(vs.begin(), vs.end()), vs.end());
     }
-    const auto& ivs = space.intervals();
     for (auto& [iv0, vs] : verts) {
       const std::size_t iv = iv0;
       for (std::size_t vx : vs) {

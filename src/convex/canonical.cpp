@@ -256,6 +256,13 @@ CanonicalSpace::CanonicalSpace(const Polygon& polygon, double d, const Canonical
   require_convex(polygon);
   if (!std::isfinite(d) || d <= 0)
     throw InputError(InputErrorCode::bad_parameter, "base distance d must be finite and > 0");
+  // The double filters of the canonical space (root brackets, orientation filters) are validated
+  // in this range, the same as G_δ's (docs/numeric-model.md, "Magnitude ranges"); beyond it the
+  // review found a crash (t_double() infinite at 2^300) and wrong filtered signs (2^-300).
+  polygon.require_magnitudes(1e60, 1e-30, "the canonical arrangement space");
+  if (d > 1e60 || d < 1e-30)
+    throw InputError(InputErrorCode::unsupported,
+                     "base distance d outside 1e-30..1e60 is not supported by the canonical arrangement space");
   d_ = Exact(d);
   const std::size_t n = polygon.size();
   const auto& v = polygon.vertices();

@@ -109,7 +109,10 @@ bool relative_double(const Exact& x, double& out) {
   return std::isfinite(out) && std::fabs(out) >= std::numeric_limits<double>::min();
 }
 
+}  // namespace
+
 bool approx_root(const OrientationRoot& r, double& v, double& e) {
+  if (r.infinite) return false;
   double p, q, D;
   if (!relative_double(r.p, p) || !relative_double(r.q, q) || !relative_double(r.D, D) || D < 0) return false;
   const double sq = std::sqrt(D);
@@ -118,7 +121,6 @@ bool approx_root(const OrientationRoot& r, double& v, double& e) {
       8 * std::numeric_limits<double>::min();
   return std::isfinite(v) && std::isfinite(e);
 }
-}  // namespace
 
 int compare(const OrientationRoot& x, const OrientationRoot& y) {
   if (x.infinite || y.infinite) return (x.infinite ? 1 : 0) - (y.infinite ? 1 : 0);

@@ -54,6 +54,11 @@ struct OrientationRoot {
   std::string describe() const;
 };
 
+/// Floating-point filter for a finite root t = p + q sqrt(D): v with |v - t| <= e. False (no
+/// filter; use the exact comparison) when p, q or D is not exactly representable with a relative
+/// error bound (an underflowing or overflowing double), or the root is infinite.
+bool approx_root(const OrientationRoot& r, double& v, double& e);
+
 /// Exact three-way comparison of two roots on the t line; ∞ is larger than every finite t.
 int compare(const OrientationRoot& x, const OrientationRoot& y);
 /// Exact sign of (root - r) for a rational r (∞ - r > 0).
