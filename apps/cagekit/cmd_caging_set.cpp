@@ -120,16 +120,8 @@ void run_caging_set(const Polygon& P, const Point2& a, const Point2& b, bool jso
     scene.fingers = {a, b};
     scene.title = "caging set C(a,b): " + std::to_string(cs.counts.caging_faces) +
                   " caging faces, K(a,b) " + std::to_string(cs.caging_curve.size()) + " pieces";
-    render::CurveLayer shade, undecided, thin, bold;
-    shade.name = "caging set C(a,b)";
-    shade.closed = true;
-    shade.swatch = render::SwatchKind::area;
-    shade.style.fill = "#9b5de5";
-    shade.style.fill_opacity = 0.35;
-    shade.style.stroke = "none";
-    undecided = shade;
-    undecided.name = "undecided faces";
-    undecided.style.fill = "#f4a261";
+    auto shade = render::area_layer("caging set C(a,b)", "#9b5de5", 0.35);
+    auto undecided = render::area_layer("undecided faces", "#f4a261", 0.35);
     for (const CagingFace& f : cs.faces) {
       if (f.inside_polygon || !f.bounded) continue;
       if (f.label != PlacementVerdict::caging && f.label != PlacementVerdict::undecided) continue;
@@ -137,12 +129,8 @@ void run_caging_set(const Polygon& P, const Point2& a, const Point2& b, bool jso
       auto& layer = f.label == PlacementVerdict::caging ? shade : undecided;
       layer.curves.push_back(f.outline);
     }
-    thin.name = "equilibrium curves E_P(a,b)";
-    thin.style.stroke = "#888888";
-    thin.style.stroke_px = 0.6;
-    bold.name = "caging curve K(a,b)";
-    bold.style.stroke = "#d62728";
-    bold.style.stroke_px = 2.5;
+    auto thin = render::line_layer("equilibrium curves E_P(a,b)", "#888888", 0.6);
+    auto bold = render::line_layer("caging curve K(a,b)", "#d62728", 2.5);
     for (const ArrangementPiece& pc : cs.pieces) {
       // Support arcs that carry no equilibrium piece are not drawn.
       if (pc.polygon_edge >= 0 || (pc.curves.empty() && !pc.on_caging_curve)) continue;
@@ -313,10 +301,7 @@ void add_caging_set_command(CLI::App& app) {
                                                           {CurveType::segment, "#2ca02c"},
                                                           {CurveType::limacon, "#d62728"}};
       for (const auto& [type, colour] : layers) {
-        render::CurveLayer layer;
-        layer.name = std::string(to_string(type)) + "s";
-        layer.style.stroke = colour;
-        layer.style.stroke_px = 1.0;
+        auto layer = render::line_layer(std::string(to_string(type)) + "s", colour, 1.0);
         for (const auto& c : curves)
           if (c.type == type) layer.curves.push_back(c.polyline(tolerance));
         if (!layer.curves.empty()) scene.curves.push_back(std::move(layer));

@@ -91,15 +91,10 @@ nlohmann::json exact_curve_json(const convex::ExactCagingCurve& k, bool with_pol
 std::string draw_exact_curve(const convex::ExactCagingCurve& k, double d, double width) {
   render::SvgCanvas cv;
   cv.set_title("exact caging curve K (bold, one colour per piece kind) and caging set C (shaded)");
-  render::Style poly;
-  poly.fill = "#d8d8d8";
-  poly.stroke = "#333333";
+  const render::Style poly = render::fill_style("#d8d8d8", 1.0, "#333333");
   cv.layer("polygon");
   cv.polygon(k.polygon, poly);
-  render::Style reg;
-  reg.fill = "#7fb3e6";
-  reg.stroke = "none";
-  reg.fill_opacity = 0.8;
+  const render::Style reg = render::fill_style("#7fb3e6", 0.8);
   cv.layer("caging_set");
   auto upper = [&](double x) {
     double best = -1e300;

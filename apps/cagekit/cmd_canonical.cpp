@@ -45,18 +45,11 @@ struct CanonicalArgs {
 std::string draw_caging_set(const ConvexCagingSet& cs, const std::vector<double>& third, double width) {
   render::SvgCanvas cv;
   cv.set_title("caging set C(alpha) (shaded) and caging curve K(alpha) (bold)");
-  render::Style poly;
-  poly.fill = "#d8d8d8";
-  poly.stroke = "#333333";
+  const render::Style poly = render::fill_style("#d8d8d8", 1.0, "#333333");
   cv.layer("polygon");
   cv.polygon(cs.polygon, poly);
-  render::Style reg;
-  reg.fill = "#7fb3e6";
-  reg.stroke = "none";
-  reg.fill_opacity = 0.8;
-  render::Style k;
-  k.stroke = "#0b3d91";
-  k.stroke_px = 2.6;
+  const render::Style reg = render::fill_style("#7fb3e6", 0.8);
+  const render::Style k = render::line_style("#0b3d91", 2.6);
   cv.layer("caging_set");
   for (const auto& r : cs.regions) cv.polygon(r, reg);
   cv.layer("caging_curve");

@@ -99,17 +99,9 @@ void write_grasps_svg(const std::string& file, const std::string& polygon_path, 
   scene.polygon = p.vertices();
   scene.radius = std::max(r, s);
   scene.show_offset = scene.radius > 0;
-  render::CurveLayer squeeze{"squeezing grasp (centre to centre)", {}, {}, false, render::SwatchKind::line};
-  squeeze.style.stroke = "#c0392b";
-  squeeze.style.stroke_px = 1.6;
-  render::CurveLayer stretch{"stretching grasp (centre to centre)", {}, {}, false, render::SwatchKind::line};
-  stretch.style.stroke = "#1e8449";
-  stretch.style.stroke_px = 1.6;
-  stretch.style.dash_px = "5 3";
-  render::CurveLayer disks{"finger disk", {}, {}, true, render::SwatchKind::area};
-  disks.style.fill = "#e74c3c";
-  disks.style.fill_opacity = 0.35;
-  disks.style.stroke = "#922b21";
+  auto squeeze = render::line_layer("squeezing grasp (centre to centre)", "#c0392b", 1.6);
+  auto stretch = render::line_layer("stretching grasp (centre to centre)", "#1e8449", 1.6, "5 3");
+  auto disks = render::area_layer("finger disk", "#e74c3c", 0.35, "#922b21");
   for (const TwoFingerGrasp* g : shown) {
     const Point2 a = g->finger[0].centre, b = g->finger[1].centre;
     (g->kind == grasps::GraspKind::squeezing ? squeeze : stretch).curves.push_back({a, b});

@@ -50,14 +50,9 @@ void write_two_finger_svg(const std::string& file, const std::string& path, cons
   render::Scene scene;
   scene.polygon = p.vertices();
   scene.title = std::filesystem::path(path).stem().string() + " \u2014 two-finger cages";
-  render::CurveLayer sq{"squeezing capture range", {}, {}, false, render::SwatchKind::line};
-  sq.style.stroke = "#c0392b";
-  sq.style.stroke_px = 2.5;
-  render::CurveLayer st{"stretching capture range", {}, {}, false, render::SwatchKind::line};
-  st.style.stroke = "#1e8449";
-  st.style.stroke_px = 2.5;
-  render::CurveLayer contacts{"immobilizing grasp contacts", {}, {}, true, render::SwatchKind::area};
-  contacts.style.fill = "#111111";
+  auto sq = render::line_layer("squeezing capture range", "#c0392b", 2.5);
+  auto st = render::line_layer("stretching capture range", "#1e8449", 2.5);
+  auto contacts = render::area_layer("immobilizing grasp contacts", "#111111", 1.0, "#222222");
   const double dot = 0.006 * p.bbox().diagonal();
   auto square = [](double x0, double y0, double x1, double y1) {
     return std::vector<Point2>{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
@@ -73,14 +68,8 @@ void write_two_finger_svg(const std::string& file, const std::string& path, cons
     contacts.curves.push_back(square(v.x - dot, v.y - dot, v.x + dot, v.y + dot));
   }
   if (slice) {
-    render::CurveLayer in_sq{"b caging with a: squeezing (exact verdicts on a raster)", {}, {}, true, render::SwatchKind::area};
-    in_sq.style.fill = "#f1948a";
-    in_sq.style.fill_opacity = 0.75;
-    in_sq.style.stroke = "none";
-    render::CurveLayer in_st{"b caging with a: stretching", {}, {}, true, render::SwatchKind::area};
-    in_st.style.fill = "#82e0aa";
-    in_st.style.fill_opacity = 0.75;
-    in_st.style.stroke = "none";
+    auto in_sq = render::area_layer("b caging with a: squeezing (exact verdicts on a raster)", "#f1948a", 0.75);
+    auto in_st = render::area_layer("b caging with a: stretching", "#82e0aa", 0.75);
     const auto& bb = p.bbox();
     const double m = 0.15 * bb.diagonal();
     const double x0 = bb.xmin - m, y0 = bb.ymin - m, w = bb.xmax - bb.xmin + 2 * m, h = bb.ymax - bb.ymin + 2 * m;
@@ -199,25 +188,14 @@ DiskSliceTally write_disk_svg(const std::string& file, const std::string& path, 
   scene.title = std::filesystem::path(path).stem().string() + " \u2014 two disk fingers, R = " + std::to_string(r);
   const auto outer = certified_offset(p, r, 64, OffsetSide::outer);
   if (outer.polygon) {
-    render::CurveLayer pr{"\u2202P_R (certified outer 64-gon bound, display)", {outer.polygon->vertices()}, {}, true,
-                          render::SwatchKind::line};
-    pr.style.stroke = "#555555";
-    pr.style.stroke_px = 1.0;
-    pr.style.dash_px = "4 3";
-    pr.style.fill = "none";
+    auto pr = render::line_layer("\u2202P_R (certified outer 64-gon bound, display)", "#555555", 1.0, "4 3");
+    pr.closed = true;
+    pr.curves.push_back(outer.polygon->vertices());
     scene.curves.push_back(pr);
   }
-  render::CurveLayer sq{"squeezing capture range (centres)", {}, {}, false, render::SwatchKind::line};
-  sq.style.stroke = "#c0392b";
-  sq.style.stroke_px = 2.5;
-  render::CurveLayer st{"stretching capture range (centres)", {}, {}, false, render::SwatchKind::line};
-  st.style.stroke = "#1e8449";
-  st.style.stroke_px = 2.5;
-  render::CurveLayer disks{"finger disks at the immobilizing grasps", {}, {}, true, render::SwatchKind::area};
-  disks.style.fill = "#34495e";
-  disks.style.fill_opacity = 0.35;
-  disks.style.stroke = "#111111";
-  disks.style.stroke_px = 1.0;
+  auto sq = render::line_layer("squeezing capture range (centres)", "#c0392b", 2.5);
+  auto st = render::line_layer("stretching capture range (centres)", "#1e8449", 2.5);
+  auto disks = render::area_layer("finger disks at the immobilizing grasps", "#34495e", 0.35, "#111111");
   for (const auto& c : ranges) {
     const Point2 u = c.grasp.finger[0].centre, v = c.grasp.finger[1].centre;
     disks.curves.push_back(circle_polygon(u, r));
@@ -229,18 +207,9 @@ DiskSliceTally write_disk_svg(const std::string& file, const std::string& path, 
   }
   if (slice) {
     const Exact r2 = to_exact(r) * to_exact(r);
-    render::CurveLayer lc{"b decided caging with a (decider verdicts at raster cell centres)", {}, {}, true, render::SwatchKind::area};
-    lc.style.fill = "#f1948a";
-    lc.style.fill_opacity = 0.75;
-    lc.style.stroke = "none";
-    render::CurveLayer ln{"b decided not caging", {}, {}, true, render::SwatchKind::area};
-    ln.style.fill = "#d6eaf8";
-    ln.style.fill_opacity = 0.6;
-    ln.style.stroke = "none";
-    render::CurveLayer lu{"b undecided by the decider", {}, {}, true, render::SwatchKind::area};
-    lu.style.fill = "#f7dc6f";
-    lu.style.fill_opacity = 0.9;
-    lu.style.stroke = "none";
+    auto lc = render::area_layer("b decided caging with a (decider verdicts at raster cell centres)", "#f1948a", 0.75);
+    auto ln = render::area_layer("b decided not caging", "#d6eaf8", 0.6);
+    auto lu = render::area_layer("b undecided by the decider", "#f7dc6f", 0.9);
     const auto& bb = p.bbox();
     const double m = 0.15 * bb.diagonal() + r;
     const double x0 = bb.xmin - m, y0 = bb.ymin - m, w = bb.xmax - bb.xmin + 2 * m, h = bb.ymax - bb.ymin + 2 * m;

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <utility>
 
 #include "cagekit/geometry/errors.hpp"
 
@@ -423,6 +424,16 @@ std::string render_escape_animation_svg(const Scene& scene, const RenderOptions&
   sheet.set_title(scene.title);
   sheet.add_panel(c);
   return sheet.to_svg();
+}
+
+CurveLayer line_layer(std::string name, std::string stroke, double stroke_px, std::string dash_px) {
+  return {std::move(name), {}, line_style(std::move(stroke), stroke_px, std::move(dash_px)), false, SwatchKind::line};
+}
+
+CurveLayer area_layer(std::string name, std::string fill, double fill_opacity, std::string stroke, double stroke_px) {
+  CurveLayer l{std::move(name), {}, fill_style(std::move(fill), fill_opacity, std::move(stroke)), true, SwatchKind::area};
+  l.style.stroke_px = stroke_px;
+  return l;
 }
 
 }  // namespace cagekit::render

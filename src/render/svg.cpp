@@ -7,8 +7,25 @@
 #include <cmath>
 #include <numbers>
 #include <sstream>
+#include <utility>
 
 namespace cagekit::render {
+
+Style fill_style(std::string fill, double fill_opacity, std::string stroke) {
+  Style s;
+  s.fill = std::move(fill);
+  s.fill_opacity = fill_opacity;
+  s.stroke = std::move(stroke);
+  return s;
+}
+
+Style line_style(std::string stroke, double stroke_px, std::string dash_px) {
+  Style s;
+  s.stroke = std::move(stroke);
+  s.stroke_px = stroke_px;
+  s.dash_px = std::move(dash_px);
+  return s;
+}
 
 Point2 apply(const Pose& pose, const Point2& p) {
   const double c = std::cos(pose.theta), s = std::sin(pose.theta);

@@ -22,6 +22,13 @@ struct CurveLayer {
   SwatchKind swatch = SwatchKind::line;      // how the legend shows it
 };
 
+/// A layer of open polylines stroked in `stroke` (legend: a line); `dash_px` as in Style.
+CurveLayer line_layer(std::string name, std::string stroke, double stroke_px, std::string dash_px = {});
+
+/// A layer of closed curves filled with `fill` (legend: an area); stroke "none" draws no outline.
+CurveLayer area_layer(std::string name, std::string fill, double fill_opacity, std::string stroke = "none",
+                      double stroke_px = 1.0);
+
 /// Everything one picture shows. The polygon, the pockets and the extra curves are given in
 /// P's body frame, the fingers in the world frame. Without an escape motion the body frame is
 /// the world frame; with one, everything of P is drawn at the first pose (usually the

@@ -57,6 +57,12 @@ struct Style {
   bool round = false;          // round line joins and caps (needed for P ⊕ D_r, see scene.hpp)
 };
 
+/// A filled area, outlined in `stroke` ("none": no outline).
+Style fill_style(std::string fill, double fill_opacity = 1.0, std::string stroke = "none");
+
+/// A stroked line of `stroke_px` screen pixels, dashed by `dash_px` (empty: solid).
+Style line_style(std::string stroke, double stroke_px = 1.0, std::string dash_px = {});
+
 /// A point marker whose size is in screen pixels (it does not scale with the shape).
 struct MarkerStyle {
   enum class Shape { circle, cross, square };
