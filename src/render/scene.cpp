@@ -69,37 +69,25 @@ Style offset_style(double r) {
 }
 
 Style pocket_style() {
-  Style s;
-  s.fill = kPocketFill;
-  s.fill_opacity = 0.55;
-  s.stroke = kPocketStroke;
+  Style s = fill_style(kPocketFill, 0.55, kPocketStroke);
   s.stroke_px = 1.2;
   return s;
 }
 
 Style ghost_style() {
-  Style s;
-  s.fill = "none";
-  s.stroke = kPolyStroke;
-  s.stroke_px = 1;
+  Style s = line_style(kPolyStroke, 1, "4 3");
   s.stroke_opacity = 0.45;
-  s.dash_px = "4 3";
   return s;
 }
 
 Style final_style() {
-  Style s;
-  s.fill = kTrace;
-  s.fill_opacity = 0.12;
-  s.stroke = kTrace;
+  Style s = fill_style(kTrace, 0.12, kTrace);
   s.stroke_px = 1.6;
   return s;
 }
 
 Style trace_style() {
-  Style s;
-  s.stroke = kTrace;
-  s.stroke_px = 2;
+  Style s = line_style(kTrace, 2);
   s.round = true;
   return s;
 }

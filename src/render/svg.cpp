@@ -333,15 +333,19 @@ void add_points(Bounds& b, const std::vector<Point2>& pts, double pad) {
 }
 }  // namespace
 
-void SvgCanvas::polygon(const std::vector<Point2>& pts, const Style& style) {
+void SvgCanvas::add_path(bool closed, const std::vector<Point2>& pts, const Style& style) {
   auto f = finite_only(pts);
   if (f.empty()) return;
   add_points(bounds_, f, half_world_stroke(style));
   Item it;
-  it.kind = Item::Kind::polygon;
+  it.kind = closed ? Item::Kind::polygon : Item::Kind::polyline;
   it.pts = {std::move(f)};
   it.style = style;
   add_item(std::move(it));
+}
+
+void SvgCanvas::polygon(const std::vector<Point2>& pts, const Style& style) {
+  add_path(true, pts, style);
 }
 
 void SvgCanvas::closed_curves(const std::vector<std::vector<Point2>>& rings, const Style& style) {
@@ -359,14 +363,7 @@ void SvgCanvas::closed_curves(const std::vector<std::vector<Point2>>& rings, con
 }
 
 void SvgCanvas::polyline(const std::vector<Point2>& pts, const Style& style) {
-  auto f = finite_only(pts);
-  if (f.empty()) return;
-  add_points(bounds_, f, half_world_stroke(style));
-  Item it;
-  it.kind = Item::Kind::polyline;
-  it.pts = {std::move(f)};
-  it.style = style;
-  add_item(std::move(it));
+  add_path(false, pts, style);
 }
 
 void SvgCanvas::circle(const Point2& c, double r, const Style& style) {

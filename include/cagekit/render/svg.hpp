@@ -159,6 +159,7 @@ class SvgCanvas {
   std::string title_;
   std::vector<LegendEntry> legend_;
   std::size_t add_item(Item item);
+  void add_path(bool closed, const std::vector<Point2>& pts, const Style& style);  // polygon or polyline
 };
 
 /// A recorded primitive (public only so that SvgSheet can write it).
