@@ -305,7 +305,11 @@ TEST(HuntContract, StructureAgreesWithTheDirectDecisionInEveryFingerOrder) {
 // actual: {"method":"structure","structure_method":"exact: theta-walk (Thm 6.3.4, Cor. 7.4.3)",
 // "verdict":"not-caging"}, in all six finger orders. The other lines below: the same (a sweep of
 // 12,140 lines with a base finger on ∂P over six convex shapes found 14 such lines, all on the
-// triangle and the pentagon, all certified caging by check; none with the base fingers off ∂P).
+// triangle and the pentagon, all certified caging by check; none with the base fingers off ∂P;
+// a second sweep of 10,883 such lines on five more convex shapes found 4 more, all on the pentagon
+//   pent = {"vertices": [[0,0],[4,0],[5,3],[2,5],[-1,3]]}, d = 4.5:
+//   echo '2.75 0 2.75 4.5 -0.6875 2.0625' | cagekit query pent.json --structure pent45.cks.json
+// (a on the bottom edge, b on the edge (5,3)-(2,5), c on the edge (-1,3)-(0,0)).
 // Cause (guess): CagingSolver::decide (src/convex/caging_curve.cpp:3396) returns its default
 // non-caging verdict when normalize() fails ("the base line of P[q] meets the line of the base
 // fingers: C(q) is empty (Lemmas 6.2.6, 6.2.7)", caging_curve.cpp:3409-3413), which the
@@ -326,7 +330,9 @@ TEST(HuntContract, DISABLED_StructureWithABaseFingerOnTheBoundary) {
        {"0 7.5 10 7.5 3.75 0", "3.75 0 10 7.5 0 7.5", "0 7.5 10 7.5 6.25 -0.03125", "10 0 10 10 -0.00390625 7.5",
         "10 7.5 4 -0.5 0 3.75", "0 10.3125 10 10.3125 8.75 0"}},
       {{{0, 0}, {20, 0}, {0, 15}}, 12.5, {"0 7.5 12.5 7.5 12.5 -0.03125", "0 5.625 12.5 5.625 8.75 -0.00390625"}},
-      {{{0, 0}, {4, 0}, {5, 3}, {2, 5}, {-1, 3}}, 4.5, {"3.25 0 3.25 4.5 -0.7796463530640786 2.240117882311974"}},
+      {{{0, 0}, {4, 0}, {5, 3}, {2, 5}, {-1, 3}},
+       4.5,
+       {"2.75 0 2.75 4.5 -0.6875 2.0625", "3.25 0 3.25 4.5 -0.7796463530640786 2.240117882311974"}},
   };
   for (const auto& c : cases) {
     const std::string file = write_json(c.v, "convex");
