@@ -146,11 +146,15 @@ TEST(HuntDisks, DISABLED_TinyRadiusAtThePointFingerCriticalDistanceIsDecided) {
 //   echo '-0.125 3 6.125 3 3 -0.125' | cagekit query U.json --radius 0.125 --budget 3
 //   E = {"vertices": [[0,0],[4,0],[4,1],[1,1],[1,2],[3,2],[3,3],[1,3],[1,4],[4,4],[4,5],[0,5]]}
 //   echo '4.125 0.5 4.125 4.5 -0.125 2.5' | cagekit query E.json --radius 0.125 --budget 3
+//   dumbbell = {"vertices": [[0,0],[3,0],[3,1],[5,1],[5,0],[8,0],[8,3],[5,3],[5,2],[3,2],[3,3],[0,3]]}
+//   echo '4 -0.25 4 3.25 -0.25 1.5' | cagekit query dumbbell.json --radius 0.25 --budget 5
+//     (a, b exactly at the critical distance 3 + 2R across the bar, c touching the left end)
 // expected: not-caging on every line (the square slides up between a and b, whatever c does
 // below it — with c at (10, 10) query does say not-caging; T slides left under/over the pinching pair until it
 // leaves the bar's end; C slides right until the pair leaves the left lip at x = 0; U slides
 // down, the pair pinching its right arm of width 1 = 1.5 - 2R, until it leaves the arm's top,
-// or up between the outer walls; E slides down along its spine and the arms' ends),
+// or up between the outer walls; E slides down along its spine and the arms' ends; the dumbbell
+// slides right, a and b sliding along the faces of the left bell, which is exactly 3 = 3.5 - 2R high),
 // as the same pairs alone already give (`echo '1.5 6.125 1.5 -0.125' | ... C.json` prints
 // not-caging); `check` says unknown on each.
 // actual: "error: internal: disk-finger arrangement #1 could not be decided by the certifying
@@ -168,7 +172,7 @@ TEST(HuntDisks, DISABLED_ThreeDiskFingersPinchingAnArmAreAnswered) {
   const Shape square{"square", {{0, 0}, {4, 0}, {4, 4}, {0, 4}}};
   for (const Case& c : {Case{"square", "-0.5 3 4.5 3 2 -2", "0.5"}, Case{"square", "-0.125 1 4.125 3 2 -2", "0.125"},
                         Case{"U", "-0.125 3 6.125 3 3 -0.125", "0.125"}, Case{"E", "4.125 0.5 4.125 4.5 -0.125 2.5", "0.125"},
-                        Case{"T", "5 1.125 5 -0.125 1 -0.5", "0.125"}, Case{"C", "1.5 6.125 1.5 -0.125 3 -0.5", "0.125"},
+                        Case{"T", "5 1.125 5 -0.125 1 -0.5", "0.125"}, Case{"dumbbell", "4 -0.25 4 3.25 -0.25 1.5", "0.25"}, Case{"C", "1.5 6.125 1.5 -0.125 3 -0.5", "0.125"},
                         Case{"C", "1.5 6.125 3.0 -0.1875 1.5 -0.125", "0.125"},
                         Case{"U", "4.75 3.0 6.25 0.0 3.28125 3.671875", "0.25"}}) {
     const std::string file =
