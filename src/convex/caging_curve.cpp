@@ -3412,6 +3412,11 @@ CanonicalDecision CagingSolver::decide(const ExactPlacement& q_in, const ExactPo
     return out;
   }
   const ExactPoint2 c = flipped ? ExactPoint2{Exact(d - c_in.x), Exact(-c_in.y)} : c_in;
+  for (const ExactPoint2& f : {ExactPoint2{Exact(0), Exact(0)}, ExactPoint2{d, Exact(0)}, c})
+    if (on_vertical_edge(P, q, f))
+      throw InputError(InputErrorCode::unsupported,
+                       "a finger lies on an edge of P[q] perpendicular to the base line (outside the general "
+                       "position of section 6.1: its vertically adjacent feature is not defined)");
   const EnclosureReport enc = vertical_enclosure(P, q, d, c);
   if (!enc.encloses) {
     out.reason = "(q, c) does not vertically enclose P[q] (Lemma 6.3.1)";
@@ -3432,6 +3437,11 @@ ExactCagingCurve CagingSolver::exact_caging_curve(const ExactPlacement& q_in, co
   if (!normalize(impl_->space.polygon(), impl_->d, q, flipped))
     throw InputError(InputErrorCode::unsupported,
                      "exact caging curve: the base line of P[q] meets the line of the base fingers (C(q) is empty)");
+  for (const ExactPoint2& f : {ExactPoint2{Exact(0), Exact(0)}, ExactPoint2{impl_->d, Exact(0)}})
+    if (on_vertical_edge(impl_->space.polygon(), q, f))
+      throw InputError(InputErrorCode::unsupported,
+                       "exact caging curve: a base finger lies on an edge of P[q] perpendicular to the base line "
+                       "(outside the general position of section 6.1)");
   // Theorem 6.3.4: C(q) = { c in C(q') : (q, c) vertically encloses P[q] }; K(q') is returned.
   ExactCagingCurve k = impl_->exact_curve(orientation_of(q), options, &q);
   k.swapped = flipped;

@@ -599,6 +599,17 @@ bool vertically_above(const Polygon& polygon, const ExactPlacement& q, const Exa
   return h.hit && c.y >= h.yup;
 }
 
+bool on_vertical_edge(const Polygon& polygon, const ExactPlacement& q, const ExactPoint2& p) {
+  const Pts w = transform(polygon, q);
+  for (std::size_t j = 0; j < w.size(); ++j) {
+    const ExactPoint2& a = w[j];
+    const ExactPoint2& b = w[(j + 1) % w.size()];
+    if (a.x != b.x || a.x != p.x) continue;
+    if ((a.y <= p.y && p.y <= b.y) || (b.y <= p.y && p.y <= a.y)) return true;
+  }
+  return false;
+}
+
 EnclosureReport vertical_enclosure(const Polygon& polygon, const ExactPlacement& q, const Exact& d_in,
                                    const ExactPoint2& c) {
   require_convex(polygon);

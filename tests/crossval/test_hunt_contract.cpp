@@ -255,8 +255,6 @@ TEST(HuntContract, StructureAgreesWithTheDirectDecisionInEveryFingerOrder) {
       const Point2 b{a.x + cs.d * w.x, a.y + cs.d * w.y};
       const Exact dx = to_exact(b.x) - to_exact(a.x), dy = to_exact(b.y) - to_exact(a.y);
       if (dx * dx + dy * dy != to_exact(cs.d) * to_exact(cs.d) || p.locate(b) < 0) continue;
-      // Base fingers exactly on ∂P hit a known wrong verdict (DISABLED_StructureWithABaseFingerOnTheBoundary).
-      if (p.locate(a) == 0 || p.locate(b) == 0) continue;
       triples.push_back({a, b, near[un(rng)]});
       all.push_back(line_of({a, b, triples.back()[2]}));
     }
@@ -293,7 +291,7 @@ TEST(HuntContract, StructureAgreesWithTheDirectDecisionInEveryFingerOrder) {
   EXPECT_GT(caging, 15u);
 }
 
-// BUG (query --structure, wrong verdict): with a base finger exactly on ∂P and the base line
+// FIXED (was a wrong verdict of query --structure): with a base finger exactly on ∂P and the base line
 // crossing int P, the fixed-distance structure answers not-caging where the placement cages.
 //   tri = {"vertices": [[0,0],[20,0],[0,15]]}
 //   cagekit preprocess tri.json --distance 10 -o tri10.cks.json
@@ -310,15 +308,11 @@ TEST(HuntContract, StructureAgreesWithTheDirectDecisionInEveryFingerOrder) {
 //   pent = {"vertices": [[0,0],[4,0],[5,3],[2,5],[-1,3]]}, d = 4.5:
 //   echo '2.75 0 2.75 4.5 -0.6875 2.0625' | cagekit query pent.json --structure pent45.cks.json
 // (a on the bottom edge, b on the edge (5,3)-(2,5), c on the edge (-1,3)-(0,0)).
-// Cause (guess): CagingSolver::decide (src/convex/caging_curve.cpp:3396) returns its default
-// non-caging verdict when normalize() fails ("the base line of P[q] meets the line of the base
-// fingers: C(q) is empty (Lemmas 6.2.6, 6.2.7)", caging_curve.cpp:3409-3413), which the
-// structure reports as exact (src/convex/fixed_distance.cpp:355-358); for these placements the
-// lemmas' premise does not hold (the fingers touch ∂P, so "the base fingers' line meets P[q]" does
-// not mean that C(q) is empty). Note also that with the base fingers pulled off ∂P the same solver
-// refuses the triangle ("degenerate two-finger equilibrium families ... perpendicular foot on a
-// vertex") and the structure falls back to G_δ: the early return skips that refusal too.
-TEST(HuntContract, DISABLED_StructureWithABaseFingerOnTheBoundary) {
+// Cause: in every case a base finger lies on an edge of P perpendicular to the base line, outside
+// the general position of section 6.1; Lemma 6.3.1's test then found no vertically adjacent feature
+// below that finger and called the cage non-enclosing. Now `CagingSolver::decide` refuses such
+// placements (`convex::on_vertical_edge`) and the structure falls back to G_δ.
+TEST(HuntContract, StructureWithABaseFingerOnTheBoundary) {
   struct Case {
     std::vector<Point2> v;
     double d;

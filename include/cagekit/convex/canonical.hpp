@@ -176,6 +176,13 @@ struct EnclosureReport {
 EnclosureReport vertical_enclosure(const Polygon& polygon, const ExactPlacement& q, const Exact& d,
                                    const ExactPoint2& c);
 
+/// Does p lie on a vertical edge of P[q] (end points included)? Such an edge is perpendicular to
+/// the base line, outside the general position of section 6.1: the vertically adjacent feature
+/// of a finger on it is not defined, and Lemma 6.3.1's test would wrongly call a cage with a
+/// base finger there non-enclosing (e.g. the triangle (0,0), (20,0), (0,15) with fingers
+/// (0, 7.5), (10, 7.5), (3.75, 0)). Callers refuse such placements (`unsupported`). Exact.
+bool on_vertical_edge(const Polygon& polygon, const ExactPlacement& q, const ExactPoint2& p);
+
 /// Exact upper base line height (world y) of P[q] (Lemma 6.2.8: C(q) lies above it).
 Exact upper_base_line(const Polygon& polygon, const ExactPlacement& q);
 /// Is c vertically above P[q] (Lemma 6.2.9): the vertical line through c meets the closure
