@@ -3412,12 +3412,16 @@ CanonicalDecision CagingSolver::decide(const ExactPlacement& q_in, const ExactPo
     return out;
   }
   const ExactPoint2 c = flipped ? ExactPoint2{Exact(d - c_in.x), Exact(-c_in.y)} : c_in;
-  for (const ExactPoint2& f : {ExactPoint2{Exact(0), Exact(0)}, ExactPoint2{d, Exact(0)}, c})
-    if (on_vertical_edge(P, q, f))
-      throw InputError(InputErrorCode::unsupported,
-                       "a finger lies on an edge of P[q] perpendicular to the base line (outside the general "
-                       "position of section 6.1: its vertically adjacent feature is not defined)");
   const EnclosureReport enc = vertical_enclosure(P, q, d, c);
+  // Lemma 6.2.7 (P[q] meets all three sides of the finger triangle) needs no general position; the
+  // rest of the enclosure test does: a finger on an edge perpendicular to the base line has no
+  // vertically adjacent feature.
+  if (enc.meets_b1b2 && enc.meets_b2c && enc.meets_cb1)
+    for (const ExactPoint2& f : {ExactPoint2{Exact(0), Exact(0)}, ExactPoint2{d, Exact(0)}, c})
+      if (on_vertical_edge(P, q, f))
+        throw InputError(InputErrorCode::unsupported,
+                         "a finger lies on an edge of P[q] perpendicular to the base line (outside the general "
+                         "position of section 6.1: its vertically adjacent feature is not defined)");
   if (!enc.encloses) {
     out.reason = "(q, c) does not vertically enclose P[q] (Lemma 6.3.1)";
     return out;
