@@ -2,6 +2,7 @@
 // `cagekit check POLYGON [--radius R] [--json] [--witness] [--budget S] [--max-cells N]
 // [--max-levels L]`: the certifying search in SE(2) for each arrangement read from stdin
 // (line format: ../shared/reference/cli-contract.md; soundness: docs/certifier.md).
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -69,8 +70,19 @@ void add_check_command(CLI::App& app) {
                   "placement (caging/unknown); the first arrangement goes to FILE, the k-th to FILE-k.svg");
   sub->add_option("--budget", a->options.time_limit_seconds,
                   "time limit in seconds per arrangement (<= 0: none)")->capture_default_str();
-  sub->add_option("--max-cells", a->options.max_cells, "cell budget per arrangement")->capture_default_str();
+  // An unsigned option would otherwise take "-5" as a huge count.
+  const CLI::Validator at_least_one(
+      [](std::string& v) {
+        char* end = nullptr;
+        const double x = std::strtod(v.c_str(), &end);
+        return end != v.c_str() && *end == '\0' && x >= 1 ? std::string() : "must be an integer >= 1, got " + v;
+      },
+      "INT>=1");
+  sub->add_option("--max-cells", a->options.max_cells, "cell budget per arrangement")
+      ->check(at_least_one)
+      ->capture_default_str();
   sub->add_option("--max-levels", a->options.max_levels, "resolution levels (each halves the cell size)")
+      ->check(at_least_one)
       ->capture_default_str();
   set_example(sub, "echo '-40 0 40 0' | cagekit check glyph_U.json --radius 1 --json");
   sub->callback([a] {

@@ -187,6 +187,11 @@ void add_query_command(CLI::App& app) {
           three = std::make_unique<three_finger::PlacementDecider>(p, po);
         }
         const auto d = three->decide(f[0], f[1], f[2]);
+        if (d.verdict == three_finger::PlacementVerdict::undecided && !d.graph_not_applicable.empty())
+          throw UnsupportedLine{"three-finger arrangement #" + std::to_string(line) +
+                                ": the exact connectivity graph does not support this input (" +
+                                d.graph_not_applicable + ") and the certifying search did not decide it within --budget " +
+                                std::to_string(*budget) + " s"};
         if (d.verdict == three_finger::PlacementVerdict::undecided)
           throw UndecidedLine{"three-finger arrangement #" + std::to_string(line) +
                               " could not be certified within --budget " + std::to_string(*budget) +

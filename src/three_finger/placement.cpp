@@ -57,17 +57,24 @@ PlacementDecision PlacementDecider::decide(const Point2& a, const Point2& b, con
     }
   }
   // 2. The connectivity graph G_δ (exact), or on request the certifying search.
-  std::string fallback;
   if (impl_->options.method == PlacementMethod::connectivity_graph && !impl_->graph)
-    fallback = " (connectivity graph not applicable: " + impl_->graph_unsupported + ")";
+    d.graph_not_applicable = impl_->graph_unsupported;
   if (impl_->options.method == PlacementMethod::connectivity_graph && impl_->graph) {
-    const ConnectivityDecision g = impl_->graph->decide(a, b, c);
-    d.verdict = g.caging ? PlacementVerdict::caging : PlacementVerdict::non_caging;
-    d.method = "connectivity graph G_δ (exact): " + g.reason;
-    d.graph_nodes = g.stats.nodes_visited;
-    d.seconds = elapsed();
-    return d;
+    try {
+      const ConnectivityDecision g = impl_->graph->decide(a, b, c);
+      d.verdict = g.caging ? PlacementVerdict::caging : PlacementVerdict::non_caging;
+      d.method = "connectivity graph G_δ (exact): " + g.reason;
+      d.graph_nodes = g.stats.nodes_visited;
+      d.seconds = elapsed();
+      return d;
+    } catch (const InputError& e) {
+      // e.g. a finger beyond the graph's coordinate range: the sound certifier decides instead
+      if (e.code() != InputErrorCode::unsupported) throw;
+      d.graph_not_applicable = e.what();
+    }
   }
+  const std::string fallback =
+      d.graph_not_applicable.empty() ? "" : " (connectivity graph not applicable: " + d.graph_not_applicable + ")";
   certify::SearchOptions so;
   so.time_limit_seconds = impl_->options.time_limit_seconds;
   so.max_cells = impl_->options.max_cells;

@@ -1193,13 +1193,62 @@ CagingQuery CagingQuery::build(const Polygon& polygon, const TwoFingerOptions& o
   return CagingQuery(std::move(impl));
 }
 
+namespace {
+
+// A pair with a finger beyond the structure's coordinate range (1e60) still gets a verdict when
+// one of two exact arguments, which need no structure, shows that it cannot cage:
+// (1) both fingers outside the closed bounding box B of P, and one of the four axis directions
+//     sweeps P (inside the half-strip of B in that direction) past neither finger: P translates
+//     away to infinity;
+// (2) |ab| > diag(B) >= diam(P): for every orientation the obstacle slices a - R P and b - R P
+//     (the translations that put a finger into P) are disjoint compact disks, and the complement
+//     of two disjoint sets with connected complements is connected (Janiszewski / Alexander
+//     duality): P translates to infinity within its own orientation.
+bool far_pair_cannot_cage(const Polygon& p, const Point2& a, const Point2& b) {
+  const BoundingBox& bb = p.bbox();
+  const Exact x0 = to_exact(bb.xmin), x1 = to_exact(bb.xmax), y0 = to_exact(bb.ymin), y1 = to_exact(bb.ymax);
+  auto outside = [&](const Point2& f) {
+    const Exact x = to_exact(f.x), y = to_exact(f.y);
+    return x < x0 || x > x1 || y < y0 || y > y1;
+  };
+  if (outside(a) && outside(b)) {
+    // half-strips swept by P moving -y, +y, -x, +x
+    auto misses = [&](const Point2& f, int dir) {
+      const Exact x = to_exact(f.x), y = to_exact(f.y);
+      switch (dir) {
+        case 0: return x < x0 || x > x1 || y > y1;
+        case 1: return x < x0 || x > x1 || y < y0;
+        case 2: return y < y0 || y > y1 || x > x1;
+        default: return y < y0 || y > y1 || x < x0;
+      }
+    };
+    for (int dir = 0; dir < 4; ++dir)
+      if (misses(a, dir) && misses(b, dir)) return true;
+  }
+  const Exact dx = to_exact(b.x) - to_exact(a.x), dy = to_exact(b.y) - to_exact(a.y);
+  const Exact w = x1 - x0, h = y1 - y0;
+  return Exact(dx * dx + dy * dy) > Exact(w * w + h * h);
+}
+
+}  // namespace
+
 QueryResult CagingQuery::query(const Point2& a, const Point2& b, const QueryOptions& qo) const {
   const Impl& m = *impl_;
   if (!std::isfinite(a.x) || !std::isfinite(a.y) || !std::isfinite(b.x) || !std::isfinite(b.y))
     throw InputError(InputErrorCode::bad_finger, "finger coordinates must be finite");
   for (const Point2* f : {&a, &b})
-    if (std::fabs(f->x) > 1e60 || std::fabs(f->y) > 1e60)
+    if (std::fabs(f->x) > 1e60 || std::fabs(f->y) > 1e60) {
+      if (far_pair_cannot_cage(m.polygon, a, b)) {
+        QueryResult r;  // not caging either way: both critical distances are |ab|
+        r.critical_max_distance.value = r.critical_min_distance.value = std::hypot(b.x - a.x, b.y - a.y);
+        if (qo.exact_values) {
+          const Exact dx = to_exact(b.x) - to_exact(a.x), dy = to_exact(b.y) - to_exact(a.y);
+          r.critical_max_distance.squared = r.critical_min_distance.squared = Exact(dx * dx + dy * dy).get_str();
+        }
+        return r;
+      }
       throw InputError(InputErrorCode::unsupported, "the two-finger structure supports finger coordinates up to 1e60 in magnitude");
+    }
   // Point location once per finger (exact orientation tests): a finger inside the box and
   // not located is in int P; outside the box it is admissible, and its box projection is
   // located instead (squeezing at the projection, docs step 6).

@@ -344,7 +344,7 @@ TEST(HuntContract, StructureWithABaseFingerOnTheBoundary) {
   }
 }
 
-// DEVIATION (query): a finger beyond 1e60 in magnitude makes a valid line "invalid" (exit 2),
+// FIXED (was a deviation of query): a finger beyond 1e60 in magnitude made a valid line "invalid" (exit 2),
 // although the placement is fine and `check` answers it.
 //   echo '1e61 0 -1e61 0' | cagekit query examples/hourglass.json
 //   echo '-1 4.5 7 4.5 0 1e61' | cagekit query examples/hourglass.json
@@ -355,14 +355,14 @@ TEST(HuntContract, StructureWithABaseFingerOnTheBoundary) {
 // magnitude" on both lines (the three-finger one from the two-finger sub-cage test), exit 2.
 // Cause: src/two_finger/caging.cpp:1201 throws InputError for far fingers, which run_batch
 // (apps/cagekit/cli_common.cpp:93) turns into an invalid line.
-TEST(HuntContract, DISABLED_FarFingersGetAVerdict) {
+TEST(HuntContract, FarFingersGetAVerdict) {
   const std::string hg = write_json(kHourglass, "hourglass");
   const auto r = run_lines("query", hg, {}, {"1e61 0 -1e61 0", "-1 4.5 7 4.5 0 1e61", "1.5 4.5 4.5 4.5 0 1e61"});
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out, (std::vector<std::string>{"not-caging", "not-caging", "caging"}));
 }
 
-// BUG (query, three point fingers): at denormal scale the run stops with exit 1 (internal)
+// FIXED (was: query, three point fingers, at denormal scale the run stopped with exit 1, internal)
 // instead of a verdict or a clear refusal of the polygon.
 //   the hourglass scaled by 5e-320 (vertices (0, 0), (3e-319, 0), ...), line '-1 4.5 7 4.5 3 20' x 5e-320:
 //   python3 -c "import json; s=5e-320; V=[[0,0],[6,0],[6,3],[4,4.5],[6,6],[6,9],[0,9],[0,6],[2,4.5],[0,3]]; \
@@ -376,7 +376,7 @@ TEST(HuntContract, DISABLED_FarFingersGetAVerdict) {
 // (Two-finger lines and the sub-cage line '1.5 4.5 4.5 4.5 3 20' x s are answered.)
 // Cause: G_δ refuses polygons under 1e-30 across and the fallback certifier runs out of
 // resolution in denormals; the refusal should reach the user as an unsupported-input error.
-TEST(HuntContract, DISABLED_DenormalScaleThreeFingerLineIsAnsweredOrRefused) {
+TEST(HuntContract, DenormalScaleThreeFingerLineIsAnsweredOrRefused) {
   const double s = 5e-320;
   std::vector<Point2> v;
   for (const auto& p : kHourglass) v.push_back({p.x * s, p.y * s});
@@ -386,4 +386,16 @@ TEST(HuntContract, DISABLED_DenormalScaleThreeFingerLineIsAnsweredOrRefused) {
   EXPECT_NE(r.exit_code, 1) << r.err;
   if (r.exit_code == 0) EXPECT_EQ(r.out, std::vector<std::string>{"not-caging"});
   if (r.exit_code == 2) EXPECT_EQ(r.err.rfind("error:", 0), 0u) << r.err;
+}
+
+// Was accepted (the unsigned option wrapped "-5" around to a huge budget).
+TEST(HuntContract, CheckRefusesNonPositiveBudgets) {
+  const std::string hg = write_json(kHourglass, "hourglass");
+  for (const char* opt : {"--max-cells", "--max-levels"})
+    for (const char* v : {"-5", "0", "x"}) {
+      const auto r = test::run_cli({"check", hg, opt, v}, "-1 4.5 7 4.5\n");
+      EXPECT_EQ(r.exit_code, 2) << opt << " " << v;
+      EXPECT_NE(r.err.find("error:"), std::string::npos) << r.err;
+    }
+  EXPECT_EQ(test::run_cli({"check", hg, "--max-levels", "3"}, "-1 4.5 7 4.5\n").exit_code, 0);
 }

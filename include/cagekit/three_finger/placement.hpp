@@ -44,6 +44,9 @@ struct PlacementDecision {
   /// "two-finger sub-cage (exact)", "connectivity graph G_δ (exact)" or "certifying search",
   /// with its reason.
   std::string method;
+  /// Non-empty when G_δ could not be used for this placement (input outside its validated
+  /// magnitude range): why. The certifying search decided instead, or left it undecided.
+  std::string graph_not_applicable;
   double seconds = 0;
 };
 
