@@ -33,7 +33,8 @@ struct Placement {
 struct Scene {
   Polygon P;
   double d = 0;
-  std::unique_ptr<FixedDistanceStructure> S;
+  std::unique_ptr<FixedDistanceStructure> S;      // with the certified subdivision (default)
+  std::unique_ptr<FixedDistanceStructure> S_old;  // version-1 path: filters, interval walk, exact
   std::unique_ptr<CagingSolver> solver;
   std::vector<Placement> random, near;
 };
@@ -47,7 +48,12 @@ Scene& scene(std::size_t n) {
     auto sc = std::make_unique<Scene>(Scene{test::random_convex_polygon(rng, n)});
     sc->d = pick_distance(sc->P, 0.65);
     try {
-      sc->S = std::make_unique<FixedDistanceStructure>(sc->P, sc->d);
+      FixedDistanceOptions with_tree;
+      with_tree.tree = true;  // default budget (FixedDistanceOptions::tree_max_nodes)
+      sc->S = std::make_unique<FixedDistanceStructure>(sc->P, sc->d, with_tree);
+      FixedDistanceOptions old;
+      old.tree = false;
+      sc->S_old = std::make_unique<FixedDistanceStructure>(sc->P, sc->d, old);
       sc->solver = std::make_unique<CagingSolver>(sc->P, sc->d);
       if (!sc->solver->skipped().empty()) continue;
     } catch (const InputError&) {
@@ -90,21 +96,40 @@ double median_us(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
-void BM_Preprocess(benchmark::State& st) {
+void preprocess(benchmark::State& st, bool tree) {
   const std::size_t n = static_cast<std::size_t>(st.range(0));
   const Scene& s = scene(n);
   std::size_t bytes = 0;
+  FixedDistanceTreeInfo info;
+  double load_s = 0;
   for (auto _ : st) {
-    FixedDistanceStructure S(s.P, s.d);
+    FixedDistanceOptions o;
+    o.tree = tree;
+    FixedDistanceStructure S(s.P, s.d, o);
     std::ostringstream out;
     S.save(out);
     bytes = out.str().size();
+    info = S.tree_info();
+    st.PauseTiming();
+    std::istringstream in(out.str());
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto L = FixedDistanceStructure::load(in, s.P, o);
+    load_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    benchmark::DoNotOptimize(L.event_count());
+    st.ResumeTiming();
     benchmark::DoNotOptimize(bytes);
   }
   st.counters["events"] = static_cast<double>(s.S->event_count());
   st.counters["file_bytes"] = static_cast<double>(bytes);
   st.counters["d"] = s.d;
+  st.counters["tree_nodes"] = static_cast<double>(info.nodes);
+  st.counters["tree_certified"] = static_cast<double>(info.certified);
+  st.counters["tree_walker_calls"] = static_cast<double>(info.walker_calls);
+  st.counters["tree_build_s"] = info.build_seconds;
+  st.counters["load_s"] = load_s;  // wall clock: rebuild + verification of every certificate
 }
+void BM_Preprocess(benchmark::State& st) { preprocess(st, true); }
+void BM_PreprocessOld(benchmark::State& st) { preprocess(st, false); }
 
 template <class F>
 void run_set(benchmark::State& st, const std::vector<Placement>& set, F&& one) {
@@ -127,25 +152,29 @@ void run_set(benchmark::State& st, const std::vector<Placement>& set, F&& one) {
   st.counters["placements"] = static_cast<double>(set.size());
 }
 
-void structure_set(benchmark::State& st, bool near) {
+void structure_set(benchmark::State& st, bool near, bool old = false) {
   const Scene& s = scene(static_cast<std::size_t>(st.range(0)));
   const auto& set = near ? s.near : s.random;
-  s.S->reset_stats();
+  const FixedDistanceStructure& S = old ? *s.S_old : *s.S;
+  S.reset_stats();
   std::size_t caging = 0;
   run_set(st, set, [&](const Placement& p) {
-    const auto a = s.S->query(p.a, p.b, p.c);
+    const auto a = S.query(p.a, p.b, p.c);
     caging += a.verdict == FixedDistanceVerdict::caging;
     benchmark::DoNotOptimize(a);
   });
-  const auto& k = s.S->stats();
+  const auto& k = S.stats();
   const double q = static_cast<double>(std::max<std::size_t>(1, k.queries));
   st.counters["exact_fraction"] = static_cast<double>(k.exact) / q;        // the exact walk ran
   st.counters["walk_fraction"] = static_cast<double>(k.walked) / q;        // interval θ-walk
   st.counters["filter_fraction"] = static_cast<double>(k.filtered) / q;    // certified rejection
+  st.counters["tree_fraction"] = static_cast<double>(k.tree) / q;          // certified subdivision
   st.counters["caging_fraction"] = static_cast<double>(caging) / static_cast<double>(std::max<std::size_t>(1, k.queries));
 }
 void BM_StructureRandom(benchmark::State& st) { structure_set(st, false); }
 void BM_StructureNear(benchmark::State& st) { structure_set(st, true); }
+void BM_OldStructureRandom(benchmark::State& st) { structure_set(st, false, true); }
+void BM_OldStructureNear(benchmark::State& st) { structure_set(st, true, true); }
 
 void direct_set(benchmark::State& st, bool near) {
   const Scene& s = scene(static_cast<std::size_t>(st.range(0)));
@@ -172,8 +201,11 @@ void BM_GDeltaNear(benchmark::State& st) { gdelta_set(st, true); }
 
 #define SIZES ->Arg(8)->Arg(16)->Arg(32)->Arg(64)->Arg(128)->Unit(benchmark::kMicrosecond)->MeasureProcessCPUTime()
 BENCHMARK(BM_Preprocess) SIZES->Iterations(1);
+BENCHMARK(BM_PreprocessOld) SIZES->Iterations(1);
 BENCHMARK(BM_StructureRandom) SIZES;
+BENCHMARK(BM_OldStructureRandom) SIZES;
 BENCHMARK(BM_StructureNear) SIZES;
+BENCHMARK(BM_OldStructureNear) SIZES;
 BENCHMARK(BM_DirectRandom) SIZES;
 BENCHMARK(BM_DirectNear) SIZES;
 BENCHMARK(BM_GDeltaRandom) SIZES;

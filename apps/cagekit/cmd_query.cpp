@@ -85,7 +85,10 @@ void add_query_command(CLI::App& app) {
         throw InputError(InputErrorCode::bad_parameter, "--structure: point fingers only (--radius 0)");
       std::ifstream sf(*structure_path);
       if (!sf) throw InputError(InputErrorCode::unreadable_file, "cannot read structure file " + *structure_path);
-      fixed = convex::FixedDistanceStructure::load(sf, p);
+      // a stored certified subdivision is re-verified on load and then used (docs/formats.md)
+      convex::FixedDistanceOptions fo;
+      fo.tree = true;
+      fixed = convex::FixedDistanceStructure::load(sf, p, fo);
     }
     const Exact r2 = parse_radius(*radius);
     const bool want_json = *json;

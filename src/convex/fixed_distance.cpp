@@ -4,6 +4,7 @@
 #include "cagekit/convex/fixed_distance.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <istream>
 #include <limits>
@@ -16,6 +17,7 @@
 #include "cagekit/convex/caging_curve.hpp"
 #include "cagekit/convex/canonical.hpp"
 #include "cagekit/geometry/errors.hpp"
+#include "convex/fixed_distance_tree.hpp"
 #include "convex/fixed_distance_walk.hpp"
 
 namespace cagekit::convex {
@@ -32,7 +34,7 @@ const char* to_string(FixedDistanceVerdict v) {
 namespace {
 
 constexpr const char* kFormat = "cagekit-fixed-distance";
-constexpr int kVersion = 1;
+constexpr int kVersion = 2;  // version 1: no subdivision (still read)
 
 // Sign of l - r (minus = true) or l + r (minus = false) with l = (p1 - p0)(q1 - q0),
 // r = (p2 - p3)(q2 - q3) over double inputs, certified by Shewchuk's static bound for orient2d
@@ -84,13 +86,37 @@ struct FixedDistanceStructure::Impl {
   // the interval-arithmetic θ-walk over per-interval polynomial data (absent when the polygon
   // has degenerate equilibrium families: the exact path refuses those too)
   std::unique_ptr<detail::FloatWalker> walker;
+  // the certified subdivision of (θ, c_x) (fixed_distance_tree.hpp), when options.tree
+  std::unique_ptr<detail::CertifiedTree> tree;
+  double tree_seconds = 0;
   mutable FixedDistanceStats stats;
 
-  Impl(const Polygon& P, double dd, const FixedDistanceOptions& opt)
+  Impl(const Polygon& P, double dd, const FixedDistanceOptions& opt, bool build_tree = true)
       : polygon(P), d_double(dd), d(dd), d2(Exact(dd) * Exact(dd)), options(opt), solver(P, dd) {
     const auto curves = two_finger_equilibrium_curves(solver.space(), EquilibriumOptions{true});
     curve_count = curves.size();
     if (solver.skipped().empty()) walker = std::make_unique<detail::FloatWalker>(solver.space(), curves);
+    if (build_tree) make_tree();
+  }
+
+  detail::TreeOptions tree_options() const {
+    detail::TreeOptions t;
+    t.tolerance = options.tree_tolerance;
+    t.max_depth = options.tree_max_depth;
+    t.max_nodes = options.tree_max_nodes;
+    return t;
+  }
+  double polygon_size() const {
+    double xmin = 1e300, xmax = -1e300, ymin = 1e300, ymax = -1e300;
+    for (const auto& v : polygon.vertices())
+      xmin = std::min(xmin, v.x), xmax = std::max(xmax, v.x), ymin = std::min(ymin, v.y), ymax = std::max(ymax, v.y);
+    return std::max(xmax - xmin, ymax - ymin);
+  }
+  void make_tree() {
+    if (!options.tree || !options.filters || !walker) return;
+    const auto t0 = std::chrono::steady_clock::now();
+    tree = std::make_unique<detail::CertifiedTree>(detail::CertifiedTree::build(*walker, polygon_size(), tree_options()));
+    tree_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
 
   bool at_distance(const Point2& p, const Point2& q) const {
@@ -320,6 +346,17 @@ struct FixedDistanceStructure::Impl {
             const double q[4] = {sn.lo / den.lo, sn.lo / den.hi, sn.hi / den.lo, sn.hi / den.hi};
             t = Iv{dn(*std::min_element(q, q + 4)), up(*std::max_element(q, q + 4))};
           }
+          if (tree && !at_pi) {
+            if (const auto k = walker->locate(t)) {
+              const int r = tree->query(*walker, *k, t, tx, ty);
+              if (r != 0) {
+                out.verdict = r > 0 ? FixedDistanceVerdict::caging : FixedDistanceVerdict::not_caging;
+                out.method = "certified subdivision (Lemma 6.2.10, Cor. 7.4.3)";
+                ++stats.tree;
+                return out;
+              }
+            }
+          }
           std::string why;
           const int r = walker->decide(t, tx, ty, &why, at_pi);
           if (r != 0) {
@@ -389,6 +426,16 @@ std::size_t FixedDistanceStructure::equilibrium_curve_count() const {
 const std::vector<std::string>& FixedDistanceStructure::skipped() const { return impl_->solver.skipped(); }
 bool FixedDistanceStructure::at_distance(const Point2& p, const Point2& q) const { return impl_->at_distance(p, q); }
 const FixedDistanceStats& FixedDistanceStructure::stats() const { return impl_->stats; }
+FixedDistanceTreeInfo FixedDistanceStructure::tree_info() const {
+  FixedDistanceTreeInfo i;
+  if (!impl_->tree) return i;
+  i.nodes = impl_->tree->nodes.size();
+  i.roots = impl_->tree->roots.size();
+  i.certified = impl_->tree->stats.certified;
+  i.walker_calls = impl_->tree->stats.walker_calls;
+  i.build_seconds = impl_->tree_seconds;
+  return i;
+}
 void FixedDistanceStructure::reset_stats() const { impl_->stats = {}; }
 
 FixedDistanceAnswer FixedDistanceStructure::query(const Point2& a, const Point2& b, const Point2& c) const {
@@ -439,6 +486,88 @@ nlohmann::json tables_json(const CanonicalSpace& s) {
   return {{"events", ev}, {"intervals", iv}};
 }
 
+nlohmann::json num_or_null(bool has, double v) { return has ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+nlohmann::json tree_json(const detail::CertifiedTree& t) {
+  nlohmann::json j;
+  j["tolerance"] = t.options.tolerance;
+  j["max_depth"] = t.options.max_depth;
+  j["max_nodes"] = t.options.max_nodes;
+  j["t_clip"] = t.options.t_clip;
+  nlohmann::json roots = nlohmann::json::array();
+  for (const auto& r : t.roots) roots.push_back({r.interval, r.t_lo, r.t_hi, r.x_lo, r.x_hi, r.node});
+  nlohmann::json nodes = nlohmann::json::array();
+  for (const auto& n : t.nodes)
+    nodes.push_back({n.axis, n.split, n.left, n.right, n.kind, n.edge, n.shear, num_or_null(n.has_cage, n.cage_to),
+                     num_or_null(n.has_free, n.free_from)});
+  j["roots"] = roots;
+  j["nodes"] = nodes;
+  return j;
+}
+
+// Parses the "tree" object (types and ranges only: the certificates are verified afterwards).
+detail::CertifiedTree tree_from_json(const nlohmann::json& j) {
+  detail::CertifiedTree t;
+  if (!j.is_object()) bad_file("\"tree\" is not an object");
+  for (const char* k : {"tolerance", "t_clip"})
+    if (!j.contains(k) || !j[k].is_number()) bad_file(std::string("tree: missing number \"") + k + "\"");
+  for (const char* k : {"max_depth", "max_nodes"})
+    if (!j.contains(k) || !j[k].is_number_unsigned()) bad_file(std::string("tree: missing integer \"") + k + "\"");
+  for (const char* k : {"roots", "nodes"})
+    if (!j.contains(k) || !j[k].is_array()) bad_file(std::string("tree: missing array \"") + k + "\"");
+  t.options.tolerance = j["tolerance"].get<double>();
+  t.options.t_clip = j["t_clip"].get<double>();
+  t.options.max_depth = static_cast<int>(std::min<std::uint64_t>(j["max_depth"].get<std::uint64_t>(), 1000));
+  t.options.max_nodes = j["max_nodes"].get<std::size_t>();
+  const auto& nodes = j["nodes"];
+  if (nodes.size() >= (std::size_t{1} << 31)) bad_file("tree: too many nodes");
+  auto num = [&](const nlohmann::json& v, const std::string& where) {
+    if (!v.is_number()) bad_file(where + " is not a number");
+    return v.get<double>();
+  };
+  auto idx = [&](const nlohmann::json& v, const std::string& where) {
+    if (!v.is_number_integer()) bad_file(where + " is not an integer");
+    const auto x = v.get<std::int64_t>();
+    if (x < 0 || x >= static_cast<std::int64_t>(std::max<std::size_t>(nodes.size(), 1))) bad_file(where + " out of range");
+    return static_cast<std::uint32_t>(x);
+  };
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    const auto& a = nodes[i];
+    const std::string w = "tree node " + std::to_string(i);
+    if (!a.is_array() || a.size() != 9) bad_file(w + " is not a 9-element array");
+    detail::TreeNode n;
+    if (!a[0].is_number_integer() || a[0].get<std::int64_t>() < -1 || a[0].get<std::int64_t>() > 1) bad_file(w + ": bad axis");
+    n.axis = static_cast<std::int8_t>(a[0].get<std::int64_t>());
+    n.split = num(a[1], w + " split");
+    n.left = a[2].is_number_integer() && a[2].get<std::int64_t>() == 0 ? 0 : idx(a[2], w + " left");
+    n.right = a[3].is_number_integer() && a[3].get<std::int64_t>() == 0 ? 0 : idx(a[3], w + " right");
+    if (!a[4].is_number_integer() || a[4].get<std::int64_t>() < 0 || a[4].get<std::int64_t>() > 2) bad_file(w + ": bad kind");
+    n.kind = static_cast<std::int8_t>(a[4].get<std::int64_t>());
+    if (!a[5].is_number_integer() || a[5].get<std::int64_t>() < -1 || a[5].get<std::int64_t>() > (1 << 30)) bad_file(w + ": bad edge");
+    n.edge = static_cast<std::int32_t>(a[5].get<std::int64_t>());
+    n.shear = num(a[6], w + " shear");
+    n.has_cage = !a[7].is_null();
+    if (n.has_cage) n.cage_to = num(a[7], w + " cage_to");
+    n.has_free = !a[8].is_null();
+    if (n.has_free) n.free_from = num(a[8], w + " free_from");
+    t.nodes.push_back(n);
+    if (n.kind != 0) ++t.stats.certified;
+  }
+  for (std::size_t i = 0; i < j["roots"].size(); ++i) {
+    const auto& a = j["roots"][i];
+    const std::string w = "tree root " + std::to_string(i);
+    if (!a.is_array() || a.size() != 6 || !a[0].is_number_unsigned()) bad_file(w + " is not [interval, t_lo, t_hi, x_lo, x_hi, node]");
+    detail::TreeRoot r;
+    r.interval = a[0].get<std::size_t>();
+    r.t_lo = num(a[1], w + " t_lo"), r.t_hi = num(a[2], w + " t_hi");
+    r.x_lo = num(a[3], w + " x_lo"), r.x_hi = num(a[4], w + " x_hi");
+    r.node = idx(a[5], w + " node");
+    t.roots.push_back(r);
+  }
+  t.stats.nodes = t.nodes.size();
+  return t;
+}
+
 }  // namespace
 
 void FixedDistanceStructure::save(std::ostream& out) const {
@@ -456,6 +585,7 @@ void FixedDistanceStructure::save(std::ostream& out) const {
   j["intervals"] = t["intervals"];
   j["equilibrium_curves"] = equilibrium_curve_count();
   j["skipped_degenerate"] = impl_->solver.skipped();
+  if (impl_->tree) j["tree"] = tree_json(*impl_->tree);
   out << j.dump() << '\n';
 }
 
@@ -472,7 +602,8 @@ FixedDistanceStructure FixedDistanceStructure::load(std::istream& in, const Poly
     bad_file(std::string("format must be \"") + kFormat + "\"");
   if (!j.contains("version") || !j["version"].is_number_integer())
     bad_file("missing integer \"version\"");
-  if (j["version"].get<long>() != kVersion)
+  const long version = j["version"].get<long>();
+  if (version != kVersion && version != 1)
     bad_file("unsupported version " + std::to_string(j["version"].get<long>()) + " (this build reads version " +
              std::to_string(kVersion) + ")");
   for (const char* k : {"polygon", "events", "intervals"})
@@ -538,7 +669,7 @@ FixedDistanceStructure FixedDistanceStructure::load(std::istream& in, const Poly
   }
   std::unique_ptr<Impl> impl;
   try {
-    impl = std::make_unique<Impl>(polygon, d, options);
+    impl = std::make_unique<Impl>(polygon, d, options, /*build_tree=*/false);
   } catch (const InputError& e) {
     mismatch(std::string("rebuilding the structure failed: ") + e.what());
   }
@@ -555,6 +686,19 @@ FixedDistanceStructure FixedDistanceStructure::load(std::istream& in, const Poly
     for (const char* k : {"from_event", "to_event", "sample_t", "defined", "e1", "e2", "upper_edges", "triangular_edges"})
       if (!iv[i].contains(k) || t["intervals"][i][k] != iv[i][k])
         mismatch("interval " + std::to_string(i) + " (\"" + k + "\") differs from the rebuilt one");
+  // The subdivision: never trusted. Its shape and every certificate are re-checked on the
+  // rebuilt interval data (a wrong certificate is refused, never used).
+  if (version >= 2 && j.contains("tree") && !j["tree"].is_null()) {
+    detail::CertifiedTree tree = tree_from_json(j["tree"]);
+    if (impl->options.tree && impl->options.filters && impl->walker) {
+      const auto t0 = std::chrono::steady_clock::now();
+      std::string why;
+      if (!tree.verify(*impl->walker, &why)) mismatch("the certified subdivision does not verify: " + why);
+      tree.index(impl->walker->interval_count());
+      impl->tree = std::make_unique<detail::CertifiedTree>(std::move(tree));
+      impl->tree_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
+  }
   return FixedDistanceStructure(std::move(impl));
 }
 

@@ -175,8 +175,23 @@ const IP& w2_ip() {
 
 // One walk function: its polynomial and derivative.
 struct Fn {
-  IP p, dp;
+  IP p, dp;  // the polynomial in t (coefficients with c_x's enclosure folded in) and its derivative
+  // p = p0 + x q: kept apart so that an interval x (a box of third fingers) multiplies the VALUE
+  // of q at t, not each coefficient (the dependency problem: q(t) is small where it matters)
+  IP p0, dp0, q, dq;
+  Iv x{0, 0};
 };
+// value and derivative of a walk function over t
+inline Iv fv(const Fn& f, const Iv& t) {
+  const Iv a = ip_eval(f.p0, t), b = add(a, mul(f.x, ip_eval(f.q, t)));
+  const Iv c = ip_eval(f.p, t);
+  return {std::max(b.lo, c.lo), std::min(b.hi, c.hi)};  // both enclose the exact range
+}
+inline Iv fd(const Fn& f, const Iv& t) {
+  const Iv a = ip_eval(f.dp0, t), b = add(a, mul(f.x, ip_eval(f.dq, t)));
+  const Iv c = ip_eval(f.dp, t);
+  return {std::max(b.lo, c.lo), std::min(b.hi, c.hi)};
+}
 
 struct WalkCtx {
   const FloatWalker& W;
@@ -188,6 +203,9 @@ struct WalkCtx {
   };
   std::vector<EqR> eq;
   std::string why;
+  // the height of c is A + s * cx (decide()'s shear; cy above is the box A + s * cx)
+  Iv A{0, 0};
+  double s = 0;
 
   // g_j, f_right = f_j, f_left = f_{j+1} for interval iv
   void line(std::size_t iv, std::size_t j, Fn f[3]) const {
@@ -199,13 +217,26 @@ struct WalkCtx {
       return r;
     };
     const IP w2 = w2_ip();
-    const IP cyw = ip_scale(w2, cy), cxw = ip_scale(w2, cx);
-    const IP a1 = ip_add(cyw, ip_scale(P(D.vy[j]), pt(-1)));
-    const IP a2 = ip_add(cxw, ip_scale(P(D.vx[j]), pt(-1)));
-    f[0].p = ip_add(ip_mul(P(D.nx[j]), a1), ip_scale(ip_mul(P(D.ny[j]), a2), pt(-1)));
+    const IP cxw = ip_scale(w2, cx);
+    // g_j = nx (cy w2 - vy) - ny (cx w2 - vx) with cy = A + s cx, grouped as
+    // nx (A w2 - vy) + (s nx - ny) cx w2 + ny vx so that a sheared box along edge j stays thin
+    const IP nx = P(D.nx[j]), ny = P(D.ny[j]);
+    const IP a1 = ip_add(ip_scale(w2, A), ip_scale(P(D.vy[j]), pt(-1)));
+    const IP sn = ip_add(ip_scale(nx, pt(s)), ip_scale(ny, pt(-1)));
+    f[0].p = ip_add(ip_add(ip_mul(nx, a1), ip_mul(sn, cxw)), ip_mul(ny, P(D.vx[j])));
+    f[0].p0 = ip_add(ip_mul(nx, a1), ip_mul(ny, P(D.vx[j])));
+    f[0].q = ip_mul(sn, w2);
     f[1].p = ip_add(P(D.vx[k]), ip_scale(cxw, pt(-1)));  // left end vertex
+    f[1].p0 = P(D.vx[k]);
     f[2].p = ip_add(P(D.vx[j]), ip_scale(cxw, pt(-1)));  // right end vertex
-    for (int i = 0; i < 3; ++i) f[i].dp = ip_deriv(f[i].p);
+    f[2].p0 = P(D.vx[j]);
+    f[1].q = f[2].q = ip_scale(w2, pt(-1));
+    for (int i = 0; i < 3; ++i) {
+      f[i].dp = ip_deriv(f[i].p);
+      f[i].dp0 = ip_deriv(f[i].p0);
+      f[i].dq = ip_deriv(f[i].q);
+      f[i].x = cx;
+    }
   }
 
   // First certified sign change in [a, b] (walk direction dir): 0 none, 1 found (k, [lo, hi]),
@@ -214,13 +245,13 @@ struct WalkCtx {
   // the end values; otherwise the naive interval Horner value intersected with the mean value
   // form f(m) + f'(T) (T - m).
   static Iv range(const Fn& f, const Iv& T, int* dsign = nullptr) {
-    const Iv d = ip_eval(f.dp, T);
+    const Iv d = fd(f, T);
     const int sd = sgn(d);
     if (dsign) *dsign = sd;
-    if (sd != 0) return hull(ip_eval(f.p, pt(T.lo)), ip_eval(f.p, pt(T.hi)));
+    if (sd != 0) return hull(fv(f, pt(T.lo)), fv(f, pt(T.hi)));
     const double m = 0.5 * (T.lo + T.hi);
-    const Iv mv = add(ip_eval(f.p, pt(m)), mul(d, sub(T, pt(m))));
-    const Iv nv = ip_eval(f.p, T);
+    const Iv mv = add(fv(f, pt(m)), mul(d, sub(T, pt(m))));
+    const Iv nv = fv(f, T);
     return {std::max(mv.lo, nv.lo), std::min(mv.hi, nv.hi)};
   }
 
@@ -233,7 +264,7 @@ struct WalkCtx {
     }
     if (nz == 0) return 0;
     if (nz == 1 && zd != 0) {
-      const int sa = sgn(ip_eval(f[zero].p, pt(a))), sb = sgn(ip_eval(f[zero].p, pt(b)));
+      const int sa = sgn(fv(f[zero], pt(a))), sb = sgn(fv(f[zero], pt(b)));
       if (sa != 0 && sb != 0) {
         if (sa == sb) return 0;  // monotone without a sign change
         k = zero, lo = a, hi = b;
@@ -241,7 +272,19 @@ struct WalkCtx {
       }
     }
     if (depth > 200 || !(b - a > 1e-15 * std::max(1.0, std::fabs(a) + std::fabs(b)))) return -1;
-    const double m = 0.5 * (a + b);
+    // Split where every function has a certain sign when possible: with interval coefficients
+    // (a box of third fingers) a root is only known to lie in a zone of some width, and a split
+    // point inside that zone would leave both halves without certain end signs.
+    double m = 0.5 * (a + b);
+    for (double frac : {0.5, 0.375, 0.625, 0.25, 0.75, 0.125, 0.875}) {
+      const double x = a + frac * (b - a);
+      bool certain = true;
+      for (int i = 0; i < 3 && certain; ++i) certain = sgn(fv(f[i], pt(x))) != 0;
+      if (certain) {
+        m = x;
+        break;
+      }
+    }
     if (!(m > a && m < b)) return -1;
     if (dir > 0) {
       const int r = search(f, a, m, dir, depth + 1, k, lo, hi);
@@ -380,10 +423,10 @@ struct WalkCtx {
         if (r < 0) return -1;
         if (r > 0) {
           // narrow the bracket of the (certified monotone) crossing function by bisection
-          const int sl = sgn(ip_eval(f[k].p, pt(elo)));
+          const int sl = sgn(fv(f[k], pt(elo)));
           for (int it = 0; it < 80 && ehi - elo > 1e-13 * std::max(1.0, std::fabs(elo)); ++it) {
             const double mid = 0.5 * (elo + ehi);
-            const int sm = sgn(ip_eval(f[k].p, pt(mid)));
+            const int sm = sgn(fv(f[k], pt(mid)));
             if (sm == 0) break;
             (sm == sl ? elo : ehi) = mid;
           }
@@ -435,9 +478,9 @@ struct WalkCtx {
         line(iv, span, f);
         // the new edge's g and its far vertex must not vanish in the bracket
         const Iv B{elo, ehi};
-        if (sgn(ip_eval(f[0].p, B)) == 0) return -1;
-        if (sgn(ip_eval(f[k == 1 ? 1 : 2].p, B)) == 0) return -1;
-        if (sgn(ip_eval(f[k == 1 ? 2 : 1].p, pt(dir > 0 ? ehi : elo))) == 0) return -1;
+        if (sgn(fv(f[0], B)) == 0) return -1;
+        if (sgn(fv(f[k == 1 ? 1 : 2], B)) == 0) return -1;
+        if (sgn(fv(f[k == 1 ? 2 : 1], pt(dir > 0 ? ehi : elo))) == 0) return -1;
         cur = dir > 0 ? ehi : elo;
       }
       if (last) return 1;  // full turn without walls
@@ -598,7 +641,10 @@ std::optional<std::size_t> FloatWalker::locate(const Iv& t) const {
   return std::nullopt;
 }
 
-int FloatWalker::decide(const Iv& t, const Iv& cx, const Iv& cy, std::string* why, bool at_pi) const {
+int FloatWalker::decide(const Iv& t, const Iv& cx, const Iv& A, std::string* why, bool at_pi, double shear,
+                        WalkDetail* detail) const {
+  // the box of heights: cy = A + shear cx (used where the correlation does not matter)
+  const Iv cy = shear == 0 ? A : add(A, mul(pt(shear), cx));
   if (!at_pi && !(std::fabs(t.lo) < 1e8 && std::fabs(t.hi) < 1e8)) return 0;
   std::optional<std::size_t> k;
   if (at_pi) {
@@ -610,6 +656,7 @@ int FloatWalker::decide(const Iv& t, const Iv& cx, const Iv& cy, std::string* wh
     k = locate(t);
   }
   if (!k) return 0;
+  if (detail) detail->interval = static_cast<long>(*k);
   const IntervalData& D = ivs_[*k];
   if (!D.defined) return 0;  // the exact path reports this (bad_parameter)
   // status of c at t (CagingSolver::Impl::status_exact)
@@ -619,43 +666,55 @@ int FloatWalker::decide(const Iv& t, const Iv& cx, const Iv& cy, std::string* wh
     return x;
   };
   // at α = π every polynomial is read off its nominal leading coefficient (t -> ∞, W2 ~ t^4)
-  auto at = [&](const Poly& q) { return at_pi ? q.a.back() : ip_eval(P(q), t); };
-  const Iv W2 = at_pi ? pt(1) : ip_eval(w2_ip(), t);
+  // For a box of orientations (t.lo < t.hi) the naive Horner enclosure is intersected with the
+  // centred form p(m) + p'(t) (t - m), which is much tighter on a short t-range.
+  const bool box_t = !at_pi && t.lo < t.hi;
+  const double tmid = 0.5 * (t.lo + t.hi);
+  auto ev = [&](const IP& p) {
+    Iv r = ip_eval(p, t);
+    if (box_t) {
+      const Iv c = add(ip_eval(p, pt(tmid)), mul(ip_eval(ip_deriv(p), t), sub(t, pt(tmid))));
+      r = {std::max(r.lo, c.lo), std::min(r.hi, c.hi)};
+    }
+    return r;
+  };
+  auto at = [&](const Poly& q) { return at_pi ? q.a.back() : ev(P(q)); };
+  const Iv W2 = at_pi ? pt(1) : ev(w2_ip());
+  // The upper chain is x-monotone: when the leftward edge j certainly has its right end right
+  // of c and its left end left of c, it is THE edge of the upper chain over c_x, and c is above
+  // P[α] iff it is on the outer side of j's line; other vertices' columns and other edges' lines
+  // do not matter then (c is certainly outside P). Only when no such edge exists is "c inside
+  // P[α]" (every g certainly > 0) the other certain status.
   long span = -1;
   bool all_in = true;
   std::vector<int> f(n_);
-  for (std::size_t v = 0; v < n_; ++v) {
-    f[v] = sgn(sub(at(D.vx[v]), mul(cx, W2)));
-    if (f[v] == 0) return 0;  // c's column passes through a vertex (near)
-  }
+  for (std::size_t v = 0; v < n_; ++v) f[v] = sgn(sub(at(D.vx[v]), mul(cx, W2)));
   for (std::size_t j = 0; j < n_; ++j) {
     const std::size_t kk = (j + 1) % n_;
     const Iv nx = at(D.nx[j]), ny = at(D.ny[j]);
-    const Iv g = sub(mul(nx, sub(mul(cy, W2), at(D.vy[j]))), mul(ny, sub(mul(cx, W2), at(D.vx[j]))));
+    const Iv g = add(add(mul(nx, sub(mul(A, W2), at(D.vy[j]))), mul(sub(mul(pt(shear), nx), ny), mul(cx, W2))),
+                     mul(ny, at(D.vx[j])));
     const int sg = sgn(g);
-    if (sg == 0) return 0;
-    if (sg < 0) all_in = false;
+    if (sg <= 0) all_in = false;
     if (D.leftward[j] && f[kk] < 0 && f[j] > 0 && sg < 0) span = static_cast<long>(j);
   }
-  if (all_in) {
+  if (span < 0 && all_in) {
     if (why) *why = "c inside P[alpha]";
+    if (detail) detail->inside = true;
     return -1;
   }
-  if (span < 0) return 0;  // not vertically above: the exact path names it
+  if (span < 0) return 0;  // not vertically above, or not certain: the exact path names it
+  if (detail) detail->span = span;
   if (!D.triangular[span]) {
     if (why) *why = "not enclosing (triangular border)";
     return -1;
   }
   WalkCtx ctx{*this, cx, cy, {}, {}};
-  // equilibrium walls exactly at alpha: only when c_x(alpha) = x is certainly false
-  {
-    const Iv r2 = sqr(t), w = add(pt(1), r2);
-    const Iv cs = at_pi ? pt(-1) : div(sub(pt(1), r2), w), sn = at_pi ? pt(0) : div(mul(pt(2), t), w);
-    for (const auto& cv : curves_)
-      if (sgn(sub(add(cv.bx, sub(mul(cs, cv.wx), mul(sn, cv.wy))), cx)) == 0) return 0;
-  }
+  ctx.A = A;
+  ctx.s = shear;
   // roots of c_x(t) = x on every equilibrium circle: A cos + B sin + C = 0, A = wx, B = -wy,
   // C = bx - x; (C - A) t^2 + 2 B t + (A + C) = 0, discriminant/4 = r^2 - (x - bx)^2.
+  std::vector<char> relevant(curves_.size(), 0);
   for (std::size_t ci = 0; ci < curves_.size(); ++ci) {
     const auto& cv = curves_[ci];
     const Iv C = sub(cv.bx, cx);
@@ -668,7 +727,22 @@ int FloatWalker::decide(const Iv& t, const Iv& cx, const Iv& cy, std::string* wh
     const Iv sq = sqrt_iv(disc);
     for (const Iv& root : {div(sub(neg(B), sq), a), div(add(neg(B), sq), a)}) {
       if (!std::isfinite(root.lo) || !std::isfinite(root.hi)) return 0;
-      ctx.eq.push_back({ci, root, ctx.in_piece(cv, root)});
+      const int ip = ctx.in_piece(cv, root);
+      ctx.eq.push_back({ci, root, ip});
+      if (ip != 0) relevant[ci] = 1;
+    }
+  }
+  // equilibrium walls exactly at alpha: only when c_x(alpha) = x is certainly false (a curve
+  // whose roots are certainly outside all its pieces has no wall anywhere: not needed there;
+  // for a box of orientations this is what lets a root curve t_e(x) of an irrelevant circle
+  // cross the box)
+  {
+    const Iv r2 = sqr(t), w = add(pt(1), r2);
+    const Iv cs = at_pi ? pt(-1) : div(sub(pt(1), r2), w), sn = at_pi ? pt(0) : div(mul(pt(2), t), w);
+    for (std::size_t ci = 0; ci < curves_.size(); ++ci) {
+      if (!relevant[ci]) continue;
+      const auto& cv = curves_[ci];
+      if (sgn(sub(add(cv.bx, sub(mul(cs, cv.wx), mul(sn, cv.wy))), cx)) == 0) return 0;
     }
   }
   // the segment of t
@@ -684,13 +758,96 @@ int FloatWalker::decide(const Iv& t, const Iv& cx, const Iv& cy, std::string* wh
     if (above_lo && below_hi) s0 = s;
   }
   if (s0 == segs_.size()) return 0;
+  // c ∈ C(α) iff both directions are blocked (Lemma 7.4.2): one certain wall already decides
+  // "not caging", whatever the other direction would do.
   const int up = ctx.walk(+1, s0, t, at_pi, static_cast<std::size_t>(span));
-  if (up < 0) return 0;
-  const std::string wu = ctx.why;
+  const std::string wu = up < 0 ? std::string("undecided") : ctx.why;
+  if (up == 0) {
+    if (why) *why = "increasing: " + wu;
+    return -1;
+  }
+  ctx.why.clear();
   const int dn2 = ctx.walk(-1, s0, t, at_pi, static_cast<std::size_t>(span));
-  if (dn2 < 0) return 0;
+  if (dn2 == 0) {
+    if (why) *why = "decreasing: " + ctx.why;
+    return -1;
+  }
+  if (up < 0 || dn2 < 0) return 0;
   if (why) *why = "increasing: " + (up ? std::string("blocked") : wu) + "; decreasing: " + (dn2 ? std::string("blocked") : ctx.why);
   return (up > 0 && dn2 > 0) ? 1 : -1;
+}
+
+FloatWalker::SegmentInfo FloatWalker::segment(std::size_t s) const {
+  SegmentInfo out;
+  out.interval = segs_[s].interval;
+  out.lo_infinite = segs_[s].lo.infinite;
+  out.hi_infinite = segs_[s].hi.infinite;
+  out.lo = segs_[s].lo.t;
+  out.hi = segs_[s].hi.t;
+  return out;
+}
+
+namespace {
+double mid_eval(const std::vector<Iv>& a, double t) {
+  double r = 0;
+  for (std::size_t i = a.size(); i-- > 0;) r = r * t + 0.5 * (a[i].lo + a[i].hi);
+  return r;
+}
+}  // namespace
+
+void FloatWalker::vertex_at(std::size_t k, std::size_t v, double t, double& x, double& y) const {
+  const auto& D = ivs_[k];
+  const double w = (1 + t * t) * (1 + t * t);
+  x = mid_eval(D.vx[v].a, t) / w;
+  y = mid_eval(D.vy[v].a, t) / w;
+}
+
+bool FloatWalker::chain_edge_at(std::size_t k, double t, double x, std::size_t& j) const {
+  const auto& D = ivs_[k];
+  if (!D.defined) return false;
+  for (std::size_t e = 0; e < n_; ++e) {
+    if (!D.leftward[e]) continue;
+    double xr, yr, xl, yl;
+    vertex_at(k, e, t, xr, yr);
+    vertex_at(k, (e + 1) % n_, t, xl, yl);
+    if (xl <= x && x <= xr) {
+      j = e;
+      return true;
+    }
+  }
+  return false;
+}
+
+bool FloatWalker::certainly_spans(std::size_t k, std::size_t j, const Iv& t, const Iv& x) const {
+  const auto& D = ivs_[k];
+  if (!D.defined || j >= n_ || !D.leftward[j]) return false;
+  auto P = [](const Poly& q) {
+    IP r;
+    for (const auto& c : q.a) r.a.push_back(c);
+    return r;
+  };
+  const Iv W2 = ip_eval(w2_ip(), t);
+  const Iv fr = sub(ip_eval(P(D.vx[j]), t), mul(x, W2));
+  const Iv fl = sub(ip_eval(P(D.vx[(j + 1) % n_]), t), mul(x, W2));
+  return sgn(fr) > 0 && sgn(fl) < 0;
+}
+
+bool FloatWalker::certainly_above_edge(std::size_t k, std::size_t j, const Iv& t, const Iv& cx, const Iv& A,
+                                       double shear) const {
+  const auto& D = ivs_[k];
+  if (!D.defined || j >= n_) return false;
+  auto P = [](const Poly& q) {
+    IP x;
+    for (const auto& c : q.a) x.a.push_back(c);
+    return x;
+  };
+  auto at = [&](const Poly& q) { return ip_eval(P(q), t); };
+  const Iv W2 = ip_eval(w2_ip(), t);
+  const Iv nx = at(D.nx[j]), ny = at(D.ny[j]);
+  // decide()'s g_j: < 0 is the outer side of edge j (c above an upper-chain edge)
+  const Iv g = add(add(mul(nx, sub(mul(A, W2), at(D.vy[j]))), mul(sub(mul(pt(shear), nx), ny), mul(cx, W2))),
+                   mul(ny, at(D.vx[j])));
+  return sgn(g) < 0;
 }
 
 }  // namespace cagekit::convex::detail

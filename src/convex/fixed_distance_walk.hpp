@@ -21,6 +21,13 @@ struct Iv {
   double lo = 0, hi = 0;
 };
 
+/// What decide() saw at the start orientation (filled when it got that far).
+struct WalkDetail {
+  long span = -1;       // the upper-chain edge of P[α] below c (the same for every point of the box)
+  bool inside = false;  // the -1 verdict is "c inside P[α]" (not a walk verdict: Lemma 6.2.10 does not apply)
+  long interval = -1;   // the canonical interval located for t
+};
+
 class FloatWalker {
  public:
   FloatWalker(const CanonicalSpace& space, const std::vector<EquilibriumCurve>& curves);
@@ -29,7 +36,36 @@ class FloatWalker {
   /// third finger in the thesis frame. +1 caging, -1 not caging (both certified to equal
   /// CagingSolver::decide_canonical), 0 undecided (the caller runs the exact walk).
   /// at_pi: α = π exactly (t = ∞; `t` is then ignored).
-  int decide(const Iv& t, const Iv& cx, const Iv& cy, std::string* why = nullptr, bool at_pi = false) const;
+  /// The arguments are enclosures: a certain verdict holds for EVERY point of the box
+  /// t × cx × cy (every step only uses signs that are certain on the enclosures), which is what
+  /// the certified subdivision (fixed_distance_tree.hpp) relies on. `shear` s: the third finger's
+  /// height is cy + s * cx (a sheared box: c's height measured from a line of slope s, so that a
+  /// box along an edge of slope ~s stays thin; s = 0 is the plain box).
+  int decide(const Iv& t, const Iv& cx, const Iv& cy, std::string* why = nullptr, bool at_pi = false,
+             double shear = 0, WalkDetail* detail = nullptr) const;
+
+  // ---- helpers for the certified subdivision (doubles: they only choose cells, never decide) ----
+  struct SegmentInfo {
+    std::size_t interval = 0;
+    bool lo_infinite = false, hi_infinite = false;
+    Iv lo, hi;  // enclosures of the finite end events
+  };
+  std::size_t segment_count() const { return segs_.size(); }
+  SegmentInfo segment(std::size_t s) const;
+  bool interval_defined(std::size_t k) const { return ivs_[k].defined; }
+  std::size_t vertex_count() const { return n_; }
+  /// Vertex v of P[θ] (canonical placement, thesis frame) at t in interval k (doubles, approximate).
+  void vertex_at(std::size_t k, std::size_t v, double t, double& x, double& y) const;
+  /// The upper-chain edge j of P[θ] over x at t (approximate): false when x is outside P[θ]'s x-range.
+  bool chain_edge_at(std::size_t k, double t, double x, std::size_t& j) const;
+  /// Is c certainly strictly above the line of edge j of P[θ] for every point of the box (t in
+  /// interval k)? The height is cy + shear * cx as in decide().
+  /// Is edge j of P[θ] (interval k) certainly THE upper-chain edge over every x in `x` for every
+  /// t in `t` (leftward, right end certainly right of x, left end certainly left of x)?
+  bool certainly_spans(std::size_t k, std::size_t j, const Iv& t, const Iv& x) const;
+  bool edge_triangular(std::size_t k, std::size_t j) const { return ivs_[k].triangular[j] != 0; }
+  bool edge_upper(std::size_t k, std::size_t j) const { return ivs_[k].leftward[j] != 0; }
+  bool certainly_above_edge(std::size_t k, std::size_t j, const Iv& t, const Iv& cx, const Iv& cy, double shear) const;
 
   std::size_t interval_count() const { return ivs_.size(); }
   /// Locates t among the events by binary search: the interval index, or nullopt when t is not

@@ -399,7 +399,7 @@ TEST(FixedDistance, FileRoundTripAndValidation) {
     rejects(k.dump(), what, P);
   };
   mutate([](nlohmann::json& k) { k["format"] = "something-else"; }, "format");
-  mutate([](nlohmann::json& k) { k["version"] = 2; }, "version");
+  mutate([](nlohmann::json& k) { k["version"] = 3; }, "version");
   mutate([](nlohmann::json& k) { k.erase("version"); }, "no version");
   mutate([](nlohmann::json& k) { k["d"] = 1.5; }, "d vs d_exact");
   mutate([](nlohmann::json& k) { k["d"] = 1.5; k["d_exact"] = "3/2"; }, "other d");

@@ -682,7 +682,7 @@ TEST(FixedDistanceReview, LoaderRefusesHostileFiles) {
     fn(j);
     bad.push_back({what, j.dump()});
   };
-  mut("version 2", [](auto& j) { j["version"] = 2; });
+  mut("version 3", [](auto& j) { j["version"] = 3; });
   mut("version string", [](auto& j) { j["version"] = "1"; });
   mut("version float", [](auto& j) { j["version"] = 1.5; });
   mut("version huge", [](auto& j) { j["version"] = 18446744073709551615ull; });

@@ -42,6 +42,16 @@ namespace cagekit::convex {
 
 struct FixedDistanceOptions {
   bool filters = true;  // the certified filters and the interval walk (off: every query runs the exact walk)
+  /// The certified subdivision of canonical space (θ, c_x) (docs/convex.md, "Certified
+  /// subdivision"): built at preprocessing (breadth first up to `tree_max_nodes`), answers a
+  /// query after the filters in O(depth) when its cell is certified, otherwise the query runs
+  /// the version-1 path (interval θ-walk, exact walk). Off by default: at the node budgets that
+  /// build in seconds it answers only a few per cent of the queries (docs/performance.md).
+  /// Needs `filters`. load(): a stored subdivision is verified and used when this is on.
+  bool tree = false;
+  double tree_tolerance = 1e-2;           // wanted certified gap around K per cell, relative to P's size
+  int tree_max_depth = 20;                // per canonical segment
+  std::size_t tree_max_nodes = 1u << 16;  // all segments together
 };
 
 enum class FixedDistanceVerdict {
@@ -70,6 +80,13 @@ struct FixedDistanceAnswer {
 /// Counters of one structure (reports; not thread-safe to read while querying concurrently).
 struct FixedDistanceStats {
   std::size_t queries = 0, filtered = 0, walked = 0, exact = 0, not_applicable = 0;  // walked: interval θ-walk
+  std::size_t tree = 0;  // answered by the certified subdivision
+};
+
+/// Size of the certified subdivision (0 nodes: none).
+struct FixedDistanceTreeInfo {
+  std::size_t nodes = 0, certified = 0, roots = 0, walker_calls = 0;
+  double build_seconds = 0;  // build or, after load, re-verification
 };
 
 /// The preprocessed structure for (P, d). P convex (InputError bad_parameter otherwise), d > 0
@@ -103,15 +120,20 @@ class FixedDistanceStructure {
   FixedDistanceAnswer query(const Point2& a, const Point2& b, const Point2& c) const;
 
   const FixedDistanceStats& stats() const;
+  FixedDistanceTreeInfo tree_info() const;
   void reset_stats() const;
 
-  /// Writes the structure as JSON (format "cagekit-fixed-distance", version 1; docs/formats.md).
+  /// Writes the structure as JSON (format "cagekit-fixed-distance", version 2 with the
+  /// certified subdivision; docs/formats.md).
   void save(std::ostream& out) const;
   /// Reads a structure written by save() for `polygon`: the format name and version, the
   /// polygon (must equal `polygon` exactly, vertex by vertex), d, and the sizes and sortedness of
   /// the tables are validated; the exact data are rebuilt from (polygon, d) and the stored
-  /// tables must equal the rebuilt ones. Any mismatch or malformed input: InputError
-  /// (parse_error or bad_parameter) with a message naming it.
+  /// tables must equal the rebuilt ones. The stored subdivision (version 2) is not trusted:
+  /// its shape and EVERY certificate are re-checked by the interval θ-walk on the cell, so a
+  /// hostile file can make loading fail but never a verdict wrong. A version-1 file (no
+  /// subdivision) is accepted; loading never builds a subdivision. Any mismatch or
+  /// malformed input: InputError (parse_error or bad_parameter) with a message naming it.
   static FixedDistanceStructure load(std::istream& in, const Polygon& polygon,
                                      const FixedDistanceOptions& options = {});
 
