@@ -17,6 +17,7 @@
 #include "cagekit/convex/caging_curve.hpp"
 #include "cagekit/convex/fixed_distance.hpp"
 #include "cagekit/three_finger/placement.hpp"
+#include "../src/convex/fixed_distance_tree.hpp"
 #include "convex/fixed_distance_support.hpp"
 #include "support/test_support.hpp"
 
@@ -199,6 +200,66 @@ void gdelta_set(benchmark::State& st, bool near) {
 void BM_GDeltaRandom(benchmark::State& st) { gdelta_set(st, false); }
 void BM_GDeltaNear(benchmark::State& st) { gdelta_set(st, true); }
 
+// The certified subdivision alone, on canonical placements with a uniformly random orientation
+// (the placements above have only the 8 base directions of the generators): c at a random x over
+// P[θ] and a random height up to 0.05 of P's size above ∂P[θ]. Counters: the fraction the tree
+// answers, and how many of those answers the exact decide_canonical confirms (all of them).
+void BM_TreeCanonical(benchmark::State& st) {
+  const Scene& s = scene(static_cast<std::size_t>(st.range(0)));
+  const auto curves = two_finger_equilibrium_curves(s.solver->space(), EquilibriumOptions{true});
+  const detail::FloatWalker W(s.solver->space(), curves);
+  double xmin = 1e300, xmax = -1e300, ymin = 1e300, ymax = -1e300;
+  for (const auto& v : s.P.vertices())
+    xmin = std::min(xmin, v.x), xmax = std::max(xmax, v.x), ymin = std::min(ymin, v.y), ymax = std::max(ymax, v.y);
+  const double size = std::max(xmax - xmin, ymax - ymin);
+  detail::CertifiedTree T = detail::CertifiedTree::build(W, size, detail::TreeOptions{});
+  struct Q {
+    std::size_t k;
+    double t, x, y;
+  };
+  std::vector<Q> qs;
+  std::mt19937_64 rng(77 + s.P.size());
+  std::uniform_real_distribution<double> U(0, 1);
+  for (int i = 0; i < 20000 && qs.size() < 2000; ++i) {
+    const double t = std::tan((U(rng) - 0.5) * 3.14159265358979);
+    const auto k = W.locate({t, t});
+    if (!k || !W.interval_defined(*k)) continue;
+    double lo = 1e300, hi = -1e300;
+    for (std::size_t v = 0; v < W.vertex_count(); ++v) {
+      double x, y;
+      W.vertex_at(*k, v, t, x, y);
+      lo = std::min(lo, x), hi = std::max(hi, x);
+    }
+    const double x = lo + (hi - lo) * U(rng);
+    std::size_t j;
+    if (!W.chain_edge_at(*k, t, x, j)) continue;
+    double xr, yr, xl, yl;
+    W.vertex_at(*k, j, t, xr, yr);
+    W.vertex_at(*k, (j + 1) % W.vertex_count(), t, xl, yl);
+    qs.push_back({*k, t, x, yl + (x - xl) * (yr - yl) / (xr - xl) + 0.05 * size * U(rng)});
+  }
+  std::size_t answered = 0, confirmed = 0, caging = 0;
+  for (const auto& q : qs) {
+    const int a = T.query(W, q.k, {q.t, q.t}, {q.x, q.x}, {q.y, q.y});
+    if (a == 0) continue;
+    ++answered;
+    caging += a > 0;
+    const auto r = s.solver->decide_canonical(Orientation::from_t(Exact(q.t)), ExactPoint2{Exact(q.x), Exact(q.y)});
+    confirmed += (a > 0) == (r.verdict == CageVerdict::caging) && r.verdict != CageVerdict::boundary;
+  }
+  std::size_t i = 0;
+  for (auto _ : st) {
+    const auto& q = qs[i];
+    benchmark::DoNotOptimize(T.query(W, q.k, {q.t, q.t}, {q.x, q.x}, {q.y, q.y}));
+    i = (i + 1) % qs.size();
+  }
+  st.counters["placements"] = static_cast<double>(qs.size());
+  st.counters["tree_fraction"] = static_cast<double>(answered) / static_cast<double>(std::max<std::size_t>(qs.size(), 1));
+  st.counters["tree_caging"] = static_cast<double>(caging);
+  st.counters["confirmed"] = static_cast<double>(confirmed);
+  st.counters["tree_nodes"] = static_cast<double>(T.nodes.size());
+}
+
 #define SIZES ->Arg(8)->Arg(16)->Arg(32)->Arg(64)->Arg(128)->Unit(benchmark::kMicrosecond)->MeasureProcessCPUTime()
 BENCHMARK(BM_Preprocess) SIZES->Iterations(1);
 BENCHMARK(BM_PreprocessOld) SIZES->Iterations(1);
@@ -206,6 +267,7 @@ BENCHMARK(BM_StructureRandom) SIZES;
 BENCHMARK(BM_OldStructureRandom) SIZES;
 BENCHMARK(BM_StructureNear) SIZES;
 BENCHMARK(BM_OldStructureNear) SIZES;
+BENCHMARK(BM_TreeCanonical) SIZES;
 BENCHMARK(BM_DirectRandom) SIZES;
 BENCHMARK(BM_DirectNear) SIZES;
 BENCHMARK(BM_GDeltaRandom) SIZES;

@@ -180,14 +180,17 @@ struct Fn {
   // of q at t, not each coefficient (the dependency problem: q(t) is small where it matters)
   IP p0, dp0, q, dq;
   Iv x{0, 0};
+  bool wide = false;  // x is a box, not a rounding enclosure: use the split form (slower)
 };
 // value and derivative of a walk function over t
 inline Iv fv(const Fn& f, const Iv& t) {
+  if (!f.wide) return ip_eval(f.p, t);
   const Iv a = ip_eval(f.p0, t), b = add(a, mul(f.x, ip_eval(f.q, t)));
   const Iv c = ip_eval(f.p, t);
   return {std::max(b.lo, c.lo), std::min(b.hi, c.hi)};  // both enclose the exact range
 }
 inline Iv fd(const Fn& f, const Iv& t) {
+  if (!f.wide) return ip_eval(f.dp, t);
   const Iv a = ip_eval(f.dp0, t), b = add(a, mul(f.x, ip_eval(f.dq, t)));
   const Iv c = ip_eval(f.dp, t);
   return {std::max(b.lo, c.lo), std::min(b.hi, c.hi)};
@@ -224,15 +227,20 @@ struct WalkCtx {
     const IP a1 = ip_add(ip_scale(w2, A), ip_scale(P(D.vy[j]), pt(-1)));
     const IP sn = ip_add(ip_scale(nx, pt(s)), ip_scale(ny, pt(-1)));
     f[0].p = ip_add(ip_add(ip_mul(nx, a1), ip_mul(sn, cxw)), ip_mul(ny, P(D.vx[j])));
-    f[0].p0 = ip_add(ip_mul(nx, a1), ip_mul(ny, P(D.vx[j])));
-    f[0].q = ip_mul(sn, w2);
     f[1].p = ip_add(P(D.vx[k]), ip_scale(cxw, pt(-1)));  // left end vertex
-    f[1].p0 = P(D.vx[k]);
     f[2].p = ip_add(P(D.vx[j]), ip_scale(cxw, pt(-1)));  // right end vertex
-    f[2].p0 = P(D.vx[j]);
-    f[1].q = f[2].q = ip_scale(w2, pt(-1));
+    const bool wide = cx.hi - cx.lo > 1e-9 * (1 + std::fabs(cx.lo));
+    if (wide) {
+      f[0].p0 = ip_add(ip_mul(nx, a1), ip_mul(ny, P(D.vx[j])));
+      f[0].q = ip_mul(sn, w2);
+      f[1].p0 = P(D.vx[k]);
+      f[2].p0 = P(D.vx[j]);
+      f[1].q = f[2].q = ip_scale(w2, pt(-1));
+    }
     for (int i = 0; i < 3; ++i) {
       f[i].dp = ip_deriv(f[i].p);
+      f[i].wide = wide;
+      if (!wide) continue;
       f[i].dp0 = ip_deriv(f[i].p0);
       f[i].dq = ip_deriv(f[i].q);
       f[i].x = cx;
@@ -276,6 +284,7 @@ struct WalkCtx {
     // (a box of third fingers) a root is only known to lie in a zone of some width, and a split
     // point inside that zone would leave both halves without certain end signs.
     double m = 0.5 * (a + b);
+    if (f[0].wide)
     for (double frac : {0.5, 0.375, 0.625, 0.25, 0.75, 0.125, 0.875}) {
       const double x = a + frac * (b - a);
       bool certain = true;
