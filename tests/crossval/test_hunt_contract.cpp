@@ -182,7 +182,7 @@ TEST(HuntContract, BadStructureFilesAreRefusedWithExitTwo) {
       {"truncated", test::temp_file(text.substr(0, text.size() / 2), ".cks.json"), {}, file},
       {"empty", test::temp_file("", ".cks.json"), {}, file},
       {"a JSON array", test::temp_file("[1, 2]", ".cks.json"), {}, file},
-      {"version 2", with([](nlohmann::json& k) { k["version"] = 2; }), {}, file},
+      {"version 3", with([](nlohmann::json& k) { k["version"] = 3; }), {}, file},
       {"format", with([](nlohmann::json& k) { k["format"] = "other"; }), {}, file},
       {"d changed", with([](nlohmann::json& k) { k["d"] = 4; }), {}, file},
       {"d negative", with([](nlohmann::json& k) { k["d"] = -5; k["d_exact"] = "-5"; }), {}, file},
