@@ -117,9 +117,77 @@ ZPoly to_z(const Poly& p) {
   zprimitive(z);
   return z;
 }
+// ---------------------------------------------------------------------------------------
+// Floating-point interval filter (docs/numeric-model.md, "Convex caging curve filters"). Every
+// operation rounds to nearest (-ffp-contract=off, default rounding mode), so its error is at
+// most half an ulp of the result, also for subnormal results; widening each bound by one ulp
+// outwards (nextafter) therefore keeps a true enclosure. mpz_get_d / mpq_get_d truncate towards
+// zero (error below one ulp of the result), so a converted input is enclosed by widening it one
+// ulp both ways. Any non-finite bound (overflow, inf * 0) makes the filter refuse: the caller
+// then runs the exact computation. Only enclosures that exclude 0 (or are disjoint) decide.
+struct DI {
+  double lo = 0, hi = 0;
+};
+inline double dn(double x) { return std::nextafter(x, -std::numeric_limits<double>::infinity()); }
+inline double upw(double x) { return std::nextafter(x, std::numeric_limits<double>::infinity()); }
+inline bool finite(const DI& a) { return std::isfinite(a.lo) && std::isfinite(a.hi); }
+inline DI di_of(const mpz_class& z) {
+  if (mpz_fits_slong_p(z.get_mpz_t())) {
+    const long v = z.get_si();
+    if (v >= -(1L << 53) && v <= (1L << 53)) return {static_cast<double>(v), static_cast<double>(v)};
+  }
+  const double v = mpz_get_d(z.get_mpz_t());
+  if (!std::isfinite(v)) return {v, v};
+  return {dn(v), upw(v)};
+}
+inline DI di_of(const Exact& q) {
+  const double v = mpq_get_d(q.get_mpq_t());
+  if (std::isfinite(v) && mpz_cmp_ui(q.get_den_mpz_t(), 1) == 0 && std::fabs(v) <= 9007199254740992.0 &&
+      mpz_fits_slong_p(q.get_num_mpz_t()))
+    return {v, v};
+  if (!std::isfinite(v)) return {v, v};
+  return {dn(v), upw(v)};
+}
+inline DI di_add(const DI& a, const DI& b) { return {dn(a.lo + b.lo), upw(a.hi + b.hi)}; }
+inline DI di_mul(const DI& a, const DI& b) {
+  if (a.lo == a.hi && b.lo == b.hi) {
+    const double p = a.lo * b.lo;
+    if (a.lo == 0 || b.lo == 0) return {0, 0};
+    return {dn(p), upw(p)};
+  }
+  const double p1 = a.lo * b.lo, p2 = a.lo * b.hi, p3 = a.hi * b.lo, p4 = a.hi * b.hi;
+  return {dn(std::min(std::min(p1, p2), std::min(p3, p4))), upw(std::max(std::max(p1, p2), std::max(p3, p4)))};
+}
+// An enclosure of p over t (interval Horner); false when a bound is not finite.
+bool di_eval(const ZPoly& p, const DI& t, DI& out) {
+  if (!finite(t)) return false;
+  if (p.empty()) {
+    out = {0, 0};
+    return true;
+  }
+  DI v = di_of(p.back());
+  if (!finite(v)) return false;
+  for (std::size_t i = p.size() - 1; i-- > 0;) {
+    const DI c = di_of(p[i]);
+    v = di_add(di_mul(v, t), c);
+    if (!finite(v)) return false;
+  }
+  out = v;
+  return true;
+}
+// The filtered sign of p at t: +1/-1 when the enclosure excludes 0, 0 when undecided.
+int di_sign(const ZPoly& p, const Exact& t) {
+  DI v;
+  if (!di_eval(p, di_of(t), v)) return 0;
+  if (v.lo > 0) return 1;
+  if (v.hi < 0) return -1;
+  return 0;
+}
+
 // sign of p(a/b), b > 0: sum p_i a^i b^(n-i)
 int zsign(const ZPoly& p, const Exact& t) {
   if (p.empty()) return 0;
+  if (const int f = di_sign(p, t); f != 0) return f;
   const mpz_class& a = t.get_num();
   const mpz_class& b = t.get_den();
   mpz_class v = p.back(), bp = 1;
@@ -150,8 +218,9 @@ ZPoly zprem(ZPoly a, const ZPoly& b) {
       else a[i + shift] += la * b[i];
     }
     ztrim(a);
-    zprimitive(a);
   }
+  // the content is removed once at the end (a positive factor: signs are kept)
+  zprimitive(a);
   return a;
 }
 ZPoly zgcd(ZPoly a, ZPoly b) {
@@ -244,10 +313,75 @@ std::pair<std::shared_ptr<const ZPoly>, std::shared_ptr<const Sturm>> prepare(co
   return {std::make_shared<const ZPoly>(z), st};
 }
 
+// Filtered isolation (docs/numeric-model.md, "Convex caging curve filters"): adaptive
+// subdivision of (lo, hi) at doubles; a piece is settled when the interval enclosure of z over
+// it excludes 0 (no root), or when the enclosure of z' excludes 0 (z monotone there) and the
+// certified signs of z at the piece's ends decide: equal, no root; opposite, exactly one
+// (simple) root, whose isolating interval is the piece. Every piece is settled or the filter
+// refuses (a root at an end, a multiple or very close roots, overflow, the budget) and the
+// exact Sturm isolation runs instead. The roots' polynomial is z itself (not its squarefree
+// part): each returned root is simple in its interval, which is all that refinement needs.
+bool isolate_filtered(const ZPoly& z, const Exact& lo, const Exact& hi, std::vector<Root>& out) {
+  const DI L = di_of(lo), H = di_of(hi);
+  if (!finite(L) || !finite(H) || !(L.hi < H.lo)) return false;
+  const ZPoly dz = zderiv(z);
+  auto P = std::make_shared<const ZPoly>(z);
+  struct Piece {
+    double a, b;
+    bool a_lo, b_hi;  // the end is the exact lo / hi (enclosed by L / H)
+  };
+  auto sign_at = [&](const DI& x) {
+    DI v;
+    if (!di_eval(z, x, v)) return 0;
+    return v.lo > 0 ? 1 : (v.hi < 0 ? -1 : 0);
+  };
+  std::vector<Piece> stack{{L.lo, H.hi, true, true}};
+  std::vector<Root> res;
+  for (int budget = 0; !stack.empty(); ++budget) {
+    if (budget > 400) return false;
+    const Piece pc = stack.back();
+    stack.pop_back();
+    const DI A = pc.a_lo ? L : DI{pc.a, pc.a}, B = pc.b_hi ? H : DI{pc.b, pc.b};
+    const DI X{A.lo, B.hi};
+    DI v;
+    if (!di_eval(z, X, v)) return false;
+    if (v.lo > 0 || v.hi < 0) continue;
+    DI dv;
+    if (di_eval(dz, X, dv) && (dv.lo > 0 || dv.hi < 0)) {
+      const int sa = sign_at(A), sb = sign_at(B);
+      if (sa == 0 || sb == 0) return false;
+      if (sa == sb) continue;
+      Root r;
+      r.p = P;
+      r.lo = pc.a_lo ? lo : Exact(pc.a);
+      r.hi = pc.b_hi ? hi : Exact(pc.b);
+      r.slo = sa;
+      res.push_back(std::move(r));
+      continue;
+    }
+    // split strictly inside (A.hi, B.lo): at 0, geometrically for wide one-signed ranges, else
+    // at the midpoint
+    const double l = A.hi, h = B.lo;
+    double m;
+    if (l < 0 && h > 0) m = 0;
+    else if (l > 0 && h > 8 * l) m = std::sqrt(l) * std::sqrt(h);
+    else if (h < 0 && l < 8 * h) m = -std::sqrt(-l) * std::sqrt(-h);
+    else m = l + (h - l) / 2;
+    if (!(l < m && m < h) || !std::isfinite(m)) return false;
+    stack.push_back({m, pc.b, false, pc.b_hi});
+    stack.push_back({pc.a, m, pc.a_lo, false});
+  }
+  std::sort(res.begin(), res.end(), [](const Root& x, const Root& y) { return x.lo < y.lo; });
+  out = std::move(res);
+  return true;
+}
+
 // Roots of p in the open interval (lo, hi), increasing.
 std::vector<Root> isolate_z(const ZPoly& z, const Exact& lo, const Exact& hi) {
   std::vector<Root> out;
   if (zdeg(z) <= 0) return out;
+  if (isolate_filtered(z, lo, hi, out)) return out;
+  out.clear();
   auto [p, st] = prepare(z);
   struct Job {
     Exact a, b;
@@ -289,10 +423,18 @@ Root exact_root(const Exact& v) {
 // Exact comparison of two roots (refines both).
 int compare_roots(Root& a, Root& b) {
   bool checked_equal = false;
+  int wide = 0;
   for (;;) {
     if (a.exact && b.exact) return cmp(a.lo, b.lo);
     if (a.up() < b.low() || (a.up() == b.low() && !(a.exact && b.exact))) return -1;
     if (b.up() < a.low() || (b.up() == a.low() && !(a.exact && b.exact))) return 1;
+    // the gcd test for equal roots is costly: refine (filtered signs) first while both
+    // intervals are wide; an exact rational root is tested at once
+    if (!checked_equal && !a.exact && !b.exact && ++wide < 32) {
+      a.refine();
+      b.refine();
+      continue;
+    }
     if (!checked_equal) {
       checked_equal = true;
       if (a.exact) {
@@ -381,6 +523,31 @@ struct QD {
   friend QD operator*(const QD& a, const Exact& k) { return {a.X * k, a.Y * k, a.D}; }
   friend QD operator/(const QD& a, const Exact& k) { return {a.X / k, a.Y / k, a.D}; }
   int sign() const { return sign_sqrt1(X, Y, D); }
+};
+
+// The interval filter as a number type (for world_vertices<FI> in the wall test): every
+// result encloses the exact value for every choice of the operands in their enclosures; a
+// division by an enclosure that contains 0 yields a non-finite result (the filter refuses).
+struct FI {
+  DI v;
+  FI() = default;
+  explicit FI(DI x) : v(x) {}
+  bool ok() const { return finite(v); }
+  friend FI operator+(const FI& a, const FI& b) { return FI(di_add(a.v, b.v)); }
+  friend FI operator-(const FI& a, const FI& b) { return FI(di_add(a.v, DI{-b.v.hi, -b.v.lo})); }
+  friend FI operator*(const FI& a, const FI& b) { return FI(di_mul(a.v, b.v)); }
+  friend FI operator/(const FI& a, const FI& b) {
+    if (!(b.v.lo > 0 || b.v.hi < 0) || !a.ok() || !b.ok()) {
+      const double inf = std::numeric_limits<double>::infinity();
+      return FI(DI{-inf, inf});
+    }
+    const double q1 = a.v.lo / b.v.lo, q2 = a.v.lo / b.v.hi, q3 = a.v.hi / b.v.lo, q4 = a.v.hi / b.v.hi;
+    return FI(DI{dn(std::min(std::min(q1, q2), std::min(q3, q4))), upw(std::max(std::max(q1, q2), std::max(q3, q4)))});
+  }
+  friend FI operator+(const FI& a, const Exact& k) { return a + FI(di_of(k)); }
+  friend FI operator-(const FI& a, const Exact& k) { return a - FI(di_of(k)); }
+  friend FI operator*(const FI& a, const Exact& k) { return a * FI(di_of(k)); }
+  friend FI operator/(const FI& a, const Exact& k) { return a / FI(di_of(k)); }
 };
 
 // ---------------------------------------------------------------------------------------
@@ -895,6 +1062,30 @@ struct CagingSolver::Impl {
       rr.p = r.p + r.q * rt, rr.q = 0, rr.D = 0;
       return wall_at(cv, rr, iv, span, c);
     }
+    const std::size_t j = static_cast<std::size_t>(span), k = (j + 1) % n;
+    const std::vector<std::size_t> only{j, k};
+    if (!r.infinite) {
+      // filter (docs/numeric-model.md): the same expressions in interval arithmetic around
+      // t = p + q sqrt(D) (sqrt is correctly rounded: one ulp outwards encloses it)
+      const DI Dd = di_of(r.D);
+      if (finite(Dd) && Dd.lo >= 0) {
+        const FI sq(DI{dn(std::sqrt(Dd.lo)), upw(std::sqrt(Dd.hi))});
+        const FI t = FI(di_of(r.p)) + FI(di_of(r.q)) * sq;
+        const FI t2 = t * t;
+        const FI den = t2 + Exact(1);
+        const FI fcs = (FI(DI{1, 1}) - t2) / den, fsn = (t * Exact(2)) / den;
+        const WorldPts<FI> w = world_vertices<FI>(E, iv.e1, iv.e2, d, fcs, fsn, &only);
+        const FI U = w.y[j] + (FI(di_of(c.x)) - w.x[j]) * (w.y[k] - w.y[j]) / (w.x[k] - w.x[j]);
+        if (U.ok()) {
+          if (U.v.hi <= 0) return cy == 0 ? -1 : 1;
+          if (U.v.lo > 0) {
+            const FI rest = FI(di_of(S)) - U * U;
+            if (rest.ok() && rest.v.lo > 0) return cy == 0 ? -1 : 1;
+            if (rest.ok() && rest.v.hi < 0) return 0;
+          }
+        }
+      }
+    }
     if (r.infinite) {
       cs = QD(Exact(-1), Exact(0), Exact(0));
       sn = QD(Exact(0), Exact(0), Exact(0));
@@ -905,8 +1096,6 @@ struct CagingSolver::Impl {
       cs = (QD(Exact(1), Exact(0), r.D) - t2) / den;
       sn = (t * Exact(2)) / den;
     }
-    const std::size_t j = static_cast<std::size_t>(span), k = (j + 1) % n;
-    const std::vector<std::size_t> only{j, k};
     const WorldPts<QD> w = world_vertices<QD>(E, iv.e1, iv.e2, d, cs, sn, &only);
     const QD U = w.y[j] + (QD(c.x, Exact(0), r.D) - w.x[j]) * (w.y[k] - w.y[j]) / (w.x[k] - w.x[j]);
     bool above;
@@ -1383,6 +1572,24 @@ struct CagingSolver::Impl {
     }
     return false;
   }
+  // Floating-point enclosure of v's height over its parameter interval (the filter of
+  // docs/numeric-model.md); false when it cannot exclude a zero denominator or overflows.
+  static bool fenclose(const Val& v, DI& out) {
+    const DI t = v.t.exact ? di_of(v.t.lo) : DI{di_of(v.t.lo).lo, di_of(v.t.hi).hi};
+    DI num, den;
+    if (!di_eval(v.yd, t, den) || !di_eval(v.yn, t, num)) return false;
+    if (!(den.lo > 0 || den.hi < 0)) return false;
+    const double q1 = num.lo / den.lo, q2 = num.lo / den.hi, q3 = num.hi / den.lo, q4 = num.hi / den.hi;
+    out = {dn(std::min(std::min(q1, q2), std::min(q3, q4))), upw(std::max(std::max(q1, q2), std::max(q3, q4)))};
+    return finite(out);
+  }
+  // The parameter interval is as narrow as doubles can usefully enclose (heuristic stop of the
+  // filter stage only; decisions are made by the enclosures).
+  static bool fnarrow(const Root& r) {
+    if (r.exact) return true;
+    const double l = mpq_get_d(r.lo.get_mpq_t()), h = mpq_get_d(r.hi.get_mpq_t());
+    return !(h - l > 1e-13 * (1 + std::fabs(l) + std::fabs(h)));
+  }
   static void refine_val(Val& v) { v.t.refine(); }
   // Exact comparison of two candidate heights (refines both). Equal values: 0 only when both
   // parameters are exact rationals; otherwise an unresolved tie is `unsupported`.
@@ -1406,6 +1613,19 @@ struct CagingSolver::Impl {
       const int sa = sign_of(a), sb = sign_of(b);
       if (sa == sb) return 0;
       return sa < sb ? -1 : 1;
+    }
+    // filter stage: double enclosures while the parameters are wide enough for doubles
+    for (int it = 0; it < 200; ++it) {
+      DI A, B;
+      const bool fa = fenclose(a, A), fb = fenclose(b, B);
+      if (fa && fb) {
+        if (A.hi < B.lo) return -1;
+        if (B.hi < A.lo) return 1;
+      }
+      const bool na = fnarrow(a.t), nb = fnarrow(b.t);
+      if (na && nb) break;
+      if (!na && (nb || !fa || a.t.hi - a.t.lo >= b.t.hi - b.t.lo)) a.t.refine();
+      else b.t.refine();
     }
     for (int it = 0; it < 400; ++it) {
       IV A, B;
@@ -1813,6 +2033,19 @@ struct CagingSolver::Impl {
     // plain bisection first (one integer sign each), enclosures only on a narrow interval
     const Exact narrow = Exact(1, 1 << 24) * (1 + abs(v.t.lo) + abs(v.t.hi));
     for (int it = 0; it < 80 && !v.t.exact && v.t.hi - v.t.lo > narrow; ++it) v.t.refine();
+    const DI L = di_of(xl), R = di_of(xr);
+    for (int it = 0; it < 200; ++it) {  // filter stage (docs/numeric-model.md)
+      DI e;
+      if (fenclose(v, e) && finite(L) && finite(R)) {
+        if (e.hi < L.lo || e.lo > R.hi) return 0;
+        if (e.lo > L.hi && e.hi < R.lo) {
+          c.u = v.t;
+          return 1;
+        }
+      }
+      if (fnarrow(v.t)) break;
+      v.t.refine();
+    }
     for (int it = 0; it < 300; ++it) {
       IV e;
       if (!enclose(v, e)) return -1;
@@ -1840,6 +2073,22 @@ struct CagingSolver::Impl {
     Val v;
     v.t = c.u, v.yn = c.xn, v.yd = c.xd;
     bool tested = false;
+    const DI L = di_of(xl), R = di_of(xr);
+    for (int it = 0; it < 200 && finite(L) && finite(R); ++it) {  // filter stage
+      DI e;
+      if (fenclose(v, e)) {
+        if (e.hi < L.lo || e.lo > R.hi) {
+          c.u = v.t;
+          return 0;
+        }
+        if (e.lo > L.hi && e.hi < R.lo) {
+          c.u = v.t;
+          return 1;
+        }
+      }
+      if (fnarrow(v.t) || it >= 40) break;
+      v.t.refine();
+    }
     for (int it = 0; it < 300; ++it) {
       IV e;
       if (!enclose(v, e)) return -1;
