@@ -128,6 +128,14 @@ ZPoly to_z(const Poly& p) {
 struct DI {
   double lo = 0, hi = 0;
 };
+// Per thread: filters on (ExactCurveOptions::filters; the membership decisions always use
+// them) and the tally of which stage answered (reports and tests: both paths must run).
+struct FilterState {
+  bool on = true;
+  std::size_t decided = 0, fallback = 0;
+};
+thread_local FilterState g_filter;
+inline void tally(bool decided) { ++(decided ? g_filter.decided : g_filter.fallback); }
 inline double dn(double x) { return std::nextafter(x, -std::numeric_limits<double>::infinity()); }
 inline double upw(double x) { return std::nextafter(x, std::numeric_limits<double>::infinity()); }
 inline bool finite(const DI& a) { return std::isfinite(a.lo) && std::isfinite(a.hi); }
@@ -177,11 +185,11 @@ bool di_eval(const ZPoly& p, const DI& t, DI& out) {
 }
 // The filtered sign of p at t: +1/-1 when the enclosure excludes 0, 0 when undecided.
 int di_sign(const ZPoly& p, const Exact& t) {
+  if (!g_filter.on) return 0;
   DI v;
-  if (!di_eval(p, di_of(t), v)) return 0;
-  if (v.lo > 0) return 1;
-  if (v.hi < 0) return -1;
-  return 0;
+  const int s = !di_eval(p, di_of(t), v) ? 0 : (v.lo > 0 ? 1 : (v.hi < 0 ? -1 : 0));
+  tally(s != 0);
+  return s;
 }
 
 // sign of p(a/b), b > 0: sum p_i a^i b^(n-i)
@@ -313,6 +321,7 @@ std::pair<std::shared_ptr<const ZPoly>, std::shared_ptr<const Sturm>> prepare(co
   return {std::make_shared<const ZPoly>(z), st};
 }
 
+bool isolate_filtered_run(const ZPoly& z, const Exact& lo, const Exact& hi, std::vector<Root>& out);
 // Filtered isolation (docs/numeric-model.md, "Convex caging curve filters"): adaptive
 // subdivision of (lo, hi) at doubles; a piece is settled when the interval enclosure of z over
 // it excludes 0 (no root), or when the enclosure of z' excludes 0 (z monotone there) and the
@@ -322,6 +331,12 @@ std::pair<std::shared_ptr<const ZPoly>, std::shared_ptr<const Sturm>> prepare(co
 // exact Sturm isolation runs instead. The roots' polynomial is z itself (not its squarefree
 // part): each returned root is simple in its interval, which is all that refinement needs.
 bool isolate_filtered(const ZPoly& z, const Exact& lo, const Exact& hi, std::vector<Root>& out) {
+  if (!g_filter.on) return false;
+  const bool ok = isolate_filtered_run(z, lo, hi, out);
+  tally(ok);
+  return ok;
+}
+bool isolate_filtered_run(const ZPoly& z, const Exact& lo, const Exact& hi, std::vector<Root>& out) {
   const DI L = di_of(lo), H = di_of(hi);
   if (!finite(L) || !finite(H) || !(L.hi < H.lo)) return false;
   const ZPoly dz = zderiv(z);
@@ -430,7 +445,7 @@ int compare_roots(Root& a, Root& b) {
     if (b.up() < a.low() || (b.up() == a.low() && !(a.exact && b.exact))) return 1;
     // the gcd test for equal roots is costly: refine (filtered signs) first while both
     // intervals are wide; an exact rational root is tested at once
-    if (!checked_equal && !a.exact && !b.exact && ++wide < 32) {
+    if (!checked_equal && g_filter.on && !a.exact && !b.exact && ++wide < 32) {
       a.refine();
       b.refine();
       continue;
@@ -1068,7 +1083,7 @@ struct CagingSolver::Impl {
       // filter (docs/numeric-model.md): the same expressions in interval arithmetic around
       // t = p + q sqrt(D) (sqrt is correctly rounded: one ulp outwards encloses it)
       const DI Dd = di_of(r.D);
-      if (finite(Dd) && Dd.lo >= 0) {
+      if (g_filter.on && finite(Dd) && Dd.lo >= 0) {
         const FI sq(DI{dn(std::sqrt(Dd.lo)), upw(std::sqrt(Dd.hi))});
         const FI t = FI(di_of(r.p)) + FI(di_of(r.q)) * sq;
         const FI t2 = t * t;
@@ -1076,14 +1091,18 @@ struct CagingSolver::Impl {
         const FI fcs = (FI(DI{1, 1}) - t2) / den, fsn = (t * Exact(2)) / den;
         const WorldPts<FI> w = world_vertices<FI>(E, iv.e1, iv.e2, d, fcs, fsn, &only);
         const FI U = w.y[j] + (FI(di_of(c.x)) - w.x[j]) * (w.y[k] - w.y[j]) / (w.x[k] - w.x[j]);
+        int fv = -2;  // filter verdict: 1 above, 0 not above, -2 undecided
         if (U.ok()) {
-          if (U.v.hi <= 0) return cy == 0 ? -1 : 1;
-          if (U.v.lo > 0) {
+          if (U.v.hi <= 0) fv = 1;
+          else if (U.v.lo > 0) {
             const FI rest = FI(di_of(S)) - U * U;
-            if (rest.ok() && rest.v.lo > 0) return cy == 0 ? -1 : 1;
-            if (rest.ok() && rest.v.hi < 0) return 0;
+            if (rest.ok() && rest.v.lo > 0) fv = 1;
+            else if (rest.ok() && rest.v.hi < 0) fv = 0;
           }
         }
+        tally(fv != -2);
+        if (fv == 1) return cy == 0 ? -1 : 1;
+        if (fv == 0) return 0;
       }
     }
     if (r.infinite) {
@@ -1575,6 +1594,12 @@ struct CagingSolver::Impl {
   // Floating-point enclosure of v's height over its parameter interval (the filter of
   // docs/numeric-model.md); false when it cannot exclude a zero denominator or overflows.
   static bool fenclose(const Val& v, DI& out) {
+    if (!g_filter.on) return false;
+    const bool ok = fenclose_run(v, out);
+    tally(ok);
+    return ok;
+  }
+  static bool fenclose_run(const Val& v, DI& out) {
     const DI t = v.t.exact ? di_of(v.t.lo) : DI{di_of(v.t.lo).lo, di_of(v.t.hi).hi};
     DI num, den;
     if (!di_eval(v.yd, t, den) || !di_eval(v.yn, t, num)) return false;
@@ -1623,7 +1648,7 @@ struct CagingSolver::Impl {
         if (B.hi < A.lo) return 1;
       }
       const bool na = fnarrow(a.t), nb = fnarrow(b.t);
-      if (na && nb) break;
+      if ((na && nb) || !g_filter.on) break;
       if (!na && (nb || !fa || a.t.hi - a.t.lo >= b.t.hi - b.t.lo)) a.t.refine();
       else b.t.refine();
     }
@@ -2043,7 +2068,7 @@ struct CagingSolver::Impl {
           return 1;
         }
       }
-      if (fnarrow(v.t)) break;
+      if (fnarrow(v.t) || !g_filter.on) break;
       v.t.refine();
     }
     for (int it = 0; it < 300; ++it) {
@@ -2074,7 +2099,7 @@ struct CagingSolver::Impl {
     v.t = c.u, v.yn = c.xn, v.yd = c.xd;
     bool tested = false;
     const DI L = di_of(xl), R = di_of(xr);
-    for (int it = 0; it < 200 && finite(L) && finite(R); ++it) {  // filter stage
+    for (int it = 0; it < 200 && g_filter.on && finite(L) && finite(R); ++it) {  // filter stage
       DI e;
       if (fenclose(v, e)) {
         if (e.hi < L.lo || e.lo > R.hi) {
@@ -3248,6 +3273,19 @@ struct CagingSolver::Impl {
   ExactCagingCurve exact_curve(const Orientation& o, const ExactCurveOptions& opt,
                                const ExactPlacement* clip_q = nullptr) const {
     std::lock_guard<std::mutex> cert_lock(cert_mutex);
+    // the filters of docs/numeric-model.md on or off for this computation (restored on exit)
+    struct FilterGuard {
+      FilterState saved = g_filter;
+      explicit FilterGuard(bool on) { g_filter = FilterState{on, 0, 0}; }
+      ~FilterGuard() { g_filter = saved; }
+    } filter_guard(opt.filters);
+    ExactCagingCurve result = exact_curve_run(o, opt, clip_q);
+    result.filter_decided = g_filter.decided;
+    result.filter_fallbacks = g_filter.fallback;
+    return result;
+  }
+  ExactCagingCurve exact_curve_run(const Orientation& o, const ExactCurveOptions& opt,
+                                   const ExactPlacement* clip_q) const {
     const auto cp = canonical_placement(space.polygon(), d, o);
     if (!cp) throw InputError(InputErrorCode::bad_parameter, "P[alpha] does not exist at this orientation (base diameter < d)");
     const Located L = locate(o);

@@ -198,6 +198,9 @@ struct ExactCagingCurve {
   std::vector<ExactRegionCell> region;
   double region_area = 0;           // area of C(q) (doubles, reports only)
   std::vector<Point2> polygon_q;    // P[q] (doubles, drawing; `polygon` is P[q'])
+  /// Floating-point interval filters (docs/numeric-model.md): decisions they settled, and
+  /// the times they refused and the exact computation ran (reports and tests only).
+  std::size_t filter_decided = 0, filter_fallbacks = 0;
 };
 
 struct ExactCurveOptions {
@@ -208,6 +211,10 @@ struct ExactCurveOptions {
                                     // sampled search only (sequence_certified = false)
   int certify_depth = 24;           // nested subdivisions of one gap before giving up certifying
   std::size_t certify_columns = 20000;  // total exact columns before giving up certifying
+  bool filters = true;              // floating-point interval filters in front of the exact
+                                    // signs, comparisons and root isolation (each decision it
+                                    // settles is proven, docs/numeric-model.md); false: every
+                                    // step exact, the slow reference path (tests)
 };
 
 /// The reusable structure for (P, d): canonical space + two-finger equilibrium curves.
