@@ -116,8 +116,11 @@ void BM_ExactCurve(benchmark::State& state) {
   double sc = 0, sb = 0, sz = 0;
   ExactCurveOptions opt;
   opt.certify = state.range(1) != 0;
+  opt.filters = state.range(2) != 0;
+  std::size_t fd = 0, ff = 0;
   for (auto _ : state) {
     const auto k = solver.exact_caging_curve(s.o, opt);
+    fd = k.filter_decided, ff = k.filter_fallbacks;
     pieces = k.pieces.size(), walks = k.column_walks, exact = k.exact;
     certified = k.sequence_certified, uncert = k.uncertified_gaps;
     sc = k.seconds_columns, sb = k.seconds_breaks, sz = k.seconds_certify;
@@ -131,6 +134,8 @@ void BM_ExactCurve(benchmark::State& state) {
   state.counters["pieces"] = static_cast<double>(pieces);
   state.counters["column_walks"] = static_cast<double>(walks);
   state.counters["all_exact"] = static_cast<double>(exact);
+  state.counters["filter_decided"] = static_cast<double>(fd);
+  state.counters["filter_fallbacks"] = static_cast<double>(ff);
 }
 
 // Convex exact K vs the general caging set of chapter 5 (three_finger::caging_set) on the same
@@ -162,12 +167,14 @@ ChordScene chord_scene(std::size_t n) {
 void BM_ConvexVsGeneral_Convex(benchmark::State& state) {
   const ChordScene sc = chord_scene(static_cast<std::size_t>(state.range(0)));
   std::size_t pieces = 0;
+  ExactCurveOptions opt;
+  opt.filters = state.range(1) != 0;
   for (auto _ : state) {
     const CagingSolver solver(sc.P, sc.b.x - sc.a.x);
     ExactPlacement q;
     q.translation = ExactPoint2{Exact(-sc.a.x), Exact(-sc.a.y)};
     try {
-      pieces = solver.exact_caging_curve(q).pieces.size();
+      pieces = solver.exact_caging_curve(q, opt).pieces.size();
     } catch (const InputError& e) {
       state.SkipWithError(e.what());
       break;
@@ -189,11 +196,17 @@ void BM_ConvexVsGeneral_General(benchmark::State& state) {
 BENCHMARK(BM_Build)->RangeMultiplier(2)->Range(8, 256)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_Decide)->RangeMultiplier(2)->Range(8, 256)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_CagingSet)->RangeMultiplier(2)->Range(8, 256)->Unit(benchmark::kMillisecond)->Iterations(1);
-// second argument: 1 = certified piece sequence (the default), 0 = sampled sequence only
+// second argument: 1 = certified piece sequence (the default), 0 = sampled sequence only;
+// third: 1 = floating-point interval filters (the default), 0 = every step exact (the path
+// before the filters: before/after in one run)
 BENCHMARK(BM_ExactCurve)
-    ->ArgsProduct({{8, 16, 32, 64, 100, 128, 256}, {1, 0}})
+    ->ArgsProduct({{8, 16, 32, 64, 100, 128, 256}, {1, 0}, {1, 0}})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
-BENCHMARK(BM_ConvexVsGeneral_Convex)->Arg(8)->Arg(16)->Unit(benchmark::kMillisecond)->Iterations(1);
-BENCHMARK(BM_ConvexVsGeneral_General)->Arg(8)->Arg(16)->Unit(benchmark::kMillisecond)->Iterations(1);
+// second argument: filters on (1) / off (0)
+BENCHMARK(BM_ConvexVsGeneral_Convex)
+    ->ArgsProduct({{8, 16, 32}, {1, 0}})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+BENCHMARK(BM_ConvexVsGeneral_General)->Arg(8)->Arg(16)->Arg(32)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK_MAIN();

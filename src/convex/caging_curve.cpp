@@ -439,10 +439,16 @@ Root exact_root(const Exact& v) {
 int compare_roots(Root& a, Root& b) {
   bool checked_equal = false;
   int wide = 0;
+  const bool same_poly = g_filter.on && a.p && b.p && (a.p == b.p || *a.p == *b.p);
   for (;;) {
     if (a.exact && b.exact) return cmp(a.lo, b.lo);
     if (a.up() < b.low() || (a.up() == b.low() && !(a.exact && b.exact))) return -1;
     if (b.up() < a.low() || (b.up() == a.low() && !(a.exact && b.exact))) return 1;
+    // Roots of one polynomial: each isolating interval holds exactly one root of it, so when
+    // one interval lies inside the other the roots are equal (no gcd needed).
+    if (same_poly && !a.exact && !b.exact &&
+        ((b.lo <= a.lo && a.hi <= b.hi) || (a.lo <= b.lo && b.hi <= a.hi)))
+      return 0;
     // the gcd test for equal roots is costly: refine (filtered signs) first while both
     // intervals are wide; an exact rational root is tested at once
     if (!checked_equal && g_filter.on && !a.exact && !b.exact && ++wide < 32) {
