@@ -154,6 +154,9 @@ inline DI di_of(const Exact& q) {
       mpz_fits_slong_p(q.get_num_mpz_t()))
     return {v, v};
   if (!std::isfinite(v)) return {v, v};
+  // below the normal range mpq_get_d may return 0 or a subnormal: enclose by +-2^-1018 there
+  constexpr double tiny = 0x1p-1018;
+  if (std::fabs(v) < 0x1p-1020) return {-tiny, tiny};
   return {dn(v), upw(v)};
 }
 inline DI di_add(const DI& a, const DI& b) { return {dn(a.lo + b.lo), upw(a.hi + b.hi)}; }
@@ -166,22 +169,47 @@ inline DI di_mul(const DI& a, const DI& b) {
   const double p1 = a.lo * b.lo, p2 = a.lo * b.hi, p3 = a.hi * b.lo, p4 = a.hi * b.hi;
   return {dn(std::min(std::min(p1, p2), std::min(p3, p4))), upw(std::max(std::max(p1, p2), std::max(p3, p4)))};
 }
-// An enclosure of p over t (interval Horner); false when a bound is not finite.
-bool di_eval(const ZPoly& p, const DI& t, DI& out) {
+// The common power of two that brings p's coefficients into the double range: coefficient
+// c is taken as c 2^-scale (integer polynomials of the curve often exceed 2^1024).
+long di_scale(const ZPoly& p) {
+  std::size_t bits = 0;
+  for (const auto& c : p) bits = std::max(bits, mpz_sizeinbase(c.get_mpz_t(), 2));
+  return bits > 900 ? static_cast<long>(bits) - 900 : 0;
+}
+// An enclosure of c 2^-scale: mpz_get_d_2exp truncates the mantissa (error below one ulp), the
+// power of two is exact in the normal range; below 2^-1000 the value is enclosed by +-2^-1000.
+inline DI di_of_scaled(const mpz_class& c, long scale) {
+  if (scale == 0) return di_of(c);
+  if (sgn(c) == 0) return {0, 0};
+  long e = 0;
+  const double m = mpz_get_d_2exp(&e, c.get_mpz_t());
+  if (e - scale < -1000) return {-0x1p-1000, 0x1p-1000};
+  const double v = std::ldexp(m, static_cast<int>(e - scale));
+  return {dn(v), upw(v)};
+}
+// An enclosure of p(t) 2^-scale over t (interval Horner); false when a bound is not finite.
+bool di_eval(const ZPoly& p, const DI& t, DI& out, long& scale) {
+  scale = 0;
   if (!finite(t)) return false;
   if (p.empty()) {
     out = {0, 0};
     return true;
   }
-  DI v = di_of(p.back());
+  scale = di_scale(p);
+  DI v = di_of_scaled(p.back(), scale);
   if (!finite(v)) return false;
   for (std::size_t i = p.size() - 1; i-- > 0;) {
-    const DI c = di_of(p[i]);
+    const DI c = di_of_scaled(p[i], scale);
     v = di_add(di_mul(v, t), c);
     if (!finite(v)) return false;
   }
   out = v;
   return true;
+}
+// The same for signs only (the positive factor 2^-scale does not change them).
+bool di_eval(const ZPoly& p, const DI& t, DI& out) {
+  long scale = 0;
+  return di_eval(p, t, out, scale);
 }
 // The filtered sign of p at t: +1/-1 when the enclosure excludes 0, 0 when undecided.
 int di_sign(const ZPoly& p, const Exact& t) {
@@ -359,10 +387,11 @@ bool isolate_filtered_run(const ZPoly& z, const Exact& lo, const Exact& hi, std:
     const DI A = pc.a_lo ? L : DI{pc.a, pc.a}, B = pc.b_hi ? H : DI{pc.b, pc.b};
     const DI X{A.lo, B.hi};
     DI v;
-    if (!di_eval(z, X, v)) return false;
-    if (v.lo > 0 || v.hi < 0) continue;
+    // an enclosure that overflows (a wide piece far out) is split like an undecided one
+    const bool fin = di_eval(z, X, v);
+    if (fin && (v.lo > 0 || v.hi < 0)) continue;
     DI dv;
-    if (di_eval(dz, X, dv) && (dv.lo > 0 || dv.hi < 0)) {
+    if (fin && di_eval(dz, X, dv) && (dv.lo > 0 || dv.hi < 0)) {
       const int sa = sign_at(A), sb = sign_at(B);
       if (sa == 0 || sb == 0) return false;
       if (sa == sb) continue;
@@ -1608,10 +1637,19 @@ struct CagingSolver::Impl {
   static bool fenclose_run(const Val& v, DI& out) {
     const DI t = v.t.exact ? di_of(v.t.lo) : DI{di_of(v.t.lo).lo, di_of(v.t.hi).hi};
     DI num, den;
-    if (!di_eval(v.yd, t, den) || !di_eval(v.yn, t, num)) return false;
+    long sn = 0, sd = 0;
+    if (!di_eval(v.yd, t, den, sd) || !di_eval(v.yn, t, num, sn)) return false;
     if (!(den.lo > 0 || den.hi < 0)) return false;
     const double q1 = num.lo / den.lo, q2 = num.lo / den.hi, q3 = num.hi / den.lo, q4 = num.hi / den.hi;
     out = {dn(std::min(std::min(q1, q2), std::min(q3, q4))), upw(std::max(std::max(q1, q2), std::max(q3, q4)))};
+    if (sn != sd) {
+      // undo the scales: exact multiplication by 2^(sn - sd) unless it leaves the normal range
+      const long k = sn - sd;
+      if (k > 2000 || k < -2000) return false;
+      out = {std::ldexp(out.lo, static_cast<int>(k)), std::ldexp(out.hi, static_cast<int>(k))};
+      for (double b : {out.lo, out.hi})
+        if (b != 0 && std::fabs(b) < 0x1p-1000) return false;
+    }
     return finite(out);
   }
   // The parameter interval is as narrow as doubles can usefully enclose (heuristic stop of the
@@ -1632,6 +1670,8 @@ struct CagingSolver::Impl {
     if (a.circle_base != 0 && a.circle_base == b.circle_base && a.circle_r2 == b.circle_r2) {
       auto sign_of = [](Val& v) {
         for (int it = 0; it < 400; ++it) {
+          DI f;
+          if (fenclose(v, f) && (f.lo > 0 || f.hi < 0)) return f.lo > 0 ? 1 : -1;
           IV e;
           if (!enclose(v, e)) break;
           if (sgn(e.lo) > 0) return 1;
@@ -2345,6 +2385,12 @@ struct CagingSolver::Impl {
     Val v;
     v.t = c.u, v.yn = c.xn, v.yd = c.xd;
     IV e;
+    // filter stage: narrow the parameter with floating-point enclosures (no exact Horner)
+    for (int it = 0; it < 60; ++it) {
+      DI f;
+      if (!fenclose(v, f) || v.t.exact || f.hi - f.lo < 1e-12 * (1 + std::fabs(f.lo))) break;
+      v.t.refine();
+    }
     for (int it = 0; it < 60 && enclose(v, e); ++it) {
       if (v.t.exact || e.hi - e.lo < Exact(1, 1000000) * Exact(1, 1000000) * (1 + abs(e.lo))) break;
       v.t.refine();
@@ -2857,6 +2903,30 @@ struct CagingSolver::Impl {
       if (!dup) u.push_back(c);
     }
     q = u;
+    // filter stage: refine until the floating-point enclosures separate (an exact enclosure is
+    // contained in the floating-point one of the same parameter interval, so one exact round
+    // then confirms the order); overlaps that doubles cannot resolve go to the exact rounds
+    for (int round = 0; g_filter.on && round < 60; ++round) {
+      std::vector<std::pair<DI, std::size_t>> fe;
+      bool all = true;
+      for (std::size_t i = 0; i < q.size() && all; ++i) {
+        Val v;
+        v.t = q[i].u, v.yn = q[i].xn, v.yd = q[i].xd;
+        DI e;
+        all = fenclose(v, e);
+        fe.push_back({e, i});
+      }
+      if (!all) break;
+      std::sort(fe.begin(), fe.end(), [](const auto& a, const auto& b) { return a.first.lo < b.first.lo; });
+      bool ok = true, progress = false;
+      for (std::size_t i = 0; i + 1 < fe.size(); ++i)
+        if (!(fe[i].first.hi < fe[i + 1].first.lo)) {
+          ok = false;
+          for (std::size_t k : {fe[i].second, fe[i + 1].second})
+            if (!fnarrow(q[k].u)) q[k].u.refine(), progress = true;
+        }
+      if (ok || !progress) break;
+    }
     for (int round = 0; round < 200; ++round) {
       enc.clear();
       for (auto& c : q) {
