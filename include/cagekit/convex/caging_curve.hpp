@@ -22,7 +22,9 @@
 // coefficients (vertex x-coordinates: degree 4; c against an edge: degree 6; c on an
 // equilibrium circle: degree 2), so the walk isolates their real roots exactly (Sturm
 // sequences over GMP rationals), orders them exactly (refinement + gcd for equal roots) and
-// decides every cell between roots at a rational sample. No floating-point number decides.
+// decides every cell between roots at a rational sample. Floating-point interval filters answer
+// only where their enclosure proves the sign (docs/numeric-model.md), otherwise the exact
+// computation runs: no rounded number decides.
 //
 // This is an exact simpler algorithm than the thesis's divide-and-conquer envelope (7.5),
 // justified by the same lemmas: it decides one placement of the third finger exactly; the
