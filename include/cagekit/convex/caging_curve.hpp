@@ -22,7 +22,9 @@
 // coefficients (vertex x-coordinates: degree 4; c against an edge: degree 6; c on an
 // equilibrium circle: degree 2), so the walk isolates their real roots exactly (Sturm
 // sequences over GMP rationals), orders them exactly (refinement + gcd for equal roots) and
-// decides every cell between roots at a rational sample. No floating-point number decides.
+// decides every cell between roots at a rational sample. Floating-point interval filters answer
+// only where their enclosure proves the sign (docs/numeric-model.md), otherwise the exact
+// computation runs: no rounded number decides.
 //
 // This is an exact simpler algorithm than the thesis's divide-and-conquer envelope (7.5),
 // justified by the same lemmas: it decides one placement of the third finger exactly; the
@@ -198,6 +200,9 @@ struct ExactCagingCurve {
   std::vector<ExactRegionCell> region;
   double region_area = 0;           // area of C(q) (doubles, reports only)
   std::vector<Point2> polygon_q;    // P[q] (doubles, drawing; `polygon` is P[q'])
+  /// Floating-point interval filters (docs/numeric-model.md): decisions they settled, and
+  /// the times they refused and the exact computation ran (reports and tests only).
+  std::size_t filter_decided = 0, filter_fallbacks = 0;
 };
 
 struct ExactCurveOptions {
@@ -208,6 +213,10 @@ struct ExactCurveOptions {
                                     // sampled search only (sequence_certified = false)
   int certify_depth = 24;           // nested subdivisions of one gap before giving up certifying
   std::size_t certify_columns = 20000;  // total exact columns before giving up certifying
+  bool filters = true;              // floating-point interval filters in front of the exact
+                                    // signs, comparisons and root isolation (each decision it
+                                    // settles is proven, docs/numeric-model.md); false: every
+                                    // step exact, the slow reference path (tests)
 };
 
 /// The reusable structure for (P, d): canonical space + two-finger equilibrium curves.
