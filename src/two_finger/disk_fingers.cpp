@@ -124,6 +124,116 @@ std::optional<std::vector<Point2>> lift_off(const Polygon& P, double r, const Ex
   return moved;
 }
 
+
+// Escape to infinity by one straight translation (the definition of caging, thesis section 1.1
+// / 2.1: P is caged when the component of its free placements that holds the start is bounded).
+// If for a direction d every finger's ray {q + s d : s >= 0} keeps distance >= r from P, then
+// translating P by -s d, s from 0 to infinity, is a path of placements where no disk meets
+// int P (equivalently no point finger meets int P_r): the start component is unbounded and the
+// hand does not cage P. Fingers touching P (distance exactly r, e.g. a pinch: two disks on
+// opposite parallel sides of P) are allowed: along a side's direction a touching finger slides
+// at constant distance r, which the exact check below accepts (distance >= r, not > r). This
+// is the translation parallel to the pinching contacts, carried on to infinity so that no
+// decision of the reached placement is needed.
+//
+// Exact check, ray from q against a side [u, w] of P: with q outside P (admits_disk) and the
+// ray at distance >= r > 0 from every side, the ray never crosses ∂P, so it stays outside P.
+// Distance of a ray and a segment that do not meet: the distance of two disjoint convex sets
+// s >= 0, t in [0, 1] -> |q + s d - u - t (w - u)| is convex; at a minimum with s > 0 and
+// 0 < t < 1 the difference is orthogonal to d and to w - u, so it is 0 (they would meet) unless
+// d ∥ w - u, and then the distance is constant along the overlap and also taken at an end;
+// hence it is the least of |q - [u, w]|, |u - ray|, |w - ray| (the minimum exists: the
+// distance grows without bound in s).
+struct ExactVec {
+  Exact x, y;
+};
+
+Exact sq_dist_point_ray(const ExactVec& p, const ExactVec& q, const ExactVec& d) {
+  const Exact px = p.x - q.x, py = p.y - q.y;
+  const Exact dot = px * d.x + py * d.y;
+  if (dot <= 0) return px * px + py * py;
+  const Exact c = px * d.y - py * d.x;
+  return c * c / (d.x * d.x + d.y * d.y);
+}
+
+// Does the ray from q along d meet the closed segment [u, w]?
+bool ray_meets_segment(const ExactVec& q, const ExactVec& d, const ExactVec& u, const ExactVec& w) {
+  const Exact cu = d.x * (u.y - q.y) - d.y * (u.x - q.x);
+  const Exact cw = d.x * (w.y - q.y) - d.y * (w.x - q.x);
+  if ((cu > 0 && cw > 0) || (cu < 0 && cw < 0)) return false;
+  if (cu == 0 && cw == 0) {  // collinear: meets unless both ends lie behind q
+    return (u.x - q.x) * d.x + (u.y - q.y) * d.y >= 0 || (w.x - q.x) * d.x + (w.y - q.y) * d.y >= 0;
+  }
+  // The line crosses [u, w] at X = u + t (w - u), t = cu / (cu - cw) in [0, 1]; X is on the
+  // ray when (X - q) . d >= 0, i.e. ((u - q) . d)(cu - cw) + cu ((w - u) . d) has the sign of
+  // cu - cw or is 0.
+  const Exact den = cu - cw;
+  const Exact num = ((u.x - q.x) * d.x + (u.y - q.y) * d.y) * den + cu * ((w.x - u.x) * d.x + (w.y - u.y) * d.y);
+  return den > 0 ? num >= 0 : num <= 0;
+}
+
+bool ray_clear(const Polygon& P, const Exact& r2, const Point2& q, const ExactVec& d) {
+  const ExactVec eq{Exact(q.x), Exact(q.y)};
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    const Point2 &a = P.edge_source(i), &b = P.edge_target(i);
+    if (squared_distance_point_segment(q, a, b) < r2) return false;
+    const ExactVec u{Exact(a.x), Exact(a.y)}, w{Exact(b.x), Exact(b.y)};
+    if (ray_meets_segment(eq, d, u, w)) return false;
+    if (sq_dist_point_ray(u, eq, d) < r2 || sq_dist_point_ray(w, eq, d) < r2) return false;
+  }
+  return true;
+}
+
+// The same test in doubles with a relative slack, only to skip directions cheaply (a direction
+// it keeps is then checked exactly; one it drops is merely not tried).
+bool ray_clear_approx(const Polygon& P, double r, const Point2& q, double dx, double dy) {
+  const double dn = std::hypot(dx, dy), ux = dx / dn, uy = dy / dn;
+  // slack far above the rounding errors of these formulas (coordinates up to S)
+  const double S = std::max({std::fabs(q.x), std::fabs(q.y), P.max_abs_coordinate()});
+  const double lim = r - 1e-12 * S;
+  auto point_ray = [&](double px, double py) {
+    const double vx = px - q.x, vy = py - q.y, dot = vx * ux + vy * uy;
+    return dot <= 0 ? std::hypot(vx, vy) : std::fabs(vx * uy - vy * ux);
+  };
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    const Point2 &a = P.edge_source(i), &b = P.edge_target(i);
+    const double cu = ux * (a.y - q.y) - uy * (a.x - q.x), cw = ux * (b.y - q.y) - uy * (b.x - q.x);
+    if (!((cu > 0 && cw > 0) || (cu < 0 && cw < 0))) {
+      // the line crosses the side: only the crossing's position along the ray matters
+      const double t = cu / (cu - cw);
+      const double xx = a.x + t * (b.x - a.x) - q.x, xy = a.y + t * (b.y - a.y) - q.y;
+      if (cu != cw && xx * ux + xy * uy >= 0) return false;
+    }
+    if (point_ray(a.x, a.y) < lim || point_ray(b.x, b.y) < lim) return false;
+    const double ex = b.x - a.x, ey = b.y - a.y, l2 = ex * ex + ey * ey;
+    const double t = l2 > 0 ? std::clamp(((q.x - a.x) * ex + (q.y - a.y) * ey) / l2, 0.0, 1.0) : 0.0;
+    if (std::hypot(q.x - a.x - t * ex, q.y - a.y - t * ey) < lim) return false;
+  }
+  return true;
+}
+
+// A direction (a side of P, either sense: the directions along which touching fingers can
+// slide) along which the whole hand escapes, checked exactly; nothing when none is found.
+std::optional<std::size_t> straight_escape(const Polygon& P, double r, const Exact& r2, const std::vector<Point2>& f,
+                                           int* sense) {
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    const Point2 &a = P.edge_source(i), &b = P.edge_target(i);
+    for (int s : {1, -1}) {
+      const double dx = s * (b.x - a.x), dy = s * (b.y - a.y);
+      bool ok = true;
+      for (const Point2& q : f) ok = ok && ray_clear_approx(P, r, q, dx, dy);
+      if (!ok) continue;
+      const ExactVec d{Exact(s) * (Exact(b.x) - Exact(a.x)), Exact(s) * (Exact(b.y) - Exact(a.y))};
+      for (const Point2& q : f) ok = ok && ray_clear(P, r2, q, d);
+      if (ok) {
+        *sense = s;
+        return i;
+      }
+    }
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 struct DiskFingerDecider::Impl {
@@ -320,6 +430,22 @@ DiskDecision DiskFingerDecider::decide(const std::vector<Point2>& f, const DiskQ
     }
     return std::nullopt;
   };
+  // Tried once, when no level decided (O(n^2) double filter per finger, exact checks only for
+  // the surviving directions).
+  bool straight_tried = false;
+  auto try_straight = [&]() {
+    if (straight_tried) return false;
+    straight_tried = true;
+    int sense = 0;
+    const auto side = straight_escape(I.polygon, I.radius, I.r2, f, &sense);
+    if (!side) return false;
+    d.verdict = DiskVerdict::not_caging;
+    d.sides = 0;
+    d.method = "theorem: the hand translates to infinity along side " + std::to_string(*side) + " of P (" +
+               (sense > 0 ? "its" : "against its") +
+               " direction), every finger keeping distance >= r from P (exact): P escapes";
+    return true;
+  };
   auto try_snap = [&](Level& L, const std::optional<QueryResult>& ri_plain, const std::optional<QueryResult>& ro_plain) {
     if (!I.options.snap || !ro_plain) return false;
     QueryOptions qx;
@@ -469,6 +595,9 @@ DiskDecision DiskFingerDecider::decide(const std::vector<Point2>& f, const DiskQ
     d.method = std::string("sandwich refused: ") + e.what();
     return done();
   }
+  // Left undecided by every level: a straight escape of the whole hand (also at zero clearance,
+  // where no level can decide: fingers sliding along sides of P at distance exactly r).
+  if (try_straight()) return done();
   d.method = why + snap_note;
   return done();
 }

@@ -163,7 +163,7 @@ TEST(HuntDisks, DISABLED_TinyRadiusAtThePointFingerCriticalDistanceIsDecided) {
 // normals are opposed), and no translation along the pinch is tried for three-finger lines;
 // a lift-off by a translation *parallel* to the pinching contacts (sliding along both walls,
 // checked exactly like the present one) would decide these.
-TEST(HuntDisks, DISABLED_ThreeDiskFingersPinchingAnArmAreAnswered) {
+TEST(HuntDisks, ThreeDiskFingersPinchingAnArmAreAnswered) {
   struct Case {
     const char* shape;
     const char* line;

@@ -311,12 +311,16 @@ TEST(DiskFingerSandwich, SnapDecidesExactlyCriticalLinesAndReportsExactValues) {
   const auto in = D.decide({{-0.3, 4.5}, {6.3, 4.5}}, kBounds);
   EXPECT_EQ(in.verdict, two_finger::DiskVerdict::caging) << in.method;
   EXPECT_EQ(in.critical_max_exact, "6 + 3/4");
-  // Without snapping the exactly critical line stays undecided (the gap never closes).
+  // Without snapping the exactly critical line is left undecided by the levels (the gap never
+  // closes); it is then decided by the straight escape: the fingers slide along the sides x = 0
+  // and x = 6 of the wide parts at distance exactly r, to infinity.
   two_finger::DiskFingerOptions no;
   no.snap = false;
   no.sides = {32};
   const two_finger::DiskFingerDecider Dn(P, 0.375, no);
-  EXPECT_EQ(Dn.decide({{-0.375, 4.5}, {6.375, 4.5}}).verdict, two_finger::DiskVerdict::undecided);
+  const auto dn = Dn.decide({{-0.375, 4.5}, {6.375, 4.5}});
+  EXPECT_EQ(dn.verdict, two_finger::DiskVerdict::not_caging) << dn.method;
+  EXPECT_NE(dn.method.find("translates to infinity"), std::string::npos) << dn.method;
   // The certifier agrees where it decides.
   certify::SearchOptions so;
   so.time_limit_seconds = 2;
@@ -414,3 +418,50 @@ TEST(DiskFingerSandwich, ThreeFingerLinesAgreeWithTheCertifier) {
 }
 
 }  // namespace
+
+// The straight escape (the hand translated to infinity along a side of P, fingers keeping
+// distance >= r): every such verdict is checked by sampling the rays densely in doubles, and
+// hands whose rays cross a side between its vertices (far from both vertices and from the
+// start) are never given it. Coarse level k = 3 so that most lines reach the straight escape.
+TEST(DiskFingerSandwich, StraightEscapeVerdictsHaveClearRays) {
+  const Polygon cup = poly({{0, 0}, {10, 0}, {10, 8}, {8, 8}, {8, 2}, {2, 2}, {2, 8}, {0, 8}});
+  two_finger::DiskFingerOptions o;
+  o.sides = {3};
+  o.snap = false;
+  const double R = 0.5;
+  const two_finger::DiskFingerDecider D(cup, R, o);
+  // A finger in the cup's cavity under a finger above: every straight path of the cavity finger
+  // crosses a side of the cup (the long bottom side y = 2 or the arms) or meets a vertex.
+  {
+    const auto d = D.decide({{5, 5}, {5, -3}, {5, 12}});
+    EXPECT_EQ(d.method.find("infinity"), std::string::npos) << d.method;
+  }
+  std::mt19937_64 rng(test::test_seed(7));
+  std::uniform_real_distribution<double> U(-3, 13);
+  const Exact r2 = Exact(R) * Exact(R);
+  int straight = 0;
+  for (int it = 0; it < 300; ++it) {
+    std::vector<Point2> f;
+    while (f.size() < 3) {
+      const Point2 p{std::ldexp(std::round(std::ldexp(U(rng), 3)), -3), std::ldexp(std::round(std::ldexp(U(rng), 3)), -3)};
+      if (cup.admits_disk(p, r2)) f.push_back(p);
+    }
+    const auto d = D.decide(f);
+    const auto pos = d.method.find("along side ");
+    if (pos == std::string::npos || d.method.find("infinity") == std::string::npos) continue;
+    ++straight;
+    EXPECT_EQ(d.verdict, two_finger::DiskVerdict::not_caging);
+    const std::size_t side = std::stoul(d.method.substr(pos + 11));
+    const int s = d.method.find("against its") != std::string::npos ? -1 : 1;
+    const Point2 a = cup.edge_source(side), b = cup.edge_target(side);
+    const double dx = s * (b.x - a.x), dy = s * (b.y - a.y), n = std::hypot(dx, dy);
+    for (const Point2& q : f)
+      for (double t = 0; t < 40; t += 1.0 / 64) {
+        const Point2 m{q.x + t * dx / n, q.y + t * dy / n};
+        ASSERT_GE(std::sqrt(cup.squared_distance_to_boundary(m).get_d()), R - 1e-9) << d.method;
+        ASSERT_GT(cup.locate(m), 0) << d.method;
+      }
+  }
+  std::printf("[straight escape] %d of 300 random hands\n", straight);
+  EXPECT_GT(straight, 3);
+}

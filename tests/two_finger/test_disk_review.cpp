@@ -197,9 +197,10 @@ TEST(DiskReview, FingersTouchingAtVerticesAlongAnAxisNeverContradictTheCertifier
       ++pairs;
       const auto d = D.decide({touch[i], touch[j]});
       // A touching finger lies in int P_out (P_out contains a neighbourhood of P_R): the sandwich
-      // says "not caging" for it only after lifting the hand off ∂P_R by an exact translation.
+      // says "not caging" for it only after lifting the hand off ∂P_R by an exact translation, or
+      // by translating the hand to infinity (sliding along sides at distance exactly R).
       if (d.verdict == DiskVerdict::not_caging)
-        EXPECT_NE(d.method.find("translated"), std::string::npos) << d.method;
+        EXPECT_NE(d.method.find("translate"), std::string::npos) << d.method;
       if (d.verdict == DiskVerdict::undecided) continue;
       ++decided;
       const auto c = certify::certify_cage(P, {touch[i], touch[j]}, R, so);
@@ -401,18 +402,19 @@ TEST(DiskReview, LargeRadiusThreeFingersAgreeWithTheCertifier) {
 
 // --- 6. CLI contract --------------------------------------------------------------------------
 
-TEST(DiskReview, QueryNeverPrintsUnknownAndStopsWithAnErrorOnAnUndecidedLine) {
+TEST(DiskReview, QueryNeverPrintsUnknownAndDecidesTheZeroWidthSlot) {
   // The flask with a slot of width exactly 2R: the cavity finger is inside P_out at every level
-  // and the certifier cannot see the zero-width passage, so the line is undecided. query must
-  // print the verdicts of the lines before it, no `unknown`, and stop with an error (exit 1).
+  // and the certifier cannot see the zero-width passage, so the sandwich levels leave the line
+  // undecided (it used to stop query with exit 1). The straight escape decides it: the cavity
+  // finger slides out through the slot touching both of its walls. No `unknown`, every line
+  // answered, exit 0.
   const double R = 0.5;
   const Polygon P = flask(R, 2 * R);
   const std::string path = test::temp_file(polygon_json(P));
   const auto r = test::run_cli({"query", path, "--radius", "0.5", "--budget", "0.5"}, "-2 10 50 10\n12 10 40 10\n-2 10 50 10\n");
   EXPECT_EQ(r.out.find("unknown"), std::string::npos) << r.out;
-  EXPECT_EQ(r.out, "not-caging\n") << r.err;
-  EXPECT_EQ(r.exit_code, 1) << r.err;
-  EXPECT_EQ(r.err.rfind("error:", 0), 0u) << r.err;
+  EXPECT_EQ(r.out, "not-caging\nnot-caging\nnot-caging\n") << r.err;
+  EXPECT_EQ(r.exit_code, 0) << r.err;
   // JSON: the enclosures are ordered, kind present when settled.
   const auto j = test::run_cli({"query", path, "--radius", "0.5", "--json"}, "-2 10 50 10\n");
   EXPECT_EQ(j.exit_code, 0) << j.err;
