@@ -92,8 +92,12 @@ OffsetBound certified_offset(const Polygon& polygon, double r, int k, OffsetSide
   // mpq -> double truncates), a vertex by < sqrt(2) M 2^-52; the sum's coordinates are at most
   // max|P| + r / cos(pi / k) (1 + 2^-30) <= max|P| + 2r. m is 2^8 times that, and every
   // displacement is checked exactly against m anyway.
+  // For a radius r <= 4 M 2^-44 (tiny against the polygon) the margin 2^8 above the bound
+  // would swallow r and leave no inner bound; it is then M 2^-50 (still above sqrt(2) M 2^-52
+  // with room for the rounding of M itself; soundness never rests on the constant, the exact
+  // check below does), so that r > 4m holds down to r ~ M 2^-48.
   const double M = polygon.max_abs_coordinate() + 2.0 * r;
-  const double m = M * 0x1p-44;
+  const double m = r > 4 * (M * 0x1p-44) ? M * 0x1p-44 : M * 0x1p-50;
   out.margin = m;
   // Checked before any conversion to a rational (GMP traps on an infinite double): the sum's
   // coordinates must stay far inside the double range.
@@ -111,6 +115,7 @@ OffsetBound certified_offset(const Polygon& polygon, double r, int k, OffsetSide
   if (side == OffsetSide::inner) {
     if (!(r > 4 * m)) {
       out.failure = "radius below the rounding margin";
+      out.radius_below_margin = true;
       return finish();
     }
     const Exact rm = Exact(r) - Exact(m);  // exact r - m

@@ -67,6 +67,7 @@ struct Side {
 struct Level {
   int sides = 0;
   Side inner, outer;
+  bool inner_below_margin = false;  // certified_offset refused the inner side: r <= 4m
   DiskLevelStats stats;
 };
 
@@ -273,6 +274,7 @@ struct DiskFingerDecider::Impl {
         side.polygon = std::move(b.polygon);
         side.failure = b.failure;
         if (s == OffsetSide::inner) {
+          L->inner_below_margin = b.radius_below_margin;
           L->stats.inner_vertices = side.polygon ? side.polygon->size() : 0;
           L->stats.inner_failure = b.failure;
           L->stats.inner_gap = b.gap;
@@ -481,6 +483,10 @@ DiskDecision DiskFingerDecider::decide(const std::vector<Point2>& f, const DiskQ
   // magnitude range): the line is then left to the caller's fallback, never reported invalid.
   try {
     for (std::size_t li = 0; li < I.options.sides.size(); ++li) {
+      // r <= 4m (no inner bound but P itself): the outer gap r (1/cos(pi/k) - 1) + 2m is then
+      // at least 2m > r/2 at every k, so a finer level cannot close what the first left open
+      // (and its point-finger structures on thousands of clustered vertices are slow).
+      if (li > 0 && I.levels[0]->inner_below_margin) break;
       Level& L = I.level(li);
       const std::string tag = "sandwich k=" + std::to_string(L.sides);
       if (f.size() == 2) {
@@ -582,6 +588,10 @@ DiskDecision DiskFingerDecider::decide(const std::vector<Point2>& f, const DiskQ
             }
           }
         }
+        // Three fingers: a finger touching P_r lies inside P_out at every level, and each finer
+        // level costs point-finger structures: try the straight escape before refining (the
+        // order only affects cost and the method reported, every verdict being proven).
+        if (!dout && L.outer.polygon && !L.outer.admits(f) && try_straight()) return done();
         why = tag + ": " + (!di ? "inner bound unavailable (" + inner.failure + ")"
                             : !L.outer.polygon ? "outer bound unavailable (" + L.outer.failure + ")"
                             : !L.outer.admits(f) ? "a finger lies inside the outer bound"
@@ -598,6 +608,18 @@ DiskDecision DiskFingerDecider::decide(const std::vector<Point2>& f, const DiskQ
   // Left undecided by every level: a straight escape of the whole hand (also at zero clearance,
   // where no level can decide: fingers sliding along sides of P at distance exactly r).
   if (try_straight()) return done();
+  // No inner bound at any level because r is below the offset's rounding margin (r <= 4m with
+  // m ~ max|P| 2^-50: the double vertices of P ⊕ Q_in cannot resolve D_r): only P itself is an
+  // inner bound, and a line whose verdict depends on the disks' size (e.g. exactly at the
+  // point-finger critical distance, where r > 0 decides caging) can then never be decided by
+  // the sandwich; the certifier works at the same resolution and only runs out of its budget.
+  // Say so at once instead of leaving it to the caller's fallback.
+  bool inner_resolved = false;
+  for (const auto& L : I.levels) inner_resolved = inner_resolved || !L->inner_below_margin;
+  if (!I.levels.empty() && !inner_resolved)
+    throw InputError(InputErrorCode::unsupported,
+                     "radius too small relative to the polygon for the certified offset (r <= 4 x the rounding margin "
+                     "of P ⊕ D_r's double vertices): this disk-finger line needs the disks' size and cannot be decided");
   d.method = why + snap_note;
   return done();
 }

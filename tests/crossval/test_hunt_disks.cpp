@@ -107,29 +107,52 @@ TEST(HuntDisks, QueryAgreesWithCheckOnHandShapes) {
   EXPECT_GE(caging, 3u);
 }
 
-// BUG (query, disk fingers, two fingers): a radius below about 1e-11 of the polygon's size
-// leaves a pair at the point-finger critical distance undecided.
+// Was a BUG (query, disk fingers, two fingers): a radius below about 1e-11 of the polygon's
+// size left a pair at the point-finger critical distance undecided (exit 1 after the whole
+// --budget):
 //   echo '0 4.5 6 4.5' | cagekit query examples/hourglass.json --radius 1e-12
 // expected: caging (|ab| = 6 < 6 + 2R, the critical distance of the disks: the 6-wide ends
-// need 6 + 2R; with --radius 1e-3 ... 1e-11 query does say caging)
-// actual: after the whole --budget (60 s) "error: internal: disk-finger arrangement #1 could
-// not be decided by the certifying search (time limit; sandwich: sandwich k=512: inside the
-// sandwich gap (near a critical placement); snap: a candidate critical distance lies between
-// |ab| and the outer bound; ...)", exit 1 — also with --radius 1e-15 and 1e-300.
-// Cause (guess): the certified offset's rounding margin m = M 2^-44 (src/geometry/offset_cgal.cpp:96,
-// M = max|P| + 2r, here 5e-13) is as large as r itself, so the inner bound P ⊕ Q_in is barely
-// larger than P and its critical distance does not exceed 6; the margin should not be larger than
-// needed for r << max|P| (or the exact candidate 6 + 2R should be used when the kind is known).
-TEST(HuntDisks, DISABLED_TinyRadiusAtThePointFingerCriticalDistanceIsDecided) {
+// need 6 + 2R). Cause: the certified offset's rounding margin m = M 2^-44 (M = max|P| + 2r) was
+// as large as r, so no inner bound P ⊕ Q_in was built. Fixed for r down to about M 2^-48
+// (m = M 2^-50 when r <= 4 M 2^-44, src/geometry/offset_cgal.cpp).
+TEST(HuntDisks, TinyRadiusAtThePointFingerCriticalDistanceIsDecided) {
   const std::string file = write_json(kHourglass, "hourglass");
-  for (const char* r : {"1e-12", "1e-300"}) {
+  for (const char* r : {"1e-12", "1e-13"}) {
     const auto q = run_lines("query", file, {"--radius", r, "--budget", "5"}, {"0 4.5 6 4.5", "-1 4.5 7 4.5"});
     EXPECT_EQ(q.exit_code, 0) << "--radius " << r << ": " << q.err;
     EXPECT_EQ(q.out, (std::vector<std::string>{"caging", "not-caging"})) << "--radius " << r;
   }
 }
 
-// BUG (query, disk fingers, three fingers): two disks exactly touching opposite sides of a
+// Below r ~ M 2^-48 (1e-15, 1e-300 with coordinates ~9) the double vertices of P ⊕ Q_in
+// cannot resolve D_r at all: a line whose verdict needs the disks' size (exactly at the
+// point-finger critical distance) is refused at once ("invalid: radius too small relative to the
+// polygon for the certified offset ...", exit 2) instead of exit 1 after the whole budget;
+// lines the outer bound or P itself decide are still answered. Still missing: a verdict for
+// them (an exact rational offset polygon, or an argument from the point-finger answer and the
+// structure of critical distances).
+TEST(HuntDisks, TinyRadiusBelowTheOffsetResolutionFailsFastWithAReason) {
+  const std::string file = write_json(kHourglass, "hourglass");
+  for (const char* r : {"1e-15", "1e-300"}) {
+    const auto q = run_lines("query", file, {"--radius", r, "--budget", "60"}, {"0 4.5 6 4.5", "-1 4.5 7 4.5", "1 4.5 5 4.5"});
+    EXPECT_EQ(q.exit_code, 2) << "--radius " << r << ": " << q.err;
+    ASSERT_EQ(q.out.size(), 3u) << "--radius " << r << ": " << q.err;
+    EXPECT_EQ(q.out[0].rfind("invalid: radius too small relative to the polygon", 0), 0u) << q.out[0];
+    EXPECT_EQ(q.out[1], "not-caging");
+    EXPECT_EQ(q.out[2], "caging");
+  }
+}
+// The exact answer for such radii stays open:
+TEST(HuntDisks, DISABLED_TinyRadiusBelowTheOffsetResolutionIsDecided) {
+  const std::string file = write_json(kHourglass, "hourglass");
+  for (const char* r : {"1e-15", "1e-300"}) {
+    const auto q = run_lines("query", file, {"--radius", r, "--budget", "5"}, {"0 4.5 6 4.5", "-1 4.5 7 4.5"});
+    EXPECT_EQ(q.exit_code, 0) << "--radius " << r << ": " << q.err;
+    EXPECT_EQ(q.out, (std::vector<std::string>{"caging", "not-caging"})) << "--radius " << r;
+  }
+}
+
+// Was a BUG (query, disk fingers, three fingers): two disks exactly touching opposite sides of a
 // part or of an arm (a pinch) plus a third disk: P escapes by sliding along the pinch (zero clearance),
 // the certifier cannot find that, the lift-off of the sandwich cannot move an opposed pair, and
 // query stops with exit 1 instead of printing a verdict (the contract has no `unknown` for query).
@@ -159,10 +182,10 @@ TEST(HuntDisks, DISABLED_TinyRadiusAtThePointFingerCriticalDistanceIsDecided) {
 // not-caging); `check` says unknown on each.
 // actual: "error: internal: disk-finger arrangement #1 could not be decided by the certifying
 // search (time limit; sandwich: sandwich k=512: a finger lies inside the outer bound; ...)", exit 1.
-// Cause (guess): src/two_finger/disk_fingers.cpp:109-110 (lift_off gives up when the contact
-// normals are opposed), and no translation along the pinch is tried for three-finger lines;
-// a lift-off by a translation *parallel* to the pinching contacts (sliding along both walls,
-// checked exactly like the present one) would decide these.
+// Cause: the lift-off gives up when the contact normals are opposed and no translation along
+// the pinch was tried. Fixed (src/two_finger/disk_fingers.cpp, straight_escape): for a line no
+// level decides, the hand is translated to infinity along a side of P (either sense), every
+// finger keeping distance >= R from P, checked exactly (touching fingers slide at distance R).
 TEST(HuntDisks, ThreeDiskFingersPinchingAnArmAreAnswered) {
   struct Case {
     const char* shape;

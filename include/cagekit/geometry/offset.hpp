@@ -34,6 +34,8 @@ struct OffsetBound {
   int sides = 0;              // k, the number of vertices of Q
   double margin = 0;          // m (rounding margin, larger than every rounding displacement)
   std::size_t holes = 0;      // holes of the exact sum P ⊕ Q (filled on the outer side)
+  /// Inner side refused because r <= 4m (the double vertices cannot resolve D_r).
+  bool radius_below_margin = false;
   /// Upper bound of the Hausdorff distance between ∂R and ∂P_r, for reports:
   /// inner r(1 - cos(pi/k)) + 2m, outer r(1/cos(pi/k) - 1) + 2m (plus the 2^-30 relative slack
   /// of the k-gon's radius).
