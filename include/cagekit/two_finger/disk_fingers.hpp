@@ -18,8 +18,9 @@
 // candidate between |ab| and the outer bounds is not caging, and a single candidate inside an
 // enclosure is the exact critical distance (src/two_finger/disk_snap.cpp, CORE::Expr).
 // Levels with growing k (sides of the k-gons) are built lazily and cached; a placement left
-// undecided by every level (and by snapping) is reported undecided (the caller falls back to
-// the certifier).
+// undecided by every level (and by snapping) is tried for a straight escape of the whole hand
+// to infinity (fingers sliding along sides of P at distance >= r: not caging by definition),
+// and otherwise reported undecided (the caller falls back to the certifier).
 #pragma once
 
 #include <cstddef>
@@ -102,8 +103,13 @@ class DiskFingerDecider {
   DiskFingerDecider& operator=(DiskFingerDecider&&) noexcept;
 
   /// Two or three fingers, each admissible for radius r (Polygon::admits_disk; InputError
-  /// bad_finger otherwise). Never a wrong definite verdict; `undecided` when no level decides.
-  /// Cost: O(log n) per level already built (two fingers), one G_δ search (three fingers).
+  /// bad_finger otherwise). Never a wrong definite verdict; `undecided` when no level decides
+  /// and no straight translation of the hand to infinity keeps every finger at distance >= r
+  /// from P (docs/two-finger.md, "Straight escape to infinity"). InputError(unsupported) instead
+  /// of `undecided` when r is too small for any certified inner bound (r <= 4m, about
+  /// max|P| 2^-48): such a line needs the disks' size and nothing here can resolve it.
+  /// Cost: O(log n) per level already built (two fingers), one G_δ search (three fingers);
+  /// the straight escape O(n^2) per finger (double filter, exact checks for survivors).
   DiskDecision decide(const std::vector<Point2>& fingers, const DiskQueryOptions& q = {}) const;
 
   /// Levels built so far.
