@@ -11,10 +11,12 @@
 #include <sys/resource.h>
 
 #include <cmath>
+#include <optional>
 #include <random>
 
 #include "cagekit/three_finger/caging_set.hpp"
 #include "cagekit/three_finger/placement.hpp"
+#include "support/test_support.hpp"
 
 namespace {
 
@@ -76,10 +78,28 @@ double peak_rss_mb() {
   return u.ru_maxrss / 1024.0;
 }
 
-void run(benchmark::State& state, const Polygon& P, bool labelled, bool pieces = true) {
+// Base fingers 0.05 outside the midpoints of edges 0 and n/3 (outward normal (dy, -dx) of a
+// counterclockwise edge), rounded to 1/64 (scripts/caging_set_vs_check.sh does the same), so
+// that C(a, b) is not empty and the translation-escape clip region is large.
+std::pair<Point2, Point2> base_at_part(const Polygon& P) {
+  const auto& V = P.vertices();
+  const std::size_t n = V.size();
+  auto push = [&](std::size_t e) {
+    const Point2 p = V[e], q = V[(e + 1) % n];
+    const double dx = q.x - p.x, dy = q.y - p.y, l = std::hypot(dx, dy);
+    return Point2{r64((p.x + q.x) / 2 + 0.05 * dy / l), r64((p.y + q.y) / 2 - 0.05 * dx / l)};
+  };
+  return {push(0), push(n / 3)};
+}
+
+// clip: CagingSetOptions::clip_pieces (false: the arrangement before clipping).
+void run(benchmark::State& state, const Polygon& P, bool labelled, bool pieces = true,
+         bool clip = true, std::optional<std::pair<Point2, Point2>> base = std::nullopt) {
   CagingSetOptions opt;
   opt.curve_pieces = pieces;  // false: whole circles and limaçons (the earlier arrangement)
-  const Point2 a{-3, -11}, b{3, -11};  // below P (all radii <= 10.5)
+  opt.clip_pieces = clip;
+  Point2 a{-3, -11}, b{3, -11};  // below P (all radii <= 10.5)
+  if (base) a = base->first, b = base->second;
   CagingSet cs;
   for (auto _ : state) {
     if (labelled) {
@@ -114,8 +134,18 @@ void run(benchmark::State& state, const Polygon& P, bool labelled, bool pieces =
   state.counters["supports_in_pieces"] = static_cast<double>(cs.counts.supports_in_pieces);
   state.counters["supports_whole"] = static_cast<double>(cs.counts.supports_whole);
   state.counters["arcs_dropped"] = static_cast<double>(cs.counts.piece_arcs_dropped);
+  state.counters["clip_halfplanes"] = static_cast<double>(cs.counts.clip_halfplanes);
+  state.counters["clip_arcs"] = static_cast<double>(cs.counts.clip_arcs);
+  state.counters["clip_outside"] = static_cast<double>(cs.counts.clip_dropped_outside);
+  state.counters["clip_inside"] = static_cast<double>(cs.counts.clip_dropped_inside);
+  state.counters["clip_kept"] = static_cast<double>(cs.counts.clip_kept);
+  state.counters["clip_s"] = cs.timings.clip;
+  state.counters["undecided_faces"] = static_cast<double>(cs.counts.undecided_faces);
   state.counters["rss_MB"] = peak_rss_mb();
 }
+
+// The glyph C (DejaVu Sans Bold, n = 26), base fingers left of it (docs/performance.md).
+Polygon glyph_c() { return cagekit::test::load_shape("glyphs", "dejavusans-bold_u0043_C_n26.json"); }
 
 void BM_Convex(benchmark::State& s) { run(s, convex(static_cast<int>(s.range(0))), false); }
 void BM_Star(benchmark::State& s) { run(s, star(static_cast<int>(s.range(0))), false); }
@@ -130,6 +160,31 @@ void BM_Whole_Convex(benchmark::State& s) { run(s, convex(static_cast<int>(s.ran
 void BM_Whole_Star(benchmark::State& s) { run(s, star(static_cast<int>(s.range(0))), false, false); }
 void BM_Whole_RegularConvex(benchmark::State& s) { run(s, regular_convex(static_cast<int>(s.range(0))), false, false); }
 void BM_Whole_RegularStar(benchmark::State& s) { run(s, regular_star(static_cast<int>(s.range(0))), false, false); }
+
+// Without clipping (the arrangement before), for the ratio.
+void BM_NoClip_Convex(benchmark::State& s) { run(s, convex(static_cast<int>(s.range(0))), false, true, false); }
+void BM_NoClip_Star(benchmark::State& s) { run(s, star(static_cast<int>(s.range(0))), false, true, false); }
+// Base fingers at the part (C(a, b) not empty), exact G_δ labels; with and without clipping.
+void BM_AtPart_Convex(benchmark::State& s) {
+  const Polygon P = convex(static_cast<int>(s.range(0)));
+  run(s, P, true, true, true, base_at_part(P));
+}
+void BM_AtPart_Star(benchmark::State& s) {
+  const Polygon P = star(static_cast<int>(s.range(0)));
+  run(s, P, true, true, true, base_at_part(P));
+}
+void BM_AtPartNoClip_Convex(benchmark::State& s) {
+  const Polygon P = convex(static_cast<int>(s.range(0)));
+  run(s, P, true, true, false, base_at_part(P));
+}
+void BM_AtPartNoClip_Star(benchmark::State& s) {
+  const Polygon P = star(static_cast<int>(s.range(0)));
+  run(s, P, true, true, false, base_at_part(P));
+}
+// Glyph C, labelled; range(0) = 1: clipped, 0: not clipped.
+void BM_GlyphC(benchmark::State& s) {
+  run(s, glyph_c(), true, true, s.range(0) != 0, std::pair<Point2, Point2>{{-45, -5}, {-45, 10}});
+}
 
 }  // namespace
 
@@ -148,4 +203,11 @@ BENCHMARK(BM_Whole_Convex) CAGEKIT_SIZES;
 BENCHMARK(BM_Whole_Star) CAGEKIT_SIZES;
 BENCHMARK(BM_Whole_RegularConvex) CAGEKIT_SIZES;
 BENCHMARK(BM_Whole_RegularStar) CAGEKIT_SIZES;
+BENCHMARK(BM_NoClip_Convex) CAGEKIT_SIZES;
+BENCHMARK(BM_NoClip_Star) CAGEKIT_SIZES;
+BENCHMARK(BM_AtPart_Convex) CAGEKIT_SIZES;
+BENCHMARK(BM_AtPart_Star) CAGEKIT_SIZES;
+BENCHMARK(BM_AtPartNoClip_Convex) CAGEKIT_SIZES;
+BENCHMARK(BM_AtPartNoClip_Star) CAGEKIT_SIZES;
+BENCHMARK(BM_GlyphC)->Arg(1)->Arg(0)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK_MAIN();

@@ -369,27 +369,317 @@ std::vector<XCurve> covered_pieces(const Curve& cv, const ArrInput& in, ArrResul
   return out;
 }
 
+
+// ---------------------------------------------------------------------------------------------
+// Clipping (ArrOptions::clip_outside, clip_polygon_interior). Exact: an x-monotone arc is split
+// at its exact intersections with every clip line and polygon edge that can meet it; a sub-arc
+// then has no such intersection in its interior, so (being connected) it lies entirely on one
+// side of every clip line and entirely inside or outside the polygon, and one exact interior
+// point classifies it. Doubles only choose which lines / edges can meet an arc (rigorous,
+// outward-padded bounding boxes) and propose rational sample abscissae.
+
+// A rigorous box around an x-monotone arc: x from the isolating intervals of its end points,
+// y from the end points' intervals and, inside, a bound of the whole curve (circle: cy +- r
+// when cx is in range; limaçon: the caller's disk, at the x-range's nearest point to its
+// centre; lines: none). Everything padded by 1e-9 relative. nullopt: no bound known (other
+// curves of degree > 2 without a disk).
+struct Disk {
+  double cx = 0, cy = 0, r = -1;
+};
+std::optional<CGAL::Bbox_2> arc_box(const XCurve& xc, const Shape& sh, const Disk& disk) {
+  const Point p = xc.curve_end(CGAL::ARR_MIN_END), q = xc.curve_end(CGAL::ARR_MAX_END);
+  const auto [px0, px1] = bounds_of(p.x());
+  const auto [qx0, qx1] = bounds_of(q.x());
+  const auto [py0, py1] = y_bounds(p);
+  const auto [qy0, qy1] = y_bounds(q);
+  double x0 = std::min(px0, qx0), x1 = std::max(px1, qx1);
+  double y0 = std::min(py0, qy0), y1 = std::max(py1, qy1);
+  if (sh.kind == Shape::circle) {
+    const double pr = 1e-9 * (1 + std::abs(sh.cx) + std::abs(sh.cy) + sh.r);
+    if (sh.cx >= x0 - pr && sh.cx <= x1 + pr)
+      y0 = std::min(y0, sh.cy - sh.r - pr), y1 = std::max(y1, sh.cy + sh.r + pr);
+  } else if (sh.kind == Shape::other) {
+    if (!(disk.r >= 0)) return std::nullopt;
+    // the disk's half-height over [x0, x1]: at the abscissa nearest its centre
+    const double dx = disk.cx < x0 ? x0 - disk.cx : (disk.cx > x1 ? disk.cx - x1 : 0.0);
+    const double hh = dx >= disk.r ? 0.0 : std::sqrt(disk.r * disk.r - dx * dx);
+    const double pr = 1e-9 * (1 + std::abs(disk.cy) + disk.r);
+    y0 = std::min(y0, disk.cy - hh - pr), y1 = std::max(y1, disk.cy + hh + pr);
+  }
+  if (!std::isfinite(x0) || !std::isfinite(x1) || !std::isfinite(y0) || !std::isfinite(y1))
+    return std::nullopt;
+  const double px = 1e-9 * (1 + std::abs(x0) + std::abs(x1)), py = 1e-9 * (1 + std::abs(y0) + std::abs(y1));
+  return CGAL::Bbox_2(x0 - px, y0 - py, x1 + px, y1 + py);
+}
+
+// A clip line a x + b y + c = 0 (a clip half-plane's boundary or a polygon edge's line).
+struct ClipLine {
+  mpq_class a, b, c;  // outside: a x + b y + c > 0
+  bool vertical = false;
+};
+struct ClipEdge {
+  ClipLine line;
+  mpq_class px, py, qx, qy;  // exact end points, px <= qx
+  double x0, x1, y0, y1;     // exact doubles (the polygon's vertices)
+  bool vertical;
+};
+
+// Sign of a x + b y + c over the corners of a box: +1 all > 0, -1 all < 0, 0 mixed.
+int box_side(const ClipLine& L, const CGAL::Bbox_2& b) {
+  int pos = 0, neg = 0;
+  for (double x : {b.xmin(), b.xmax()})
+    for (double y : {b.ymin(), b.ymax()}) {
+      const int s = sgn(L.a * mpq_class(x) + L.b * mpq_class(y) + L.c);
+      pos += s > 0, neg += s < 0;
+    }
+  return pos == 4 ? 1 : (neg == 4 ? -1 : 0);
+}
+
+// The abscissae where the curve f meets the line (real roots of f(x, -(a x + c)/b), or x =
+// -c/a for a vertical line). Empty with `contains` = true when the line lies on the curve.
+std::vector<Alg> line_crossings(const IntPoly2& f, const ClipLine& L, bool& contains) {
+  contains = false;
+  if (L.vertical) return {Alg(gq(mpq_class(-L.c / L.a)))};
+  const mpq_class m = -L.a / L.b, q = -L.c / L.b;  // y = m x + q
+  int deg = 0;
+  for (const auto& [i, j, c] : f.terms) deg = std::max(deg, i + j);
+  // (m x + q)^j as coefficient vectors
+  std::vector<std::vector<mpq_class>> pw{{mpq_class(1)}};
+  for (int j = 1; j <= deg; ++j) {
+    std::vector<mpq_class> nx(pw.back().size() + 1, mpq_class(0));
+    for (std::size_t k = 0; k < pw.back().size(); ++k) nx[k] += q * pw.back()[k], nx[k + 1] += m * pw.back()[k];
+    pw.push_back(std::move(nx));
+  }
+  std::vector<mpq_class> h(deg + 1, mpq_class(0));
+  for (const auto& [i, j, c] : f.terms)
+    for (std::size_t k = 0; k < pw[j].size(); ++k) h[i + k] += mpq_class(c) * pw[j][k];
+  while (!h.empty() && h.back() == 0) h.pop_back();
+  if (h.empty()) {
+    contains = true;
+    return {};
+  }
+  if (h.size() == 1) return {};
+  std::vector<std::pair<Alg, AK1::Multiplicity_type>> r;
+  AK1().solve_1_object()(int_poly1(h), std::back_inserter(r));
+  std::vector<Alg> out;
+  for (auto& [root, mult] : r) out.push_back(root);
+  return out;
+}
+
+// A rational strictly between two algebraic reals lo < hi (nullopt: not separated in 200
+// refinements), avoiding the doubles in `avoid` (sorted).
+std::optional<double> rational_between(const Alg& lo, const Alg& hi, const std::vector<double>& avoid) {
+  for (int it = 0; it < 200; ++it) {
+    if (it > 0) lo.refine(), hi.refine();
+    const double a = bounds_of(lo).second, b = bounds_of(hi).first;
+    if (!(a < b)) continue;
+    for (double f : {0.5, 0.37, 0.63, 0.21, 0.79}) {
+      const double x = a + f * (b - a);
+      if (!(x > a && x < b) || std::binary_search(avoid.begin(), avoid.end(), x)) continue;
+      const Alg X(gq(x));
+      if (CGAL::compare(lo, X) == CGAL::SMALLER && CGAL::compare(X, hi) == CGAL::SMALLER) return x;
+    }
+  }
+  return std::nullopt;
+}
+
+void clip_arcs(std::vector<XCurve>& xcurves, const std::vector<char>& clippable,
+               const std::vector<std::pair<QPoint, QPoint>>& polygon_edges,
+               const std::unordered_map<std::size_t, Shape>& shape_of_curve,
+               const std::unordered_map<std::size_t, IntPoly2>& poly_of_curve,
+               const std::unordered_map<std::size_t, Disk>& disk_of_curve, const ArrOptions& opt,
+               ArrResult& res) {
+  const auto t0 = ThreadCpuClock::now();
+  const Shape other;
+  std::vector<ClipLine> lines;
+  for (const auto& h : opt.clip_outside) {
+    if (h.a == 0 && h.b == 0) continue;
+    lines.push_back({h.a, h.b, h.c, h.b == 0});
+  }
+  std::vector<ClipEdge> edges;
+  std::vector<double> vx;
+  CGAL::Bbox_2 pbox;
+  bool have_pbox = false;
+  if (opt.clip_polygon_interior)
+    for (const auto& [P0, Q0] : polygon_edges) {
+      mpq_class px = P0.x.alpha(), py = P0.y.alpha(), qx = Q0.x.alpha(), qy = Q0.y.alpha();
+      if (qx < px) std::swap(px, qx), std::swap(py, qy);
+      ClipEdge E;
+      E.line = {qy - py, px - qx, -(qy - py) * px - (px - qx) * py, px == qx};
+      E.px = px, E.py = py, E.qx = qx, E.qy = qy;
+      E.x0 = px.get_d(), E.x1 = qx.get_d();  // exact: the vertices are doubles
+      E.y0 = std::min(py, qy).get_d(), E.y1 = std::max(py, qy).get_d();
+      E.vertical = px == qx;
+      vx.push_back(E.x0), vx.push_back(E.x1);
+      const CGAL::Bbox_2 eb(E.x0, E.y0, E.x1, E.y1);
+      pbox = have_pbox ? pbox + eb : eb, have_pbox = true;
+      edges.push_back(std::move(E));
+    }
+  std::sort(vx.begin(), vx.end());
+  vx.erase(std::unique(vx.begin(), vx.end()), vx.end());
+  auto overlaps = [](const CGAL::Bbox_2& a, const CGAL::Bbox_2& b) {
+    return a.xmin() <= b.xmax() && b.xmin() <= a.xmax() && a.ymin() <= b.ymax() && b.ymin() <= a.ymax();
+  };
+  // Crossing abscissae per (curve, line): lines 0..L-1, then edges.
+  std::map<std::pair<std::size_t, std::size_t>, std::pair<std::vector<Alg>, bool>> crossings;
+  auto crossings_of = [&](std::size_t curve, const IntPoly2& f, std::size_t li,
+                          const ClipLine& L) -> const std::pair<std::vector<Alg>, bool>& {
+    auto [it, fresh] = crossings.try_emplace({curve, li});
+    if (fresh) {
+      ++res.clip_intersections;
+      it->second.first = line_crossings(f, L, it->second.second);
+    }
+    return it->second;
+  };
+  const auto split = traits().split_2_object();
+  std::vector<XCurve> out;
+  out.reserve(xcurves.size());
+  for (std::size_t i = 0; i < xcurves.size(); ++i) {
+    const XCurve& xc = xcurves[i];
+    const std::size_t cid = xc.curve().id();
+    const auto sh_it = shape_of_curve.find(cid);
+    const auto pf_it = poly_of_curve.find(cid);
+    const auto dk_it = disk_of_curve.find(cid);
+    const std::optional<CGAL::Bbox_2> box =
+        clippable[i] && !xc.is_vertical() && pf_it != poly_of_curve.end()
+            ? arc_box(xc, sh_it == shape_of_curve.end() ? other : sh_it->second,
+                      dk_it == disk_of_curve.end() ? Disk{} : dk_it->second)
+            : std::nullopt;
+    if (!box) {
+      out.push_back(xc);
+      continue;
+    }
+    ++res.clip_arcs;
+    const IntPoly2& f = pf_it->second;
+    std::vector<std::size_t> rel_lines;
+    bool dropped = false;
+    for (std::size_t li = 0; li < lines.size(); ++li) {
+      const int s = box_side(lines[li], *box);
+      if (s > 0) { dropped = true; break; }
+      if (s == 0) rel_lines.push_back(li);
+    }
+    if (dropped) {
+      ++res.clip_dropped_by_box;
+      continue;
+    }
+    const bool near_polygon = have_pbox && overlaps(*box, pbox);
+    if (rel_lines.empty() && !near_polygon) {
+      ++res.clip_subarcs_kept;
+      out.push_back(xc);
+      continue;
+    }
+    // Candidate split abscissae: every crossing of the curve with a relevant line or edge line
+    // strictly inside the arc's x-range (crossings of other branches of the curve are extra
+    // splits, harmless: each piece still has no crossing inside).
+    const Alg xa = xc.curve_end(CGAL::ARR_MIN_END).x(), xb = xc.curve_end(CGAL::ARR_MAX_END).x();
+    std::vector<Alg> cuts;
+    auto add = [&](const std::pair<std::vector<Alg>, bool>& cr) {
+      for (const Alg& r : cr.first)
+        if (CGAL::compare(xa, r) == CGAL::SMALLER && CGAL::compare(r, xb) == CGAL::SMALLER) cuts.push_back(r);
+    };
+    for (std::size_t li : rel_lines) add(crossings_of(cid, f, li, lines[li]));
+    std::vector<std::size_t> near_edges;
+    if (near_polygon)
+      for (std::size_t e = 0; e < edges.size(); ++e)
+        if (overlaps(*box, CGAL::Bbox_2(edges[e].x0, edges[e].y0, edges[e].x1, edges[e].y1))) {
+          near_edges.push_back(e);
+          add(crossings_of(cid, f, lines.size() + e, edges[e].line));
+        }
+    std::sort(cuts.begin(), cuts.end(), [](const Alg& u, const Alg& v) { return CGAL::compare(u, v) == CGAL::SMALLER; });
+    cuts.erase(std::unique(cuts.begin(), cuts.end(), [](const Alg& u, const Alg& v) { return CGAL::compare(u, v) == CGAL::EQUAL; }),
+               cuts.end());
+    // Classify each open x-interval between consecutive cuts at one exact sample (x rational,
+    // y the arcno-th root of f(x, .)): 1 keep, 0 drop (outside a half-plane or inside P).
+    std::vector<Alg> ends{xa};
+    ends.insert(ends.end(), cuts.begin(), cuts.end());
+    ends.push_back(xb);
+    std::vector<char> keep(ends.size() - 1, 1);
+    int outside_count = 0, inside_count = 0;
+    for (std::size_t k = 0; k + 1 < ends.size(); ++k) {
+      const auto X = rational_between(ends[k], ends[k + 1], vx);
+      if (!X) continue;  // keep
+      const mpq_class Xq(*X);
+      const Fiber fb = fiber_at(xc.curve(), Xq);
+      if (!fb.ok || xc.arcno() < 0 || static_cast<std::size_t>(xc.arcno()) >= fb.roots.size()) continue;
+      const Alg& y = fb.roots[static_cast<std::size_t>(xc.arcno())];
+      bool outside = false;
+      for (std::size_t li : rel_lines) {  // the other lines have the whole box strictly inside
+        const ClipLine& L = lines[li];
+        int side;
+        if (L.vertical) side = sgn(L.a * Xq + L.c);
+        else side = sgn(L.b) * static_cast<int>(CGAL::compare(y, Alg(gq(mpq_class(-(L.a * Xq + L.c) / L.b)))));
+        if (side > 0) { outside = true; break; }
+      }
+      if (outside) {
+        keep[k] = 0, ++outside_count;
+        continue;
+      }
+      if (!near_polygon) continue;
+      // strictly inside P: parity of the edges above (x strictly inside their x-range; X is
+      // off every vertex abscissa); on an edge: not inside.
+      int above = 0;
+      bool on_edge = false;
+      for (const ClipEdge& E : edges) {
+        if (E.vertical || !(E.x0 < *X && *X < E.x1)) continue;
+        const mpq_class ye = E.py + (E.qy - E.py) * (Xq - E.px) / (E.qx - E.px);
+        const CGAL::Comparison_result r = CGAL::compare(y, Alg(gq(ye)));
+        if (r == CGAL::EQUAL) { on_edge = true; break; }
+        if (r == CGAL::SMALLER) ++above;
+      }
+      if (!on_edge && above % 2 == 1) keep[k] = 0, ++inside_count;
+    }
+    // Split only where keep changes; emit the kept pieces.
+    XCurve cur = xc;
+    bool cur_keep = keep[0] != 0;
+    bool any_dropped = !cur_keep;
+    for (std::size_t k = 1; k < keep.size(); ++k) {
+      const bool kk = keep[k] != 0;
+      if (kk == cur_keep) continue;
+      any_dropped = true;
+      const Point c = traits().construct_point_2_object()(ends[k], cur);
+      XCurve l, r;
+      split(cur, c, l, r);
+      if (cur_keep) out.push_back(l), ++res.clip_subarcs_kept;
+      cur = r, cur_keep = kk;
+    }
+    if (cur_keep) out.push_back(cur), ++res.clip_subarcs_kept;
+    res.clip_subarcs_outside += static_cast<std::size_t>(outside_count);
+    res.clip_subarcs_inside += static_cast<std::size_t>(inside_count);
+    (void)any_dropped;
+    (void)near_edges;
+  }
+  xcurves.swap(out);
+  res.seconds_clip = cpu_seconds_since(t0);
+}
+
 }  // namespace
 
 ArrResult build_arrangement(const std::vector<ArrInput>& inputs, const ArrOptions& options) {
   ArrResult res;
   const auto t0 = ThreadCpuClock::now();
   std::vector<XCurve> xcurves;
+  std::vector<char> clippable;  // parallel to xcurves: not a polygon edge
+  std::vector<std::pair<QPoint, QPoint>> polygon_edges;
+  std::unordered_map<std::size_t, IntPoly2> poly_of_curve;  // Curve id -> polynomial
+  std::unordered_map<std::size_t, Disk> disk_of_curve;      // Curve id -> bounding disk
   std::unordered_map<std::size_t, std::vector<long>> tags_of_curve;  // Curve id -> tags
   std::unordered_map<std::size_t, DPoly> dpoly_of_curve;              // Curve id -> doubles
   std::unordered_map<std::size_t, Shape> shape_of_curve;              // Curve id -> shape
   auto note = [&](const Curve& c, long tag, const IntPoly2& poly) {
     if (!dpoly_of_curve.count(c.id()))
-      dpoly_of_curve[c.id()] = DPoly(poly), shape_of_curve[c.id()] = shape_of(poly);
+      dpoly_of_curve[c.id()] = DPoly(poly), shape_of_curve[c.id()] = shape_of(poly),
+      poly_of_curve[c.id()] = poly;
     auto& v = tags_of_curve[c.id()];
     if (std::find(v.begin(), v.end(), tag) == v.end()) v.push_back(tag);
   };
   for (const ArrInput& in : inputs) {
     const Curve cv = curve_of(to_cgal(in.poly));
+    if (in.bound_r >= 0) disk_of_curve[cv.id()] = {in.bound_cx, in.bound_cy, in.bound_r};
     if (in.kind == ArrInput::Kind::curve_pieces) {
       std::vector<XCurve> arcs = covered_pieces(cv, in, res);
       for (auto& xc : arcs) {
         xcurves.push_back(xc);
+        clippable.push_back(1);
         note(xc.curve(), in.tag, in.poly);
       }
       continue;
@@ -400,6 +690,7 @@ ArrResult build_arrangement(const std::vector<ArrInput>& inputs, const ArrOption
       for (auto& part : parts)
         if (const XCurve* xc = boost::get<XCurve>(&part)) {
           xcurves.push_back(*xc);
+          clippable.push_back(1);
           note(xc->curve(), in.tag, in.poly);
         }
       // Isolated points of the real curve (a limaçon's acnode) are not on the family's
@@ -420,11 +711,16 @@ ArrResult build_arrangement(const std::vector<ArrInput>& inputs, const ArrOption
       ctor(cv, P, Q, std::back_inserter(parts));
     }
     if (parts.empty()) unsupported("could not construct a line piece");
+    const bool edge = in.kind == ArrInput::Kind::polygon_edge;
+    if (edge) polygon_edges.push_back({in.p, in.q});
     for (auto& xc : parts) {
       xcurves.push_back(xc);
+      clippable.push_back(edge ? 0 : 1);
       note(xc.curve(), in.tag, in.poly);
     }
   }
+  if (!options.clip_outside.empty() || options.clip_polygon_interior)
+    clip_arcs(xcurves, clippable, polygon_edges, shape_of_curve, poly_of_curve, disk_of_curve, options, res);
   Arr arr;
   CGAL::insert(arr, xcurves.begin(), xcurves.end());
   res.seconds_build = cpu_seconds_since(t0);

@@ -61,6 +61,9 @@ struct ArrInput {
   std::vector<QPoint> cuts;                         // curve_pieces only
   std::vector<std::pair<QPoint, bool>> samples;     // curve_pieces only: (point, covered)
   long tag = -1;  // the caller's id, returned on every arrangement edge the input covers
+  /// Optional: a disk (centre, radius; doubles, already padded outwards) containing the whole
+  /// real curve of `poly` (limaçons); radius < 0: none. Only speeds up clipping.
+  double bound_cx = 0, bound_cy = 0, bound_r = -1;
 };
 
 struct ArrOptions {
@@ -75,6 +78,20 @@ struct ArrOptions {
   bool shared_lines = true;
   /// Also a second sample per face (ArrFace::second_sample).
   bool second_samples = true;
+  /// Clipping of the curve inputs (every kind except polygon_edge) before the sweep: the parts
+  /// of their x-monotone arcs lying STRICTLY in one of the open half-planes a x + b y + c > 0
+  /// of `clip_outside`, or strictly inside the polygon bounded by the polygon_edge inputs
+  /// (when `clip_polygon_interior`), are not inserted. Exact: each arc is split at its exact
+  /// intersections with the clip lines and polygon edges (a conservative double bounding box
+  /// only decides which of them can meet it), and every sub-arc is classified exactly at one
+  /// interior point; anything not certified (vertical arcs, CGAL exceptions) is kept. The
+  /// caller proves that no dropped part can lie on the boundary of the set it labels
+  /// (caging_set.cpp: Theorem 5.2.1 and the translation-escape lemma).
+  struct HalfPlane {
+    mpq_class a, b, c;  // outside: a x + b y + c > 0
+  };
+  std::vector<HalfPlane> clip_outside;
+  bool clip_polygon_interior = false;
 };
 
 /// One edge of the arrangement (both halfedges).
@@ -111,6 +128,12 @@ struct ArrResult {
   /// because no sample decided them (unsampled) or samples disagreed (conflicting).
   std::size_t piece_arcs_kept = 0, piece_arcs_dropped = 0, piece_chains_unsampled = 0,
               piece_chains_conflicting = 0;
+  /// Clipping (ArrOptions::clip_outside / clip_polygon_interior): curve arcs seen, arcs
+  /// dropped whole by their bounding box alone, sub-arcs after the exact splits kept /
+  /// dropped (outside a half-plane, inside the polygon), exact intersection calls.
+  std::size_t clip_arcs = 0, clip_dropped_by_box = 0, clip_subarcs_kept = 0,
+              clip_subarcs_outside = 0, clip_subarcs_inside = 0, clip_intersections = 0;
+  double seconds_clip = 0;
   double seconds_build = 0, seconds_samples = 0, seconds_polylines = 0;
 };
 

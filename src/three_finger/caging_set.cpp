@@ -15,6 +15,7 @@
 #include <stdexcept>
 
 #include "cagekit/geometry/errors.hpp"
+#include "cagekit/geometry/predicates.hpp"
 #include "cagekit/three_finger/placement.hpp"
 #include "three_finger/arrangement_cgal.hpp"
 
@@ -425,6 +426,136 @@ std::optional<Coverage> support_coverage(const std::vector<const EquilibriumCurv
   return cov;
 }
 
+// ---------------------------------------------------------------------------------------------
+// Clipping (CagingSetOptions::clip_pieces): which parts of the curves cannot lie on ∂C(a, b).
+//
+// Lemma (safe drops). Let U be an open set containing no point of ∂C(a, b). Removing from the
+// arrangement's curve inputs any parts lying in U leaves the caging set's labels unchanged:
+// by Theorem 5.2.1, ∂C(a, b) \ ∂P lies on the kept curves and ∂P, so every face of the coarser
+// arrangement is a connected open set disjoint from ∂C(a, b), hence entirely caging or entirely
+// non-caging, and it is still labelled by the exact oracle at an exact interior point (an
+// extra kept part only splits a face into faces of equal label). Two such sets U:
+//
+// (1) int P. C(a, b) ⊂ F = R² \ int P and F is closed, so the closure of C(a, b), hence
+//     ∂C(a, b), misses int P (the faces inside P are not labelled anyway; the inside/outside
+//     walk only crosses ∂P, which is always inserted whole).
+//
+// (2) Translation escape. Let H = conv(P) and, for a direction u, T_u = H ⊕ {t u : t ≥ 0} =
+//     {x : n·x ≤ h_H(n) for every n with n·u ≤ 0} (support functions: h_{T_u}(n) = h_H(n) if
+//     n·u ≤ 0, +∞ otherwise), i.e. the half-planes of the edges of H whose outward normal n_e
+//     has n_e·u ≤ 0 and the two supporting lines of H parallel to u (normals ±w, w ⊥ u). If a
+//     point f is not in int T_u, then f ∉ int(P + t u) for every t ≥ 0 (P + t u ⊂ T_u). So if
+//     neither base finger is in int T_u ("u admissible"), every c ∉ int T_u is NOT caging: the
+//     translation of P by t u, t → ∞, keeps all three fingers in the (closed) free space and
+//     leaves every bounded set — an unbounded path of the placement's component. Hence the open
+//     set R² \ T_u consists of non-caging placements and misses the closure of C(a, b): it is a
+//     set U as above. (When (a, b) alone cage P no u is admissible, since the same translation
+//     would let P escape from a, b; then only (1) is used.)
+//
+// The clip set K = ∩ T_u over a finite set of admissible directions u (any subset is sound):
+// 64 directions around the circle and, for each base finger f and hull vertex v, ±(f − v) (the
+// directions in which f leaves or enters some T_u, where the admissible set changes). K is an
+// intersection of rational half-planes; those redundant inside a large box around the scene
+// are left out (dropping a half-plane only shrinks the dropped set: still sound).
+std::vector<detail::ArrOptions::HalfPlane> escape_halfplanes(const Polygon& P, const Point2& a,
+                                                             const Point2& b, double pad) {
+  using HP = detail::ArrOptions::HalfPlane;
+  // H = conv(P), counterclockwise, exact (Andrew's chain with exact orientation).
+  std::vector<Point2> pts = P.vertices();
+  std::sort(pts.begin(), pts.end(), [](const Point2& p, const Point2& q) {
+    return p.x < q.x || (p.x == q.x && p.y < q.y);
+  });
+  pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
+  std::vector<Point2> H;
+  for (int pass = 0; pass < 2; ++pass) {
+    const std::size_t start = H.size();
+    for (const Point2& p : pts) {
+      while (H.size() >= start + 2 && orientation(H[H.size() - 2], H.back(), p) <= 0) H.pop_back();
+      H.push_back(p);
+    }
+    H.pop_back();
+    std::reverse(pts.begin(), pts.end());
+  }
+  if (H.size() < 3) return {};
+  struct Line {
+    Exact nx, ny, h;  // n·x <= h
+  };
+  std::vector<Line> hull_edges;
+  for (std::size_t i = 0; i < H.size(); ++i) {
+    const Point2 &p = H[i], &q = H[(i + 1) % H.size()];
+    const Exact nx = Exact(q.y) - Exact(p.y), ny = Exact(p.x) - Exact(q.x);
+    hull_edges.push_back({nx, ny, nx * Exact(p.x) + ny * Exact(p.y)});
+  }
+  auto support = [&](const Exact& nx, const Exact& ny) {
+    Exact best = nx * Exact(H[0].x) + ny * Exact(H[0].y);
+    for (const Point2& v : H) best = std::max(best, Exact(nx * Exact(v.x) + ny * Exact(v.y)));
+    return best;
+  };
+  std::vector<std::pair<Exact, Exact>> dirs;
+  for (int k = 0; k < 64; ++k) {
+    const double t = 2 * M_PI * k / 64;
+    dirs.emplace_back(Exact(std::cos(t)), Exact(std::sin(t)));
+  }
+  for (const Point2& f : {a, b})
+    for (const Point2& v : H) {
+      const Exact dx = Exact(f.x) - Exact(v.x), dy = Exact(f.y) - Exact(v.y);
+      if (dx == 0 && dy == 0) continue;
+      dirs.emplace_back(dx, dy);
+      dirs.emplace_back(-dx, -dy);
+    }
+  std::vector<Line> K;
+  for (const auto& [ux, uy] : dirs) {
+    std::vector<Line> T;
+    for (const Line& e : hull_edges)
+      if (sgn(e.nx * ux + e.ny * uy) <= 0) T.push_back(e);
+    const Exact wx = -uy, wy = ux;
+    T.push_back({wx, wy, support(wx, wy)});
+    T.push_back({-wx, -wy, support(-wx, -wy)});
+    auto outside_int = [&](const Point2& f) {  // f ∉ int T_u
+      for (const Line& l : T)
+        if (l.nx * Exact(f.x) + l.ny * Exact(f.y) >= l.h) return true;
+      return false;
+    };
+    if (!outside_int(a) || !outside_int(b)) continue;
+    K.insert(K.end(), T.begin(), T.end());
+  }
+  if (K.empty()) return {};
+  // Remove redundancy: clip a large box (containing every curve is NOT assumed: the box's own
+  // sides are never clip lines) by each half-plane; keep those that leave an edge.
+  auto bb = P.bbox();
+  const Exact x0 = Exact(bb.xmin - pad), x1 = Exact(bb.xmax + pad), y0 = Exact(bb.ymin - pad),
+              y1 = Exact(bb.ymax + pad);
+  struct V {
+    Exact x, y;
+    long edge;  // the line of the edge from this vertex to the next (-1: box side)
+  };
+  std::vector<V> poly{{x0, y0, -1}, {x1, y0, -1}, {x1, y1, -1}, {x0, y1, -1}};
+  for (std::size_t li = 0; li < K.size() && !poly.empty(); ++li) {
+    const Line& l = K[li];
+    auto val = [&](const V& v) -> Exact { return l.nx * v.x + l.ny * v.y - l.h; };
+    std::vector<V> next;
+    for (std::size_t i = 0; i < poly.size(); ++i) {
+      const V &p = poly[i], &q = poly[(i + 1) % poly.size()];
+      const Exact vp = val(p), vq = val(q);
+      if (vp <= 0) next.push_back(p);
+      if ((vp < 0 && vq > 0) || (vp > 0 && vq < 0)) {
+        const Exact t = vp / (vp - vq);
+        V m{p.x + t * (q.x - p.x), p.y + t * (q.y - p.y), vp < 0 ? static_cast<long>(li) : p.edge};
+        next.push_back(m);
+      }
+      if (vp <= 0 && vq > 0) next.back().edge = static_cast<long>(li);
+    }
+    poly.swap(next);
+  }
+  std::vector<char> used(K.size(), 0);
+  for (const V& v : poly)
+    if (v.edge >= 0) used[static_cast<std::size_t>(v.edge)] = 1;
+  std::vector<HP> out;
+  for (std::size_t i = 0; i < K.size(); ++i)
+    if (used[i]) out.push_back({K[i].nx, K[i].ny, -K[i].h});
+  return out;
+}
+
 struct UnionFind {
   std::vector<std::size_t> p;
   explicit UnionFind(std::size_t n) : p(n) { std::iota(p.begin(), p.end(), 0); }
@@ -516,6 +647,14 @@ CagingSet caging_set(const Polygon& P, const Point2& a, const Point2& b,
     in.kind = detail::ArrInput::Kind::whole_curve;
     in.poly = support_poly[si];
     in.tag = static_cast<long>(si);
+    if (const auto& L = out.curves[s.curves.front()].limacon) {
+      // z = s + ρ e with |ρ| = |2 (O - s).e + k| <= 2 |O - s| + |k|: a disk around the pole
+      // (clipping's bounding boxes only; padded outwards)
+      const double l = std::hypot(Exact(L->circle_center.x - L->pole.x).get_d(), Exact(L->circle_center.y - L->pole.y).get_d());
+      const double r = 2 * l + std::sqrt(L->k2.get_d());
+      in.bound_cx = L->pole.x.get_d(), in.bound_cy = L->pole.y.get_d();
+      in.bound_r = r * (1 + 1e-9) + 1e-9 * (1 + std::abs(in.bound_cx) + std::abs(in.bound_cy));
+    }
     if (options.curve_pieces) {
       std::vector<const EquilibriumCurve*> cs;
       for (std::size_t ci : s.curves) cs.push_back(&out.curves[ci]);
@@ -550,6 +689,10 @@ CagingSet caging_set(const Polygon& P, const Point2& a, const Point2& b,
   aopt.polyline_step = diag / 400;
   aopt.shared_lines = options.shared_sample_lines;
   aopt.second_samples = options.second_interior_points;
+  if (options.clip_pieces) {
+    aopt.clip_outside = escape_halfplanes(P, a, b, 4 * diag + 1);
+    aopt.clip_polygon_interior = true;
+  }
   detail::ArrResult arr = detail::build_arrangement(inputs, aopt);
   out.timings.arrangement = arr.seconds_build;
   out.timings.samples = arr.seconds_samples;
@@ -562,6 +705,12 @@ CagingSet caging_set(const Polygon& P, const Point2& a, const Point2& b,
   out.counts.faces_searched = arr.faces_searched;
   out.counts.piece_arcs_kept = arr.piece_arcs_kept;
   out.counts.piece_arcs_dropped = arr.piece_arcs_dropped;
+  out.counts.clip_halfplanes = aopt.clip_outside.size();
+  out.counts.clip_arcs = arr.clip_arcs;
+  out.counts.clip_dropped_outside = arr.clip_dropped_by_box + arr.clip_subarcs_outside;
+  out.counts.clip_dropped_inside = arr.clip_subarcs_inside;
+  out.counts.clip_kept = arr.clip_subarcs_kept;
+  out.timings.clip = arr.seconds_clip;
   (void)t_arr;
 
   // Edges: which polygon edge / support / curves; mergeable or not.

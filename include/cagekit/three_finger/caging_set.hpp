@@ -104,11 +104,16 @@ struct CagingSetCounts {
   /// coverage was not certified: see docs), and the x-monotone arcs kept / dropped.
   std::size_t supports_in_pieces = 0, supports_whole = 0, piece_arcs_kept = 0,
               piece_arcs_dropped = 0;
+  /// clip_pieces: half-planes of the translation-escape set K (0: none admissible), curve
+  /// arcs examined, arcs / sub-arcs dropped outside K, dropped inside int P, sub-arcs kept.
+  std::size_t clip_halfplanes = 0, clip_arcs = 0, clip_dropped_outside = 0,
+              clip_dropped_inside = 0, clip_kept = 0;
 };
 
 /// Thread CPU seconds per phase ("polylines" includes the vertex approximations and strings).
 struct CagingSetTimings {
   double curves = 0, arrangement = 0, samples = 0, polylines = 0, labels = 0, total = 0;  // s
+  double clip = 0;  // the clipping part of `arrangement` (s)
 };
 
 struct CagingSet {
@@ -146,6 +151,13 @@ struct CagingSetOptions {
   /// the whole real curves (the earlier method: more faces, same caging set; kept for the tests
   /// and the benchmark ratio). A support whose coverage cannot be certified is inserted whole.
   bool curve_pieces = true;
+  /// Clip the curve inputs before the sweep (docs/three-finger.md, step 2, "Clipping"): parts
+  /// strictly inside int P, and parts strictly outside K = the intersection of the
+  /// translation-escape regions T_u of conv(P) over admissible directions u (every third
+  /// finger outside some T_u lets P translate away), are provably off ∂C(a, b) and are not
+  /// inserted. Exact (split at exact intersections, one exact sample per sub-arc). false: the
+  /// earlier arrangement (same caging set; the tests compare the two).
+  bool clip_pieces = true;
   /// Also find a second exact interior point per face (CagingFace::second_point; tests check
   /// the label there). Off by default: it doubles the interior-point phase.
   bool second_interior_points = false;
