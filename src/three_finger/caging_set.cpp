@@ -440,23 +440,78 @@ std::optional<Coverage> support_coverage(const std::vector<const EquilibriumCurv
 //     ∂C(a, b), misses int P (the faces inside P are not labelled anyway; the inside/outside
 //     walk only crosses ∂P, which is always inserted whole).
 //
-// (2) Translation escape. Let H = conv(P) and, for a direction u, T_u = H ⊕ {t u : t ≥ 0} =
-//     {x : n·x ≤ h_H(n) for every n with n·u ≤ 0} (support functions: h_{T_u}(n) = h_H(n) if
-//     n·u ≤ 0, +∞ otherwise), i.e. the half-planes of the edges of H whose outward normal n_e
-//     has n_e·u ≤ 0 and the two supporting lines of H parallel to u (normals ±w, w ⊥ u). If a
-//     point f is not in int T_u, then f ∉ int(P + t u) for every t ≥ 0 (P + t u ⊂ T_u). So if
-//     neither base finger is in int T_u ("u admissible"), every c ∉ int T_u is NOT caging: the
-//     translation of P by t u, t → ∞, keeps all three fingers in the (closed) free space and
-//     leaves every bounded set — an unbounded path of the placement's component. Hence the open
-//     set R² \ T_u consists of non-caging placements and misses the closure of C(a, b): it is a
-//     set U as above. (When (a, b) alone cage P no u is admissible, since the same translation
-//     would let P escape from a, b; then only (1) is used.)
+// (2) Translation escape. For a direction u let S_u = P ⊕ {t u : t ≥ 0} (the region P sweeps
+//     when translated along u). A point f with f ∉ int S_u is outside int(P + t u) for every
+//     t ≥ 0 (int(P + t u) ⊂ int S_u). So if neither base finger is in int S_u ("u admissible"),
+//     every c ∉ int S_u is NOT caging: the translation of P by t u, t → ∞, keeps all three
+//     fingers in the (closed) free space and leaves every bounded set — an unbounded path of
+//     the placement's component. f ∉ int S_u iff the ray {f − t u : t ≥ 0} misses int P; this
+//     is decided exactly (the ray's exact crossings with ∂P, one exact rational test between
+//     consecutive ones). For the clip region S_u is replaced by its superset
+//     T_u = conv(P) ⊕ {t u : t ≥ 0} = {x : n·x ≤ h_H(n) for every n with n·u ≤ 0}, H = conv(P)
+//     (support functions: h_{T_u}(n) = h_H(n) if n·u ≤ 0, +∞ otherwise), i.e. the half-planes
+//     of the edges of H whose outward normal n_e has n_e·u ≤ 0 and the two supporting lines of
+//     H parallel to u (normals ±w, w ⊥ u). The open set R² \ T_u ⊂ R² \ S_u consists of
+//     non-caging placements and misses the closure of C(a, b): it is a set U as above. (When
+//     (a, b) alone cage P no u is admissible, since the same translation would let P escape
+//     from a, b; then only (1) is used.)
 //
 // The clip set K = ∩ T_u over a finite set of admissible directions u (any subset is sound):
-// 64 directions around the circle and, for each base finger f and hull vertex v, ±(f − v) (the
-// directions in which f leaves or enters some T_u, where the admissible set changes). K is an
+// 64 directions around the circle and, for each base finger f and vertex v of P, ±(f − v) (the
+// directions in which f's ray crosses a vertex, where the admissible set can change). K is an
 // intersection of rational half-planes; those redundant inside a large box around the scene
 // are left out (dropping a half-plane only shrinks the dropped set: still sound).
+// Exact: is x (rational) strictly inside P? Parity of the edges crossed by the ray to +x;
+// false on ∂P.
+bool strictly_inside(const Polygon& P, const Exact& x, const Exact& y) {
+  const auto& V = P.vertices();
+  bool in = false;
+  for (std::size_t i = 0, j = V.size() - 1; i < V.size(); j = i++) {
+    const Exact xi(V[i].x), yi(V[i].y), xj(V[j].x), yj(V[j].y);
+    // on the edge?
+    const Exact cr = (xj - xi) * (y - yi) - (yj - yi) * (x - xi);
+    if (cr == 0 && std::min(xi, xj) <= x && x <= std::max(xi, xj) && std::min(yi, yj) <= y &&
+        y <= std::max(yi, yj))
+      return false;
+    if ((yi > y) != (yj > y)) {
+      const Exact xc = xi + (xj - xi) * (y - yi) / (yj - yi);
+      if (x < xc) in = !in;
+    }
+  }
+  return in;
+}
+
+// Exact: does the ray {f - t u : t >= 0} meet int P? The ray's parameters where it meets ∂P
+// (crossings, vertices, ends of collinear overlaps) cut it into open pieces, each entirely in
+// int P or entirely outside (it meets no edge inside); one exact rational point per piece
+// decides. The last piece runs to infinity, outside the bounded P.
+bool ray_meets_interior(const Polygon& P, const Point2& f, const Exact& ux, const Exact& uy) {
+  const auto& V = P.vertices();
+  const Exact fx(f.x), fy(f.y), dx = -ux, dy = -uy;  // ray f + t d
+  std::vector<Exact> ts{Exact(0)};
+  for (std::size_t i = 0; i < V.size(); ++i) {
+    const Exact px(V[i].x), py(V[i].y);
+    const Exact ex = Exact(V[(i + 1) % V.size()].x) - px, ey = Exact(V[(i + 1) % V.size()].y) - py;
+    const Exact den = dx * ey - dy * ex;  // cross(d, e)
+    const Exact wx = px - fx, wy = py - fy;
+    if (den != 0) {
+      const Exact t = (wx * ey - wy * ex) / den, sp = (wx * dy - wy * dx) / den;
+      if (t > 0 && sp >= 0 && sp <= 1) ts.push_back(t);
+    } else if (wx * dy - wy * dx == 0) {  // collinear: the ends' parameters
+      const Exact dd = dx * dx + dy * dy;
+      for (const Exact& t : {Exact((wx * dx + wy * dy) / dd), Exact(((wx + ex) * dx + (wy + ey) * dy) / dd)})
+        if (t > 0) ts.push_back(t);
+    }
+  }
+  std::sort(ts.begin(), ts.end());
+  ts.erase(std::unique(ts.begin(), ts.end()), ts.end());
+  for (std::size_t k = 0; k + 1 < ts.size(); ++k) {
+    const Exact t = (ts[k] + ts[k + 1]) / 2;
+    if (strictly_inside(P, fx + t * dx, fy + t * dy)) return true;
+  }
+  return false;
+}
+
 std::vector<detail::ArrOptions::HalfPlane> escape_halfplanes(const Polygon& P, const Point2& a,
                                                              const Point2& b, double pad) {
   using HP = detail::ArrOptions::HalfPlane;
@@ -497,7 +552,7 @@ std::vector<detail::ArrOptions::HalfPlane> escape_halfplanes(const Polygon& P, c
     dirs.emplace_back(Exact(std::cos(t)), Exact(std::sin(t)));
   }
   for (const Point2& f : {a, b})
-    for (const Point2& v : H) {
+    for (const Point2& v : P.vertices()) {
       const Exact dx = Exact(f.x) - Exact(v.x), dy = Exact(f.y) - Exact(v.y);
       if (dx == 0 && dy == 0) continue;
       dirs.emplace_back(dx, dy);
@@ -511,12 +566,7 @@ std::vector<detail::ArrOptions::HalfPlane> escape_halfplanes(const Polygon& P, c
     const Exact wx = -uy, wy = ux;
     T.push_back({wx, wy, support(wx, wy)});
     T.push_back({-wx, -wy, support(-wx, -wy)});
-    auto outside_int = [&](const Point2& f) {  // f ∉ int T_u
-      for (const Line& l : T)
-        if (l.nx * Exact(f.x) + l.ny * Exact(f.y) >= l.h) return true;
-      return false;
-    };
-    if (!outside_int(a) || !outside_int(b)) continue;
+    if (ray_meets_interior(P, a, ux, uy) || ray_meets_interior(P, b, ux, uy)) continue;
     K.insert(K.end(), T.begin(), T.end());
   }
   if (K.empty()) return {};

@@ -1,0 +1,185 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Clipping the curve arcs before the sweep (CagingSetOptions::clip_pieces, docs/three-finger.md,
+// "Faces and labels", step 2, "Clipping") against the arrangement without clipping: parts
+// strictly inside int P and parts strictly outside the translation-escape region K are
+// provably off ∂C(a, b) (caging_set.cpp, escape_halfplanes), so the caging set must be the same:
+// the same caging area (the caging faces are the same point sets, bounded by the same arcs),
+// the same label at every old face's exact interior point, and agreement with the certifying
+// search (`check`) wherever it is decisive.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include "cagekit/certify/escape_search.hpp"
+#include "cagekit/three_finger/caging_set.hpp"
+#include "cagekit/three_finger/placement.hpp"
+#include "support/test_support.hpp"
+
+namespace cagekit::three_finger {
+namespace {
+
+struct Case {
+  const char* name;
+  Polygon P;
+  Point2 a, b;
+};
+
+std::vector<Point2> star(int n, double r1, double r2) {
+  std::vector<Point2> v;
+  for (int i = 0; i < n; ++i) {
+    const double t = 2 * M_PI * (i + 0.5) / n, r = i % 2 ? r2 : r1;
+    v.push_back({std::round(r * std::cos(t) * 64) / 64, std::round(r * std::sin(t) * 64) / 64});
+  }
+  return v;
+}
+
+bool in_outline(const std::vector<Point2>& o, const Point2& p) {
+  bool in = false;
+  for (std::size_t i = 0, j = o.size() - 1; i < o.size(); j = i++)
+    if ((o[i].y > p.y) != (o[j].y > p.y) &&
+        p.x < (o[j].x - o[i].x) * (p.y - o[i].y) / (o[j].y - o[i].y) + o[i].x)
+      in = !in;
+  return in;
+}
+double outline_dist(const std::vector<Point2>& o, const Point2& p) {
+  double best = INFINITY;
+  for (std::size_t i = 0, j = o.size() - 1; i < o.size(); j = i++) {
+    const double dx = o[i].x - o[j].x, dy = o[i].y - o[j].y, l2 = dx * dx + dy * dy;
+    double t = l2 > 0 ? ((p.x - o[j].x) * dx + (p.y - o[j].y) * dy) / l2 : 0;
+    t = std::clamp(t, 0.0, 1.0);
+    best = std::min(best, std::hypot(p.x - o[j].x - t * dx, p.y - o[j].y - t * dy));
+  }
+  return best;
+}
+double outline_area(const std::vector<Point2>& o) {
+  double a = 0;
+  for (std::size_t i = 0, j = o.size() - 1; i < o.size(); j = i++) a += o[j].x * o[i].y - o[i].x * o[j].y;
+  return std::fabs(a) / 2;
+}
+
+// Base fingers 0.05 (relative to the diagonal: 0.005) outside the midpoints of edges i and j.
+std::pair<Point2, Point2> at_edges(const Polygon& P, std::size_t i, std::size_t j) {
+  const double off = 0.005 * P.bbox().diagonal();
+  auto out = [&](std::size_t e) {
+    const Point2 s = P.vertex(e), t = P.vertex(e + 1);
+    const double dx = t.x - s.x, dy = t.y - s.y, l = std::hypot(dx, dy);
+    return Point2{(s.x + t.x) / 2 + off * dy / l, (s.y + t.y) / 2 - off * dx / l};
+  };
+  return {out(i), out(j)};
+}
+
+void compare(const Case& c, bool expect_halfplanes = true) {
+  SCOPED_TRACE(c.name);
+  PlacementDecider decider(c.P);  // G_δ: exact, never undecided
+  const PlacementOracle oracle = [&](const Point2& x, const Point2& y, const Point2& z) {
+    return decider.decide(x, y, z).verdict;
+  };
+  CagingSetOptions clip, old;
+  old.clip_pieces = false;
+  const CagingSet A = caging_set(c.P, c.a, c.b, oracle, clip);
+  const CagingSet B = caging_set(c.P, c.a, c.b, oracle, old);
+  EXPECT_EQ(B.counts.clip_arcs, 0u);
+  EXPECT_GT(A.counts.clip_arcs, 0u);
+  if (expect_halfplanes) EXPECT_GT(A.counts.clip_halfplanes, 0u);
+  EXPECT_GT(A.counts.clip_dropped_outside + A.counts.clip_dropped_inside, 0u);
+  EXPECT_LE(A.counts.faces, B.counts.faces);
+  EXPECT_EQ(A.counts.undecided_faces, 0u);
+  EXPECT_EQ(B.counts.undecided_faces, 0u);
+  EXPECT_EQ(A.base_pair_cages, B.base_pair_cages);
+  // The caging faces are the same point sets bounded by the same arcs; only where other
+  // (dropped) arcs met their boundary are the polylines sampled differently.
+  EXPECT_NEAR(A.caging_area, B.caging_area, 1e-12 * std::max(1.0, B.caging_area))
+      << "faces " << A.counts.faces << " vs " << B.counts.faces;
+  // Every old face's exact interior point: the new face there (least-area bounded outline
+  // containing it) has the old label; outside every bounded outline: unbounded, non-caging.
+  const double diag = c.P.bbox().diagonal();
+  std::size_t checked = 0, skipped = 0;
+  for (const CagingFace& f0 : B.faces) {
+    if (f0.inside_polygon || !f0.has_interior_point) continue;
+    const Point2 z = f0.interior_point;
+    const CagingFace* best = nullptr;
+    double best_area = INFINITY;
+    bool near = false;
+    for (const CagingFace& f : A.faces) {
+      if (!f.bounded || f.outline.size() < 3) continue;
+      if (outline_dist(f.outline, z) < 1e-6 * diag) near = true;
+      if (!in_outline(f.outline, z)) continue;
+      const double ar = outline_area(f.outline);
+      if (ar < best_area) best_area = ar, best = &f;
+    }
+    if (near) {
+      ++skipped;
+      continue;
+    }
+    ++checked;
+    const PlacementVerdict got = best ? (best->inside_polygon ? PlacementVerdict::undecided : best->label)
+                                      : (A.base_pair_cages ? PlacementVerdict::caging : PlacementVerdict::non_caging);
+    EXPECT_EQ(got, f0.label) << "old face point (" << z.x << ", " << z.y << ")";
+  }
+  EXPECT_GT(checked, 3 * skipped) << "too many points too near a polyline to locate";
+  // Against the certifying search at the new faces' exact interior points (decisive answers).
+  std::size_t decisive = 0, agree = 0, caging = 0;
+  certify::SearchOptions so;
+  so.time_limit_seconds = 0.3;
+  std::size_t asked = 0;
+  for (const CagingFace& f : A.faces) {
+    if (f.inside_polygon || !f.has_interior_point || asked >= 40) continue;
+    ++asked;
+    const auto r = certify::certify_cage(c.P, {c.a, c.b, f.interior_point}, 0.0, so);
+    if (r.verdict == certify::CageVerdict::unknown) continue;
+    ++decisive;
+    const bool cage = r.verdict == certify::CageVerdict::caging;
+    caging += cage;
+    agree += cage == (f.label == PlacementVerdict::caging);
+    EXPECT_EQ(cage, f.label == PlacementVerdict::caging)
+        << "face point (" << f.interior_point.x << ", " << f.interior_point.y << ")";
+  }
+  std::printf("[clip] %s: half-planes %zu, faces %zu -> %zu, caging faces %zu -> %zu, caging area "
+              "%.15g / %.15g, %zu old points checked, %zu skipped; check: %zu/%zu decisive agree "
+              "(%zu caging)\n",
+              c.name, A.counts.clip_halfplanes, B.counts.faces, A.counts.faces,
+              B.counts.caging_faces, A.counts.caging_faces, B.caging_area, A.caging_area, checked,
+              skipped, agree, decisive, caging);
+}
+
+TEST(CagingSetClip, SameCagingSetRightTriangle) {
+  compare({"right triangle", Polygon::from_vertices({{0, 0}, {4, 0}, {0, 3}}), {2, -0.05}, {-0.05, 1.5}});
+}
+
+TEST(CagingSetClip, SameCagingSetStar6BaseBelow) {
+  compare({"star n=6, base below", Polygon::from_vertices(star(6, 10, 6)), {-3, -10.5}, {3, -10.5}});
+}
+
+TEST(CagingSetClip, SameCagingSetStar8AtPart) {
+  const Polygon P = Polygon::from_vertices(star(8, 10, 6));
+  const auto [a, b] = at_edges(P, 0, 3);
+  compare({"star n=8, base at the part", P, a, b});
+}
+
+TEST(CagingSetClip, SameCagingSetGlyphHUpperNotch) {
+  const Polygon P = test::load_shape("glyphs", "dejavusans-bold_u0048_H_n12.json");
+  compare({"glyph H, base in the upper notch", P, {-5, 20}, {5, 20}});
+}
+
+TEST(CagingSetClip, SameCagingSetRandomStar) {
+  const std::uint64_t seed = test::test_seed(777);
+  std::mt19937_64 rng(seed);
+  SCOPED_TRACE("seed " + std::to_string(seed));
+  const Polygon P = test::random_star_polygon(rng, 7);
+  const auto [a, b] = at_edges(P, 0, 3);
+  compare({"random star 7", P, a, b}, /*expect_halfplanes=*/false);  // fingers deep in notches
+}
+
+// The base pair alone cages (an hourglass waist): no direction is admissible, so only int P is
+// clipped, and every face outside P is caging.
+TEST(CagingSetClip, BasePairCagesOnlyInteriorClipped) {
+  const Polygon P = Polygon::from_vertices({{0, 0}, {4, 0}, {4, 3}, {2.25, 1.5}, {4, 6}, {0, 6}, {0, 3}, {1.75, 1.5}});
+  const CagingSet A = caging_set(P, {1.75, 1.5}, {2.25, 1.5});
+  if (!A.base_pair_cages) GTEST_SKIP() << "the base pair does not cage this hourglass";
+  EXPECT_EQ(A.counts.clip_halfplanes, 0u);
+}
+
+}  // namespace
+}  // namespace cagekit::three_finger
