@@ -49,8 +49,12 @@ double dist_to_polyline(const Point2& p, const std::vector<Point2>& pl) {
 
 TEST(CagingSet, TriangleLabelsAgreeAtSecondPointAndKLiesOnCurves) {
   Fixture fx;
+  // Default (clipped arcs: fewer faces) and without clipping (the earlier arrangement).
+  for (const bool clip : {true, false}) {
+  SCOPED_TRACE(clip ? "clipped" : "not clipped");
   CagingSetOptions with_second;
   with_second.second_interior_points = true;
+  with_second.clip_pieces = clip;
   const CagingSet cs = caging_set(fx.P, fx.a, fx.b, fx.oracle, with_second);
   ASSERT_FALSE(cs.base_pair_cages);
   EXPECT_GT(cs.counts.caging_faces, 0u);
@@ -71,7 +75,7 @@ TEST(CagingSet, TriangleLabelsAgreeAtSecondPointAndKLiesOnCurves) {
                           << f.second_point.y << ")";
     ++checked;
   }
-  EXPECT_GT(checked, 50u);
+  EXPECT_GT(checked, clip ? 20u : 50u);
   // No isolated caging points: every caging region has positive area.
   for (const CagingRegion& r : cs.regions)
     if (r.label == PlacementVerdict::caging) EXPECT_GT(r.area, 0);
@@ -87,6 +91,7 @@ TEST(CagingSet, TriangleLabelsAgreeAtSecondPointAndKLiesOnCurves) {
     const auto& l = cs.faces[pc.face_left];
     const auto& r = cs.faces[pc.face_right];
     EXPECT_NE(l.label, r.label);
+  }
   }
 }
 

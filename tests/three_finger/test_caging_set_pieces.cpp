@@ -68,6 +68,8 @@ void compare(const Case& c) {
   };
   CagingSetOptions pieces, whole;
   whole.curve_pieces = false;
+  // Pieces against whole curves, both unclipped (clipping is compared in test_caging_set_clip).
+  pieces.clip_pieces = whole.clip_pieces = false;
   const CagingSet A = caging_set(c.P, c.a, c.b, oracle, pieces);
   const CagingSet B = caging_set(c.P, c.a, c.b, oracle, whole);
   EXPECT_EQ(B.counts.supports_in_pieces, 0u);
