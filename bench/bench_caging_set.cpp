@@ -140,6 +140,7 @@ void run(benchmark::State& state, const Polygon& P, bool labelled, bool pieces =
   state.counters["clip_inside"] = static_cast<double>(cs.counts.clip_dropped_inside);
   state.counters["clip_kept"] = static_cast<double>(cs.counts.clip_kept);
   state.counters["clip_s"] = cs.timings.clip;
+  state.counters["clip_curves_skipped"] = static_cast<double>(cs.counts.clip_curves_skipped);
   state.counters["undecided_faces"] = static_cast<double>(cs.counts.undecided_faces);
   state.counters["rss_MB"] = peak_rss_mb();
 }

@@ -103,7 +103,7 @@ nlohmann::json polyline_json(const std::vector<Point2>& pl) {
 // The full caging set: regions, faces, pieces, K(a, b), counts, timings.
 void run_caging_set(const Polygon& P, const Point2& a, const Point2& b, bool json,
                     bool with_polyline, double tolerance, const std::string& svg,
-                    double budget, bool merge_faces, bool whole_curves) {
+                    double budget, bool merge_faces, bool whole_curves, bool no_clip) {
   PlacementOptions popt;
   popt.time_limit_seconds = budget;
   PlacementDecider decider(P, popt);
@@ -113,6 +113,7 @@ void run_caging_set(const Polygon& P, const Point2& a, const Point2& b, bool jso
   CagingSetOptions copt;
   copt.merge_faces = merge_faces;
   copt.curve_pieces = !whole_curves;
+  copt.clip_pieces = !no_clip;
   const CagingSet cs = caging_set(P, a, b, oracle, copt);
   if (!svg.empty()) {
     render::Scene scene;
@@ -212,7 +213,9 @@ void run_caging_set(const Polygon& P, const Point2& a, const Point2& b, bool jso
                    {"caging_curve_pieces", c.caging_curve_pieces},
                    {"sample_lines", c.sample_lines}, {"faces_searched", c.faces_searched},
                    {"supports_in_pieces", c.supports_in_pieces}, {"supports_whole", c.supports_whole},
-                   {"piece_arcs_kept", c.piece_arcs_kept}, {"piece_arcs_dropped", c.piece_arcs_dropped}};
+                   {"piece_arcs_kept", c.piece_arcs_kept}, {"piece_arcs_dropped", c.piece_arcs_dropped},
+                   {"clip_halfplanes", c.clip_halfplanes}, {"clip_dropped_outside", c.clip_dropped_outside},
+                   {"clip_dropped_inside", c.clip_dropped_inside}};
     const auto& t = cs.timings;
     j["timings_ms"] = {{"curves", 1e3 * t.curves}, {"arrangement", 1e3 * t.arrangement},
                        {"samples", 1e3 * t.samples}, {"polylines", 1e3 * t.polylines},
@@ -270,6 +273,10 @@ void add_caging_set_command(CLI::App& app) {
   sub->add_flag("--whole-curves", *whole_curves,
                 "insert the whole circles and limaçons instead of only their valid pieces (the earlier, "
                 "slower arrangement; same caging set)");
+  auto no_clip = std::make_shared<bool>(false);
+  sub->add_flag("--no-clip", *no_clip,
+                "insert the curve arcs inside P and outside the translation-escape region too (the earlier, "
+                "slower arrangement; same caging set)");
   sub->add_flag("--no-polyline", *no_polyline, "omit the drawing polylines from the JSON");
   sub->add_option("--tolerance", *tol, "polyline chordal tolerance (default: diagonal/2000)");
   sub->add_option("--svg", *svg, "write a drawing of P, the base fingers and the curves (SVG)");
@@ -292,7 +299,7 @@ void add_caging_set_command(CLI::App& app) {
     if (*general && P.is_convex()) convex_fallback_reason() = "not used (--general)";
     if (!*curves_only) {
       const double tolerance = *tol > 0 ? *tol : P.bbox().diagonal() / 2000;
-      run_caging_set(P, a, b, *json, !*no_polyline, tolerance, *svg, *budget, *merge, *whole_curves);
+      run_caging_set(P, a, b, *json, !*no_polyline, tolerance, *svg, *budget, *merge, *whole_curves, *no_clip);
       exit_code_slot() = kExitOk;
       return;
     }

@@ -606,6 +606,34 @@ std::vector<detail::ArrOptions::HalfPlane> escape_halfplanes(const Polygon& P, c
   return out;
 }
 
+// Pre-filter for clipping (exact): a whole curve strictly inside one open clip half-plane
+// a x + b y + c > 0 is not given to the arrangement at all (no curve analysis). Circles: the
+// disk's centre at signed distance > radius; limaçons: the disk around the pole of radius
+// 2|O - s| + |k| (rational upper bounds of the square roots); segments: both end points.
+Exact sqrt_upper(const Exact& q) {
+  Exact r(std::nextafter(std::sqrt(std::max(0.0, q.get_d())), INFINITY) * (1 + 1e-9));
+  while (r * r < q) r = 2 * r + 1;
+  return r;
+}
+bool disk_outside(const detail::ArrOptions::HalfPlane& H, const ExactPoint2& C, const Exact& R2) {
+  const Exact v = H.a * C.x + H.b * C.y + H.c;
+  return v > 0 && v * v > R2 * (H.a * H.a + H.b * H.b);
+}
+bool curve_outside(const std::vector<detail::ArrOptions::HalfPlane>& hps, const EquilibriumCurve& c) {
+  for (const auto& H : hps) {
+    if (c.circle && disk_outside(H, c.circle->center, c.circle->radius2)) return true;
+    if (c.limacon) {
+      const Exact R = 2 * sqrt_upper(c.limacon->circle_radius2) + sqrt_upper(c.limacon->k2);
+      if (disk_outside(H, c.limacon->pole, R * R)) return true;
+    }
+    if (c.segment) {
+      auto val = [&](const QPoint& p) { return QuadNum(H.a) * p.x + QuadNum(H.b) * p.y + QuadNum(H.c); };
+      if (val(c.segment->source).sign() > 0 && val(c.segment->target).sign() > 0) return true;
+    }
+  }
+  return false;
+}
+
 struct UnionFind {
   std::vector<std::size_t> p;
   explicit UnionFind(std::size_t n) : p(n) { std::iota(p.begin(), p.end(), 0); }
@@ -634,6 +662,11 @@ CagingSet caging_set(const Polygon& P, const Point2& a, const Point2& b,
   double ymin = std::min({bb.ymin, a.y, b.y}), ymax = std::max({bb.ymax, a.y, b.y});
   const double diag = std::hypot(xmax - xmin, ymax - ymin);
   const double tol = options.polyline_tolerance * diag;
+
+  // The clip half-planes (translation escape), computed once: the pre-filter below and the
+  // arrangement's exact clipping use them.
+  const std::vector<detail::ArrOptions::HalfPlane> clip_hps =
+      options.clip_pieces ? escape_halfplanes(P, a, b, 4 * diag + 1) : std::vector<detail::ArrOptions::HalfPlane>{};
 
   // Supports, identified by their canonical integer polynomial.
   std::map<std::string, std::size_t> support_of_key;
@@ -666,6 +699,10 @@ CagingSet caging_set(const Polygon& P, const Point2& a, const Point2& b,
     if (c.segment) {
       const QPoint &p = c.segment->source, &q = c.segment->target;
       if (p == q) continue;
+      if (curve_outside(clip_hps, c)) {
+        ++out.counts.clip_curves_skipped;
+        continue;
+      }
       std::vector<QPoint> cuts{p};
       // Split at the conjugate lines' crossing (a singular point of the product curve).
       if (crossing) {
@@ -693,6 +730,19 @@ CagingSet caging_set(const Polygon& P, const Point2& a, const Point2& b,
   for (std::size_t si = 0; si < out.supports.size(); ++si) {
     CurveSupport& s = out.supports[si];
     if (!s.whole_curve) continue;  // segments: inserted above
+    {
+      bool all_outside = !clip_hps.empty();
+      for (std::size_t ci : s.curves)
+        if (!curve_outside(clip_hps, out.curves[ci])) {
+          all_outside = false;
+          break;
+        }
+      if (all_outside) {
+        out.counts.clip_curves_skipped += s.curves.size();
+        s.whole_curve = false;  // nothing of it is inserted
+        continue;
+      }
+    }
     detail::ArrInput in;
     in.kind = detail::ArrInput::Kind::whole_curve;
     in.poly = support_poly[si];
@@ -740,7 +790,7 @@ CagingSet caging_set(const Polygon& P, const Point2& a, const Point2& b,
   aopt.shared_lines = options.shared_sample_lines;
   aopt.second_samples = options.second_interior_points;
   if (options.clip_pieces) {
-    aopt.clip_outside = escape_halfplanes(P, a, b, 4 * diag + 1);
+    aopt.clip_outside = clip_hps;
     aopt.clip_polygon_interior = true;
   }
   detail::ArrResult arr = detail::build_arrangement(inputs, aopt);

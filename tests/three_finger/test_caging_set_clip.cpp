@@ -12,6 +12,8 @@
 #include <cstdio>
 #include <random>
 
+#include <nlohmann/json.hpp>
+
 #include "cagekit/certify/escape_search.hpp"
 #include "cagekit/three_finger/caging_set.hpp"
 #include "cagekit/three_finger/placement.hpp"
@@ -179,6 +181,27 @@ TEST(CagingSetClip, BasePairCagesOnlyInteriorClipped) {
   const CagingSet A = caging_set(P, {1.75, 1.5}, {2.25, 1.5});
   if (!A.base_pair_cages) GTEST_SKIP() << "the base pair does not cage this hourglass";
   EXPECT_EQ(A.counts.clip_halfplanes, 0u);
+}
+
+// The CLI: the default (clipped) and --no-clip give the same caging area; the JSON reports the
+// clip counts.
+TEST(CagingSetClipCli, NoClipFlag) {
+  const std::string f = test::temp_file(R"({"vertices": [[0,0],[4,0],[0,3]]})");
+  auto run = [&](bool no_clip) {
+    std::vector<std::string> args{"caging-set", f, "--base", "2", "-0.05", "-0.05", "1.5", "--general",
+                                  "--json", "--no-polyline"};
+    if (no_clip) args.push_back("--no-clip");
+    auto r = test::run_cli(args);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return nlohmann::json::parse(r.out);
+  };
+  const auto c = run(false), o = run(true);
+  EXPECT_GT(c["counts"]["clip_halfplanes"].get<int>(), 0);
+  EXPECT_GT(c["counts"]["clip_dropped_outside"].get<int>(), 0);
+  EXPECT_EQ(o["counts"]["clip_halfplanes"].get<int>(), 0);
+  EXPECT_LT(c["counts"]["faces"].get<int>(), o["counts"]["faces"].get<int>());
+  EXPECT_NEAR(c["caging_area"].get<double>(), o["caging_area"].get<double>(), 1e-12);
+  EXPECT_GT(c["caging_area"].get<double>(), 0.1);
 }
 
 }  // namespace

@@ -15,7 +15,10 @@
 // the valid pieces of the supporting circles and limaçons (bounded algebraic curves with
 // integer coefficients, cut at the exact end points c(lo), c(hi) of the curves on them; a
 // support whose coverage is not certified goes in whole), the segment pieces of E_P(a, b)
-// (supporting lines in Q(sqrt D) given as the product with their conjugate), and ∂P. Every bounded face outside int P gets a rational
+// (supporting lines in Q(sqrt D) given as the product with their conjugate), and ∂P; the
+// parts of the curve arcs strictly inside int P or strictly outside the translation-escape
+// region K (where P can translate away from all three fingers) are clipped off exactly first,
+// as they cannot lie on ∂C(a, b) (options.clip_pieces). Every bounded face outside int P gets a rational
 // sample point verified exactly to be strictly inside it, which the oracle labels. Faces
 // separated only by support arcs that carry no equilibrium piece are merged into regions first,
 // so the oracle is asked once per region.
@@ -108,6 +111,9 @@ struct CagingSetCounts {
   /// arcs examined, arcs / sub-arcs dropped outside K, dropped inside int P, sub-arcs kept.
   std::size_t clip_halfplanes = 0, clip_arcs = 0, clip_dropped_outside = 0,
               clip_dropped_inside = 0, clip_kept = 0;
+  /// Equilibrium curves not given to the arrangement at all: the whole curve lies strictly
+  /// outside one clip half-plane (exact disk / end-point test).
+  std::size_t clip_curves_skipped = 0;
 };
 
 /// Thread CPU seconds per phase ("polylines" includes the vertex approximations and strings).
