@@ -6,7 +6,10 @@
 #   e.g. scripts/bench_caging_set.sh build 900 "Convex Star" "8 16 32 64"
 # KINDS: Convex Star RegularConvex RegularStar (geometry, constant oracle), Labelled_<kind>
 # (exact G_δ label for every face), Whole_<kind> (whole circles and limaçons: the earlier
-# arrangement, for the ratio). Each run is niced (the machine is shared).
+# arrangement, for the ratio), NoClip_<kind> (valid pieces, not clipped: the arrangement before
+# clipping), AtPart_<kind> / AtPartNoClip_<kind> (base fingers at the part, C(a, b) not empty,
+# exact G_δ labels; clipped / not), GlyphC with SIZES "1" (clipped) or "0" (not clipped; does
+# not finish in 420 s). Each run is niced (the machine is shared).
 set -uo pipefail
 BUILD=${1:-build}
 LIMIT=${2:-900}
