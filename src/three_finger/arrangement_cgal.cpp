@@ -371,12 +371,13 @@ std::vector<XCurve> covered_pieces(const Curve& cv, const ArrInput& in, ArrResul
 
 
 // ---------------------------------------------------------------------------------------------
-// Clipping (ArrOptions::clip_outside, clip_polygon_interior). Exact: an x-monotone arc is split
-// at its exact intersections with every clip line and polygon edge that can meet it; a sub-arc
-// then has no such intersection in its interior, so (being connected) it lies entirely on one
-// side of every clip line and entirely inside or outside the polygon, and one exact interior
-// point classifies it. Doubles only choose which lines / edges can meet an arc (rigorous,
-// outward-padded bounding boxes) and propose rational sample abscissae.
+// Clipping (ArrOptions::clip_outside, clip_polygon_interior). Exact: the x-range of an arc is
+// cut at every abscissa where its curve meets a clip line or the line of a polygon edge that can
+// meet the arc (real roots of a univariate integer polynomial); between two consecutive cuts the
+// arc meets none of them, so (being connected) it lies entirely on one side of every clip line
+// and entirely inside or outside the polygon, and one exact point classifies it. The arc is split
+// (CGAL, exact) only where the verdict changes. Doubles only choose which lines / edges can meet
+// an arc (rigorous, outward-padded boxes) and propose rational sample abscissae, verified exactly.
 
 // A rigorous box around an x-monotone arc: x from the isolating intervals of its end points,
 // y from the end points' intervals and, inside, a bound of the whole curve (circle: cy +- r

@@ -81,10 +81,11 @@ struct ArrOptions {
   /// Clipping of the curve inputs (every kind except polygon_edge) before the sweep: the parts
   /// of their x-monotone arcs lying STRICTLY in one of the open half-planes a x + b y + c > 0
   /// of `clip_outside`, or strictly inside the polygon bounded by the polygon_edge inputs
-  /// (when `clip_polygon_interior`), are not inserted. Exact: each arc is split at its exact
-  /// intersections with the clip lines and polygon edges (a conservative double bounding box
-  /// only decides which of them can meet it), and every sub-arc is classified exactly at one
-  /// interior point; anything not certified (vertical arcs, CGAL exceptions) is kept. The
+  /// (when `clip_polygon_interior`), are not inserted. Exact: each arc's x-range is cut where
+  /// its curve meets the clip lines and polygon edge lines (a conservative double bounding box
+  /// only decides which of them can meet it), every piece is classified exactly at one interior
+  /// point, and the arc is split where the verdict changes; anything not certified (vertical
+  /// arcs, a sample abscissa at an event of the curve, no bounding box) is kept. The
   /// caller proves that no dropped part can lie on the boundary of the set it labels
   /// (caging_set.cpp: Theorem 5.2.1 and the translation-escape lemma).
   struct HalfPlane {
