@@ -15,6 +15,7 @@
 #include <stdexcept>
 
 #include "cagekit/geometry/errors.hpp"
+#include "cagekit/geometry/predicates.hpp"
 #include "cagekit/three_finger/placement.hpp"
 #include "three_finger/arrangement_cgal.hpp"
 
@@ -425,6 +426,214 @@ std::optional<Coverage> support_coverage(const std::vector<const EquilibriumCurv
   return cov;
 }
 
+// ---------------------------------------------------------------------------------------------
+// Clipping (CagingSetOptions::clip_pieces): which parts of the curves cannot lie on ∂C(a, b).
+//
+// Lemma (safe drops). Let U be an open set containing no point of ∂C(a, b). Removing from the
+// arrangement's curve inputs any parts lying in U leaves the caging set's labels unchanged:
+// by Theorem 5.2.1, ∂C(a, b) \ ∂P lies on the kept curves and ∂P, so every face of the coarser
+// arrangement is a connected open set disjoint from ∂C(a, b), hence entirely caging or entirely
+// non-caging, and it is still labelled by the exact oracle at an exact interior point (an
+// extra kept part only splits a face into faces of equal label). Two such sets U:
+//
+// (1) int P. C(a, b) ⊂ F = R² \ int P and F is closed, so the closure of C(a, b), hence
+//     ∂C(a, b), misses int P (the faces inside P are not labelled anyway; the inside/outside
+//     walk only crosses ∂P, which is always inserted whole).
+//
+// (2) Translation escape. For a direction u let S_u = P ⊕ {t u : t ≥ 0} (the region P sweeps
+//     when translated along u). A point f with f ∉ int S_u is outside int(P + t u) for every
+//     t ≥ 0 (int(P + t u) ⊂ int S_u). So if neither base finger is in int S_u ("u admissible"),
+//     every c ∉ int S_u is NOT caging: the translation of P by t u, t → ∞, keeps all three
+//     fingers in the (closed) free space and leaves every bounded set — an unbounded path of
+//     the placement's component. f ∉ int S_u iff the ray {f − t u : t ≥ 0} misses int P; this
+//     is decided exactly (the ray's exact crossings with ∂P, one exact rational test between
+//     consecutive ones). For the clip region S_u is replaced by its superset
+//     T_u = conv(P) ⊕ {t u : t ≥ 0} = {x : n·x ≤ h_H(n) for every n with n·u ≤ 0}, H = conv(P)
+//     (support functions: h_{T_u}(n) = h_H(n) if n·u ≤ 0, +∞ otherwise), i.e. the half-planes
+//     of the edges of H whose outward normal n_e has n_e·u ≤ 0 and the two supporting lines of
+//     H parallel to u (normals ±w, w ⊥ u). The open set R² \ T_u ⊂ R² \ S_u consists of
+//     non-caging placements and misses the closure of C(a, b): it is a set U as above. (When
+//     (a, b) alone cage P no u is admissible, since the same translation would let P escape
+//     from a, b; then only (1) is used.)
+//
+// The clip set K = ∩ T_u over a finite set of admissible directions u (any subset is sound):
+// 64 directions around the circle and, for each base finger f and vertex v of P, ±(f − v) (the
+// directions in which f's ray crosses a vertex, where the admissible set can change). K is an
+// intersection of rational half-planes; those redundant inside a large box around the scene
+// are left out (dropping a half-plane only shrinks the dropped set: still sound).
+// Exact: is x (rational) strictly inside P? Parity of the edges crossed by the ray to +x;
+// false on ∂P.
+bool strictly_inside(const Polygon& P, const Exact& x, const Exact& y) {
+  const auto& V = P.vertices();
+  bool in = false;
+  for (std::size_t i = 0, j = V.size() - 1; i < V.size(); j = i++) {
+    const Exact xi(V[i].x), yi(V[i].y), xj(V[j].x), yj(V[j].y);
+    // on the edge?
+    const Exact cr = (xj - xi) * (y - yi) - (yj - yi) * (x - xi);
+    if (cr == 0 && std::min(xi, xj) <= x && x <= std::max(xi, xj) && std::min(yi, yj) <= y &&
+        y <= std::max(yi, yj))
+      return false;
+    if ((yi > y) != (yj > y)) {
+      const Exact xc = xi + (xj - xi) * (y - yi) / (yj - yi);
+      if (x < xc) in = !in;
+    }
+  }
+  return in;
+}
+
+// Exact: does the ray {f - t u : t >= 0} meet int P? The ray's parameters where it meets ∂P
+// (crossings, vertices, ends of collinear overlaps) cut it into open pieces, each entirely in
+// int P or entirely outside (it meets no edge inside); one exact rational point per piece
+// decides. The last piece runs to infinity, outside the bounded P.
+bool ray_meets_interior(const Polygon& P, const Point2& f, const Exact& ux, const Exact& uy) {
+  const auto& V = P.vertices();
+  const Exact fx(f.x), fy(f.y), dx = -ux, dy = -uy;  // ray f + t d
+  std::vector<Exact> ts{Exact(0)};
+  for (std::size_t i = 0; i < V.size(); ++i) {
+    const Exact px(V[i].x), py(V[i].y);
+    const Exact ex = Exact(V[(i + 1) % V.size()].x) - px, ey = Exact(V[(i + 1) % V.size()].y) - py;
+    const Exact den = dx * ey - dy * ex;  // cross(d, e)
+    const Exact wx = px - fx, wy = py - fy;
+    if (den != 0) {
+      const Exact t = (wx * ey - wy * ex) / den, sp = (wx * dy - wy * dx) / den;
+      if (t > 0 && sp >= 0 && sp <= 1) ts.push_back(t);
+    } else if (wx * dy - wy * dx == 0) {  // collinear: the ends' parameters
+      const Exact dd = dx * dx + dy * dy;
+      for (const Exact& t : {Exact((wx * dx + wy * dy) / dd), Exact(((wx + ex) * dx + (wy + ey) * dy) / dd)})
+        if (t > 0) ts.push_back(t);
+    }
+  }
+  std::sort(ts.begin(), ts.end());
+  ts.erase(std::unique(ts.begin(), ts.end()), ts.end());
+  for (std::size_t k = 0; k + 1 < ts.size(); ++k) {
+    const Exact t = (ts[k] + ts[k + 1]) / 2;
+    if (strictly_inside(P, fx + t * dx, fy + t * dy)) return true;
+  }
+  return false;
+}
+
+std::vector<detail::ArrOptions::HalfPlane> escape_halfplanes(const Polygon& P, const Point2& a,
+                                                             const Point2& b, double pad) {
+  using HP = detail::ArrOptions::HalfPlane;
+  // H = conv(P), counterclockwise, exact (Andrew's chain with exact orientation).
+  std::vector<Point2> pts = P.vertices();
+  std::sort(pts.begin(), pts.end(), [](const Point2& p, const Point2& q) {
+    return p.x < q.x || (p.x == q.x && p.y < q.y);
+  });
+  pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
+  std::vector<Point2> H;
+  for (int pass = 0; pass < 2; ++pass) {
+    const std::size_t start = H.size();
+    for (const Point2& p : pts) {
+      while (H.size() >= start + 2 && orientation(H[H.size() - 2], H.back(), p) <= 0) H.pop_back();
+      H.push_back(p);
+    }
+    H.pop_back();
+    std::reverse(pts.begin(), pts.end());
+  }
+  if (H.size() < 3) return {};
+  struct Line {
+    Exact nx, ny, h;  // n·x <= h
+  };
+  std::vector<Line> hull_edges;
+  for (std::size_t i = 0; i < H.size(); ++i) {
+    const Point2 &p = H[i], &q = H[(i + 1) % H.size()];
+    const Exact nx = Exact(q.y) - Exact(p.y), ny = Exact(p.x) - Exact(q.x);
+    hull_edges.push_back({nx, ny, nx * Exact(p.x) + ny * Exact(p.y)});
+  }
+  auto support = [&](const Exact& nx, const Exact& ny) {
+    Exact best = nx * Exact(H[0].x) + ny * Exact(H[0].y);
+    for (const Point2& v : H) best = std::max(best, Exact(nx * Exact(v.x) + ny * Exact(v.y)));
+    return best;
+  };
+  std::vector<std::pair<Exact, Exact>> dirs;
+  for (int k = 0; k < 64; ++k) {
+    const double t = 2 * M_PI * k / 64;
+    dirs.emplace_back(Exact(std::cos(t)), Exact(std::sin(t)));
+  }
+  for (const Point2& f : {a, b})
+    for (const Point2& v : P.vertices()) {
+      const Exact dx = Exact(f.x) - Exact(v.x), dy = Exact(f.y) - Exact(v.y);
+      if (dx == 0 && dy == 0) continue;
+      dirs.emplace_back(dx, dy);
+      dirs.emplace_back(-dx, -dy);
+    }
+  std::vector<Line> K;
+  for (const auto& [ux, uy] : dirs) {
+    std::vector<Line> T;
+    for (const Line& e : hull_edges)
+      if (sgn(e.nx * ux + e.ny * uy) <= 0) T.push_back(e);
+    const Exact wx = -uy, wy = ux;
+    T.push_back({wx, wy, support(wx, wy)});
+    T.push_back({-wx, -wy, support(-wx, -wy)});
+    if (ray_meets_interior(P, a, ux, uy) || ray_meets_interior(P, b, ux, uy)) continue;
+    K.insert(K.end(), T.begin(), T.end());
+  }
+  if (K.empty()) return {};
+  // Remove redundancy: clip a large box (containing every curve is NOT assumed: the box's own
+  // sides are never clip lines) by each half-plane; keep those that leave an edge.
+  auto bb = P.bbox();
+  const Exact x0 = Exact(bb.xmin - pad), x1 = Exact(bb.xmax + pad), y0 = Exact(bb.ymin - pad),
+              y1 = Exact(bb.ymax + pad);
+  struct V {
+    Exact x, y;
+    long edge;  // the line of the edge from this vertex to the next (-1: box side)
+  };
+  std::vector<V> poly{{x0, y0, -1}, {x1, y0, -1}, {x1, y1, -1}, {x0, y1, -1}};
+  for (std::size_t li = 0; li < K.size() && !poly.empty(); ++li) {
+    const Line& l = K[li];
+    auto val = [&](const V& v) -> Exact { return l.nx * v.x + l.ny * v.y - l.h; };
+    std::vector<V> next;
+    for (std::size_t i = 0; i < poly.size(); ++i) {
+      const V &p = poly[i], &q = poly[(i + 1) % poly.size()];
+      const Exact vp = val(p), vq = val(q);
+      if (vp <= 0) next.push_back(p);
+      if ((vp < 0 && vq > 0) || (vp > 0 && vq < 0)) {
+        const Exact t = vp / (vp - vq);
+        V m{p.x + t * (q.x - p.x), p.y + t * (q.y - p.y), vp < 0 ? static_cast<long>(li) : p.edge};
+        next.push_back(m);
+      }
+      if (vp <= 0 && vq > 0) next.back().edge = static_cast<long>(li);
+    }
+    poly.swap(next);
+  }
+  std::vector<char> used(K.size(), 0);
+  for (const V& v : poly)
+    if (v.edge >= 0) used[static_cast<std::size_t>(v.edge)] = 1;
+  std::vector<HP> out;
+  for (std::size_t i = 0; i < K.size(); ++i)
+    if (used[i]) out.push_back({K[i].nx, K[i].ny, -K[i].h});
+  return out;
+}
+
+// Pre-filter for clipping (exact): a whole curve strictly inside one open clip half-plane
+// a x + b y + c > 0 is not given to the arrangement at all (no curve analysis). Circles: the
+// disk's centre at signed distance > radius; limaçons: the disk around the pole of radius
+// 2|O - s| + |k| (rational upper bounds of the square roots); segments: both end points.
+Exact sqrt_upper(const Exact& q) {
+  Exact r(std::nextafter(std::sqrt(std::max(0.0, q.get_d())), INFINITY) * (1 + 1e-9));
+  while (r * r < q) r = 2 * r + 1;
+  return r;
+}
+bool disk_outside(const detail::ArrOptions::HalfPlane& H, const ExactPoint2& C, const Exact& R2) {
+  const Exact v = H.a * C.x + H.b * C.y + H.c;
+  return v > 0 && v * v > R2 * (H.a * H.a + H.b * H.b);
+}
+bool curve_outside(const std::vector<detail::ArrOptions::HalfPlane>& hps, const EquilibriumCurve& c) {
+  for (const auto& H : hps) {
+    if (c.circle && disk_outside(H, c.circle->center, c.circle->radius2)) return true;
+    if (c.limacon) {
+      const Exact R = 2 * sqrt_upper(c.limacon->circle_radius2) + sqrt_upper(c.limacon->k2);
+      if (disk_outside(H, c.limacon->pole, R * R)) return true;
+    }
+    if (c.segment) {
+      auto val = [&](const QPoint& p) { return QuadNum(H.a) * p.x + QuadNum(H.b) * p.y + QuadNum(H.c); };
+      if (val(c.segment->source).sign() > 0 && val(c.segment->target).sign() > 0) return true;
+    }
+  }
+  return false;
+}
+
 struct UnionFind {
   std::vector<std::size_t> p;
   explicit UnionFind(std::size_t n) : p(n) { std::iota(p.begin(), p.end(), 0); }
@@ -453,6 +662,11 @@ CagingSet caging_set(const Polygon& P, const Point2& a, const Point2& b,
   double ymin = std::min({bb.ymin, a.y, b.y}), ymax = std::max({bb.ymax, a.y, b.y});
   const double diag = std::hypot(xmax - xmin, ymax - ymin);
   const double tol = options.polyline_tolerance * diag;
+
+  // The clip half-planes (translation escape), computed once: the pre-filter below and the
+  // arrangement's exact clipping use them.
+  const std::vector<detail::ArrOptions::HalfPlane> clip_hps =
+      options.clip_pieces ? escape_halfplanes(P, a, b, 4 * diag + 1) : std::vector<detail::ArrOptions::HalfPlane>{};
 
   // Supports, identified by their canonical integer polynomial.
   std::map<std::string, std::size_t> support_of_key;
@@ -485,6 +699,10 @@ CagingSet caging_set(const Polygon& P, const Point2& a, const Point2& b,
     if (c.segment) {
       const QPoint &p = c.segment->source, &q = c.segment->target;
       if (p == q) continue;
+      if (curve_outside(clip_hps, c)) {
+        ++out.counts.clip_curves_skipped;
+        continue;
+      }
       std::vector<QPoint> cuts{p};
       // Split at the conjugate lines' crossing (a singular point of the product curve).
       if (crossing) {
@@ -512,10 +730,31 @@ CagingSet caging_set(const Polygon& P, const Point2& a, const Point2& b,
   for (std::size_t si = 0; si < out.supports.size(); ++si) {
     CurveSupport& s = out.supports[si];
     if (!s.whole_curve) continue;  // segments: inserted above
+    {
+      bool all_outside = !clip_hps.empty();
+      for (std::size_t ci : s.curves)
+        if (!curve_outside(clip_hps, out.curves[ci])) {
+          all_outside = false;
+          break;
+        }
+      if (all_outside) {
+        out.counts.clip_curves_skipped += s.curves.size();
+        s.whole_curve = false;  // nothing of it is inserted
+        continue;
+      }
+    }
     detail::ArrInput in;
     in.kind = detail::ArrInput::Kind::whole_curve;
     in.poly = support_poly[si];
     in.tag = static_cast<long>(si);
+    if (const auto& L = out.curves[s.curves.front()].limacon) {
+      // z = s + ρ e with |ρ| = |2 (O - s).e + k| <= 2 |O - s| + |k|: a disk around the pole
+      // (clipping's bounding boxes only; padded outwards)
+      const double l = std::hypot(Exact(L->circle_center.x - L->pole.x).get_d(), Exact(L->circle_center.y - L->pole.y).get_d());
+      const double r = 2 * l + std::sqrt(L->k2.get_d());
+      in.bound_cx = L->pole.x.get_d(), in.bound_cy = L->pole.y.get_d();
+      in.bound_r = r * (1 + 1e-9) + 1e-9 * (1 + std::abs(in.bound_cx) + std::abs(in.bound_cy));
+    }
     if (options.curve_pieces) {
       std::vector<const EquilibriumCurve*> cs;
       for (std::size_t ci : s.curves) cs.push_back(&out.curves[ci]);
@@ -550,6 +789,10 @@ CagingSet caging_set(const Polygon& P, const Point2& a, const Point2& b,
   aopt.polyline_step = diag / 400;
   aopt.shared_lines = options.shared_sample_lines;
   aopt.second_samples = options.second_interior_points;
+  if (options.clip_pieces) {
+    aopt.clip_outside = clip_hps;
+    aopt.clip_polygon_interior = true;
+  }
   detail::ArrResult arr = detail::build_arrangement(inputs, aopt);
   out.timings.arrangement = arr.seconds_build;
   out.timings.samples = arr.seconds_samples;
@@ -562,6 +805,12 @@ CagingSet caging_set(const Polygon& P, const Point2& a, const Point2& b,
   out.counts.faces_searched = arr.faces_searched;
   out.counts.piece_arcs_kept = arr.piece_arcs_kept;
   out.counts.piece_arcs_dropped = arr.piece_arcs_dropped;
+  out.counts.clip_halfplanes = aopt.clip_outside.size();
+  out.counts.clip_arcs = arr.clip_arcs;
+  out.counts.clip_dropped_outside = arr.clip_dropped_by_box + arr.clip_subarcs_outside;
+  out.counts.clip_dropped_inside = arr.clip_subarcs_inside;
+  out.counts.clip_kept = arr.clip_subarcs_kept;
+  out.timings.clip = arr.seconds_clip;
   (void)t_arr;
 
   // Edges: which polygon edge / support / curves; mergeable or not.
