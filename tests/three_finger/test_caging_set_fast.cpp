@@ -10,6 +10,7 @@
 
 #include "cagekit/three_finger/caging_set.hpp"
 #include "cagekit/three_finger/placement.hpp"
+#include "caging_set_test_util.hpp"
 
 namespace cagekit::three_finger {
 namespace {
@@ -20,14 +21,7 @@ struct Case {
   Point2 a, b;
 };
 
-std::vector<Point2> star(int n, double r1, double r2) {
-  std::vector<Point2> v;
-  for (int i = 0; i < n; ++i) {
-    const double t = 2 * M_PI * (i + 0.5) / n, r = i % 2 ? r2 : r1;
-    v.push_back({std::round(r * std::cos(t) * 64) / 64, std::round(r * std::sin(t) * 64) / 64});
-  }
-  return v;
-}
+using test_util::star;
 
 void compare(const Case& c) {
   SCOPED_TRACE(c.name);

@@ -15,6 +15,7 @@
 
 #include "cagekit/three_finger/caging_set.hpp"
 #include "cagekit/three_finger/placement.hpp"
+#include "caging_set_test_util.hpp"
 #include "support/test_support.hpp"
 
 namespace cagekit::three_finger {
@@ -26,39 +27,11 @@ struct Case {
   Point2 a, b;
 };
 
-std::vector<Point2> star(int n, double r1, double r2) {
-  std::vector<Point2> v;
-  for (int i = 0; i < n; ++i) {
-    const double t = 2 * M_PI * (i + 0.5) / n, r = i % 2 ? r2 : r1;
-    v.push_back({std::round(r * std::cos(t) * 64) / 64, std::round(r * std::sin(t) * 64) / 64});
-  }
-  return v;
-}
+using test_util::star;
+using test_util::in_outline;
+using test_util::outline_dist;
+using test_util::outline_area;
 
-// Winding-free crossing test against a closed polyline, and the distance to it.
-bool in_outline(const std::vector<Point2>& o, const Point2& p) {
-  bool in = false;
-  for (std::size_t i = 0, j = o.size() - 1; i < o.size(); j = i++)
-    if ((o[i].y > p.y) != (o[j].y > p.y) &&
-        p.x < (o[j].x - o[i].x) * (p.y - o[i].y) / (o[j].y - o[i].y) + o[i].x)
-      in = !in;
-  return in;
-}
-double outline_dist(const std::vector<Point2>& o, const Point2& p) {
-  double best = INFINITY;
-  for (std::size_t i = 0, j = o.size() - 1; i < o.size(); j = i++) {
-    const double dx = o[i].x - o[j].x, dy = o[i].y - o[j].y, l2 = dx * dx + dy * dy;
-    double t = l2 > 0 ? ((p.x - o[j].x) * dx + (p.y - o[j].y) * dy) / l2 : 0;
-    t = std::clamp(t, 0.0, 1.0);
-    best = std::min(best, std::hypot(p.x - o[j].x - t * dx, p.y - o[j].y - t * dy));
-  }
-  return best;
-}
-double outline_area(const std::vector<Point2>& o) {
-  double a = 0;
-  for (std::size_t i = 0, j = o.size() - 1; i < o.size(); j = i++) a += o[j].x * o[i].y - o[i].x * o[j].y;
-  return std::fabs(a) / 2;
-}
 
 void compare(const Case& c) {
   SCOPED_TRACE(c.name);

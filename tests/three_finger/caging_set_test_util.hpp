@@ -1,0 +1,53 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Shapes and double-precision outline helpers shared by the caging-set tests (display-level
+// geometry for comparing face outlines; verdicts are never taken from these).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "cagekit/geometry/kernel.hpp"
+
+namespace cagekit::three_finger::test_util {
+
+/// A star with n vertices alternating between radii r1 and r2, snapped to multiples of 1/64.
+inline std::vector<Point2> star(int n, double r1, double r2) {
+  std::vector<Point2> v;
+  for (int i = 0; i < n; ++i) {
+    const double t = 2 * M_PI * (i + 0.5) / n, r = i % 2 ? r2 : r1;
+    v.push_back({std::round(r * std::cos(t) * 64) / 64, std::round(r * std::sin(t) * 64) / 64});
+  }
+  return v;
+}
+
+/// Winding-free crossing test against a closed polyline.
+inline bool in_outline(const std::vector<Point2>& o, const Point2& p) {
+  bool in = false;
+  for (std::size_t i = 0, j = o.size() - 1; i < o.size(); j = i++)
+    if ((o[i].y > p.y) != (o[j].y > p.y) &&
+        p.x < (o[j].x - o[i].x) * (p.y - o[i].y) / (o[j].y - o[i].y) + o[i].x)
+      in = !in;
+  return in;
+}
+
+/// Distance from p to a closed polyline.
+inline double outline_dist(const std::vector<Point2>& o, const Point2& p) {
+  double best = INFINITY;
+  for (std::size_t i = 0, j = o.size() - 1; i < o.size(); j = i++) {
+    const double dx = o[i].x - o[j].x, dy = o[i].y - o[j].y, l2 = dx * dx + dy * dy;
+    double t = l2 > 0 ? ((p.x - o[j].x) * dx + (p.y - o[j].y) * dy) / l2 : 0;
+    t = std::clamp(t, 0.0, 1.0);
+    best = std::min(best, std::hypot(p.x - o[j].x - t * dx, p.y - o[j].y - t * dy));
+  }
+  return best;
+}
+
+/// Area enclosed by a closed polyline.
+inline double outline_area(const std::vector<Point2>& o) {
+  double a = 0;
+  for (std::size_t i = 0, j = o.size() - 1; i < o.size(); j = i++) a += o[j].x * o[i].y - o[i].x * o[j].y;
+  return std::fabs(a) / 2;
+}
+
+}  // namespace cagekit::three_finger::test_util
