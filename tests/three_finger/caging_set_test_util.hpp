@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cagekit/geometry/kernel.hpp"
+#include "cagekit/three_finger/caging_set.hpp"
 
 namespace cagekit::three_finger::test_util {
 
@@ -48,6 +49,27 @@ inline double outline_area(const std::vector<Point2>& o) {
   double a = 0;
   for (std::size_t i = 0, j = o.size() - 1; i < o.size(); j = i++) a += o[j].x * o[i].y - o[i].x * o[j].y;
   return std::fabs(a) / 2;
+}
+
+/// The face of `s` at a point z of another arrangement: the bounded face of least outline area
+/// whose outer outline contains z (faces in holes have smaller outlines than the faces around
+/// them), or null outside every bounded outline; `near` when z is within `tol` of an outline
+/// (the polylines cannot place it then).
+struct FaceAt {
+  const CagingFace* face = nullptr;
+  bool near = false;
+};
+inline FaceAt face_at(const CagingSet& s, const Point2& z, double tol) {
+  FaceAt out;
+  double best_area = INFINITY;
+  for (const CagingFace& f : s.faces) {
+    if (!f.bounded || f.outline.size() < 3) continue;
+    if (outline_dist(f.outline, z) < tol) out.near = true;
+    if (!in_outline(f.outline, z)) continue;
+    const double ar = outline_area(f.outline);
+    if (ar < best_area) best_area = ar, out.face = &f;
+  }
+  return out;
 }
 
 }  // namespace cagekit::three_finger::test_util

@@ -30,9 +30,6 @@ struct Case {
 };
 
 using test_util::star;
-using test_util::in_outline;
-using test_util::outline_dist;
-using test_util::outline_area;
 
 
 // Base fingers 0.05 (relative to the diagonal: 0.005) outside the midpoints of edges i and j.
@@ -75,17 +72,9 @@ void compare(const Case& c, bool expect_halfplanes = true) {
   for (const CagingFace& f0 : B.faces) {
     if (f0.inside_polygon || !f0.has_interior_point) continue;
     const Point2 z = f0.interior_point;
-    const CagingFace* best = nullptr;
-    double best_area = INFINITY;
-    bool near = false;
-    for (const CagingFace& f : A.faces) {
-      if (!f.bounded || f.outline.size() < 3) continue;
-      if (outline_dist(f.outline, z) < 1e-6 * diag) near = true;
-      if (!in_outline(f.outline, z)) continue;
-      const double ar = outline_area(f.outline);
-      if (ar < best_area) best_area = ar, best = &f;
-    }
-    if (near) {
+    const test_util::FaceAt at = test_util::face_at(A, z, 1e-6 * diag);
+    const CagingFace* best = at.face;
+    if (at.near) {
       ++skipped;
       continue;
     }

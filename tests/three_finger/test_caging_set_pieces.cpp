@@ -28,9 +28,6 @@ struct Case {
 };
 
 using test_util::star;
-using test_util::in_outline;
-using test_util::outline_dist;
-using test_util::outline_area;
 
 
 void compare(const Case& c) {
@@ -62,17 +59,9 @@ void compare(const Case& c) {
   for (const CagingFace& old : B.faces) {
     if (old.inside_polygon || !old.has_interior_point) continue;
     const Point2 z = old.interior_point;
-    const CagingFace* best = nullptr;
-    double best_area = INFINITY;
-    bool near = false;
-    for (const CagingFace& f : A.faces) {
-      if (!f.bounded || f.outline.size() < 3) continue;
-      if (outline_dist(f.outline, z) < 1e-6 * diag) near = true;
-      if (!in_outline(f.outline, z)) continue;
-      const double ar = outline_area(f.outline);
-      if (ar < best_area) best_area = ar, best = &f;
-    }
-    if (near) {
+    const test_util::FaceAt at = test_util::face_at(A, z, 1e-6 * diag);
+    const CagingFace* best = at.face;
+    if (at.near) {
       ++skipped;
       continue;
     }
