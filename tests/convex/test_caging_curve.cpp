@@ -11,6 +11,7 @@
 #include <iostream>
 #include <random>
 
+#include "convex_test_util.hpp"
 #include "cagekit/certify/escape_search.hpp"
 #include "cagekit/convex/caging_curve.hpp"
 #include "cagekit/convex/translation.hpp"
@@ -32,16 +33,7 @@ certify::SearchOptions quick() {
   return o;
 }
 
-// A distance d between the smallest and the largest base diameter of P (so P[alpha] exists
-// for a proper subset of orientations and triangular patches exist).
-double mid_distance(const Polygon& P, double f = 0.5) {
-  double lo = 1e300, hi = 0;
-  for (int k = 0; k < 120; ++k) {
-    const double w = to_double(base_diameter(P, Orientation::from_alpha(-M_PI + 2 * M_PI * (k + 0.5) / 120)).length);
-    lo = std::min(lo, w), hi = std::max(hi, w);
-  }
-  return lo + f * (hi - lo);
-}
+using cagekit::convex::test_util::mid_distance;
 
 // The fingers of a canonical arrangement taken to P's frame (rounded; base fingers pushed
 // 1e-9 off their edges, far below any resolution the certifier could call a cage).
@@ -66,17 +58,7 @@ bool body_fingers(const Polygon& P, const CanonicalPlacement& cp, const Exact& d
   return true;
 }
 
-// A random rational orientation where P[alpha] exists and has triangular edges.
-bool pick_orientation(const CagingSolver& s, std::mt19937_64& rng, Orientation& o) {
-  std::uniform_real_distribution<double> u(-M_PI, M_PI);
-  for (int k = 0; k < 200; ++k) {
-    o = Orientation::from_alpha(u(rng));
-    const auto iv = s.space().interval_of(o);
-    if (iv && s.space().intervals()[*iv].defined && !s.space().intervals()[*iv].triangular_edges.empty())
-      return true;
-  }
-  return false;
-}
+using cagekit::convex::test_util::pick_orientation;
 
 
 

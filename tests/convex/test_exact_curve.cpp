@@ -8,6 +8,7 @@
 #include <iostream>
 #include <random>
 
+#include "convex_test_util.hpp"
 #include "cagekit/convex/caging_curve.hpp"
 #include "cagekit/geometry/errors.hpp"
 #include "cagekit/three_finger/caging_set.hpp"
@@ -33,25 +34,9 @@ Polygon hexagon() {
 }
 
 
-double mid_distance(const Polygon& P, double f = 0.5) {
-  double lo = 1e300, hi = 0;
-  for (int k = 0; k < 120; ++k) {
-    const double w = to_double(base_diameter(P, Orientation::from_alpha(-M_PI + 2 * M_PI * (k + 0.5) / 120)).length);
-    lo = std::min(lo, w), hi = std::max(hi, w);
-  }
-  return lo + f * (hi - lo);
-}
+using cagekit::convex::test_util::mid_distance;
 
-bool pick_orientation(const CagingSolver& s, std::mt19937_64& rng, Orientation& o) {
-  std::uniform_real_distribution<double> u(-M_PI, M_PI);
-  for (int k = 0; k < 200; ++k) {
-    o = Orientation::from_alpha(u(rng));
-    const auto iv = s.space().interval_of(o);
-    if (iv && s.space().intervals()[*iv].defined && !s.space().intervals()[*iv].triangular_edges.empty())
-      return true;
-  }
-  return false;
-}
+using cagekit::convex::test_util::pick_orientation;
 
 struct Scene {
   Polygon P;

@@ -8,6 +8,7 @@
 #include <iostream>
 #include <random>
 
+#include "convex_test_util.hpp"
 #include "cagekit/convex/caging_curve.hpp"
 #include "cagekit/geometry/errors.hpp"
 #include "support/test_support.hpp"
@@ -22,14 +23,7 @@ Polygon hexagon() {
                                  {-0.5748, -0.6546}, {0.4685, -0.7068}});
 }
 
-double mid_distance(const Polygon& P, double f) {
-  double lo = 1e300, hi = 0;
-  for (int k = 0; k < 120; ++k) {
-    const double w = to_double(base_diameter(P, Orientation::from_alpha(-M_PI + 2 * M_PI * (k + 0.5) / 120)).length);
-    lo = std::min(lo, w), hi = std::max(hi, w);
-  }
-  return lo + f * (hi - lo);
-}
+using cagekit::convex::test_util::mid_distance;
 
 double lerp_y(const std::vector<Point2>& pl, double x) {
   for (std::size_t i = 1; i < pl.size(); ++i)
