@@ -5,7 +5,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "cagekit/geometry/kernel.hpp"
 #include "cagekit/three_finger/caging_set.hpp"
@@ -68,6 +71,34 @@ inline FaceAt face_at(const CagingSet& s, const Point2& z, double tol) {
     if (!in_outline(f.outline, z)) continue;
     const double ar = outline_area(f.outline);
     if (ar < best_area) best_area = ar, out.face = &f;
+  }
+  return out;
+}
+
+/// The labels of `fine` (an arrangement with more arcs) carried over to `coarse`: at every exact
+/// interior point of a face of `fine` outside P, the face of `coarse` there (face_at) must have
+/// the same label; a point outside every bounded outline of `coarse` lies in its unbounded face
+/// (caging exactly when the base pair cages alone). Points within `tol` of an outline are
+/// skipped (the polylines cannot place them). Returns {checked, skipped}.
+struct LabelTransfer {
+  std::size_t checked = 0, skipped = 0;
+};
+inline LabelTransfer expect_same_labels(const CagingSet& fine, const CagingSet& coarse, double tol) {
+  LabelTransfer out;
+  for (const CagingFace& f0 : fine.faces) {
+    if (f0.inside_polygon || !f0.has_interior_point) continue;
+    const Point2 z = f0.interior_point;
+    const FaceAt at = face_at(coarse, z, tol);
+    if (at.near) {
+      ++out.skipped;
+      continue;
+    }
+    ++out.checked;
+    const CagingFace* f = at.face;
+    if (f) EXPECT_FALSE(f->inside_polygon) << "face point (" << z.x << ", " << z.y << ") is inside P";
+    const PlacementVerdict got = f ? (f->inside_polygon ? PlacementVerdict::undecided : f->label)
+                                   : (coarse.base_pair_cages ? PlacementVerdict::caging : PlacementVerdict::non_caging);
+    EXPECT_EQ(got, f0.label) << "face point (" << z.x << ", " << z.y << ")";
   }
   return out;
 }

@@ -68,21 +68,7 @@ void compare(const Case& c, bool expect_halfplanes = true) {
   // Every old face's exact interior point: the new face there (least-area bounded outline
   // containing it) has the old label; outside every bounded outline: unbounded, non-caging.
   const double diag = c.P.bbox().diagonal();
-  std::size_t checked = 0, skipped = 0;
-  for (const CagingFace& f0 : B.faces) {
-    if (f0.inside_polygon || !f0.has_interior_point) continue;
-    const Point2 z = f0.interior_point;
-    const test_util::FaceAt at = test_util::face_at(A, z, 1e-6 * diag);
-    const CagingFace* best = at.face;
-    if (at.near) {
-      ++skipped;
-      continue;
-    }
-    ++checked;
-    const PlacementVerdict got = best ? (best->inside_polygon ? PlacementVerdict::undecided : best->label)
-                                      : (A.base_pair_cages ? PlacementVerdict::caging : PlacementVerdict::non_caging);
-    EXPECT_EQ(got, f0.label) << "old face point (" << z.x << ", " << z.y << ")";
-  }
+  const auto [checked, skipped] = test_util::expect_same_labels(B, A, 1e-6 * diag);
   EXPECT_GT(checked, 3 * skipped) << "too many points too near a polyline to locate";
   // Against the certifying search at the new faces' exact interior points (decisive answers).
   std::size_t decisive = 0, agree = 0, caging = 0;

@@ -55,23 +55,7 @@ void compare(const Case& c) {
   // The new face at every old interior point (the bounded face of least outline area whose
   // outer outline contains it: faces in holes have smaller outlines than the faces around them).
   const double diag = c.P.bbox().diagonal();
-  std::size_t checked = 0, skipped = 0;
-  for (const CagingFace& old : B.faces) {
-    if (old.inside_polygon || !old.has_interior_point) continue;
-    const Point2 z = old.interior_point;
-    const test_util::FaceAt at = test_util::face_at(A, z, 1e-6 * diag);
-    const CagingFace* best = at.face;
-    if (at.near) {
-      ++skipped;
-      continue;
-    }
-    ++checked;
-    const PlacementVerdict got = best ? best->label : PlacementVerdict::non_caging;  // unbounded
-    if (best) {
-      EXPECT_FALSE(best->inside_polygon) << "old face point (" << z.x << ", " << z.y << ")";
-    }
-    EXPECT_EQ(got, old.label) << "old face point (" << z.x << ", " << z.y << ")";
-  }
+  const auto [checked, skipped] = test_util::expect_same_labels(B, A, 1e-6 * diag);
   EXPECT_GT(checked, 10 * skipped) << "too many points too near a polyline to locate";
   std::printf("[pieces] %s: faces %zu -> %zu, caging faces %zu -> %zu, caging area %.12g / %.12g, "
               "%zu old points checked, %zu skipped\n",
