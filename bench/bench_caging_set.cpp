@@ -94,8 +94,10 @@ std::pair<Point2, Point2> base_at_part(const Polygon& P) {
 
 // clip: CagingSetOptions::clip_pieces (false: the arrangement before clipping).
 void run(benchmark::State& state, const Polygon& P, bool labelled, bool pieces = true,
-         bool clip = true, std::optional<std::pair<Point2, Point2>> base = std::nullopt) {
+         bool clip = true, std::optional<std::pair<Point2, Point2>> base = std::nullopt,
+         bool pockets = true) {
   CagingSetOptions opt;
+  opt.clip_pockets = pockets;  // false: half-planes and int P only (the clipping before)
   opt.curve_pieces = pieces;  // false: whole circles and limaçons (the earlier arrangement)
   opt.clip_pieces = clip;
   Point2 a{-3, -11}, b{3, -11};  // below P (all radii <= 10.5)
@@ -140,6 +142,9 @@ void run(benchmark::State& state, const Polygon& P, bool labelled, bool pieces =
   state.counters["clip_inside"] = static_cast<double>(cs.counts.clip_dropped_inside);
   state.counters["clip_kept"] = static_cast<double>(cs.counts.clip_kept);
   state.counters["clip_s"] = cs.timings.clip;
+  state.counters["clip_pockets"] = static_cast<double>(cs.counts.clip_pockets);
+  state.counters["clip_pocket_dirs"] = static_cast<double>(cs.counts.clip_pocket_directions);
+  state.counters["clip_pocket_dropped"] = static_cast<double>(cs.counts.clip_dropped_pocket);
   state.counters["clip_curves_skipped"] = static_cast<double>(cs.counts.clip_curves_skipped);
   state.counters["undecided_faces"] = static_cast<double>(cs.counts.undecided_faces);
   state.counters["rss_MB"] = peak_rss_mb();
@@ -182,9 +187,18 @@ void BM_AtPartNoClip_Star(benchmark::State& s) {
   const Polygon P = star(static_cast<int>(s.range(0)));
   run(s, P, true, true, false, base_at_part(P));
 }
-// Glyph C, labelled; range(0) = 1: clipped, 0: not clipped.
+// Clipped by the half-planes and int P only, not in the pockets of conv(P) \ P (the ratio).
+void BM_NoPocket_Star(benchmark::State& s) {
+  run(s, star(static_cast<int>(s.range(0))), false, true, true, std::nullopt, false);
+}
+void BM_AtPartNoPocket_Star(benchmark::State& s) {
+  const Polygon P = star(static_cast<int>(s.range(0)));
+  run(s, P, true, true, true, base_at_part(P), false);
+}
+// Glyph C, labelled; range(0) = 1: clipped, 0: not clipped, 2: clipped without pockets.
 void BM_GlyphC(benchmark::State& s) {
-  run(s, glyph_c(), true, true, s.range(0) != 0, std::pair<Point2, Point2>{{-45, -5}, {-45, 10}});
+  run(s, glyph_c(), true, true, s.range(0) != 0, std::pair<Point2, Point2>{{-45, -5}, {-45, 10}},
+      s.range(0) != 2);
 }
 
 }  // namespace
@@ -210,5 +224,7 @@ BENCHMARK(BM_AtPart_Convex) CAGEKIT_SIZES;
 BENCHMARK(BM_AtPart_Star) CAGEKIT_SIZES;
 BENCHMARK(BM_AtPartNoClip_Convex) CAGEKIT_SIZES;
 BENCHMARK(BM_AtPartNoClip_Star) CAGEKIT_SIZES;
-BENCHMARK(BM_GlyphC)->Arg(1)->Arg(0)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_NoPocket_Star) CAGEKIT_SIZES;
+BENCHMARK(BM_AtPartNoPocket_Star) CAGEKIT_SIZES;
+BENCHMARK(BM_GlyphC)->Arg(1)->Arg(0)->Arg(2)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK_MAIN();

@@ -203,7 +203,9 @@ void run_caging_set(const Polygon& P, const Point2& a, const Point2& b, bool jso
                    {"supports_in_pieces", c.supports_in_pieces}, {"supports_whole", c.supports_whole},
                    {"piece_arcs_kept", c.piece_arcs_kept}, {"piece_arcs_dropped", c.piece_arcs_dropped},
                    {"clip_halfplanes", c.clip_halfplanes}, {"clip_dropped_outside", c.clip_dropped_outside},
-                   {"clip_dropped_inside", c.clip_dropped_inside}};
+                   {"clip_dropped_inside", c.clip_dropped_inside}, {"clip_pockets", c.clip_pockets},
+                   {"clip_pocket_directions", c.clip_pocket_directions},
+                   {"clip_dropped_pocket", c.clip_dropped_pocket}};
     const auto& t = cs.timings;
     j["timings_ms"] = {{"curves", 1e3 * t.curves}, {"arrangement", 1e3 * t.arrangement},
                        {"samples", 1e3 * t.samples}, {"polylines", 1e3 * t.polylines},

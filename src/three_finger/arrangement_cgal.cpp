@@ -467,6 +467,52 @@ std::vector<Alg> line_crossings(const IntPoly2& f, const ClipLine& L, bool& cont
   return out;
 }
 
+// Sign of A + B y for an algebraic y (exact).
+int affine_sign(const mpq_class& A, const mpq_class& B, const Alg& y) {
+  if (B == 0) return sgn(A);
+  return sgn(B) * static_cast<int>(CGAL::compare(y, Alg(gq(mpq_class(-A / B)))));
+}
+
+// Pockets (ArrOptions::clip_pockets). Exact, at c = (X, y), X rational, y algebraic, c off
+// every line through a pocket vertex parallel to u and off the chain edges' lines (the caller
+// cut the arc there): c strictly inside the pocket polygon (parity of its edges above c), and
+// the ray c - t u (t > 0) crossing chain edge p -> p + w: with d = -u, D = cross(d, w) != 0,
+// t = cross(p - c, w) / D > 0 and s = cross(p - c, d) / D in (0, 1). Both numerators are affine
+// in y, so every sign is one comparison of y with a rational.
+bool inside_pocket(const ArrOptions::Pocket& K, const mpq_class& X, const Alg& y) {
+  int above = 0;
+  const std::size_t m = K.vertices.size();
+  for (std::size_t i = 0; i < m; ++i) {
+    const auto& [px, py] = K.vertices[i];
+    const auto& [qx, qy] = K.vertices[(i + 1) % m];
+    if (px == qx || (X < px) == (X < qx) || X == px || X == qx) continue;  // X off every vertex abscissa
+    const mpq_class ye = py + (qy - py) * (X - px) / (qx - px);
+    if (CGAL::compare(y, Alg(gq(ye))) == CGAL::SMALLER) ++above;
+  }
+  return above % 2 == 1;
+}
+bool ray_leaves_pocket(const ArrOptions::Pocket& K, const std::pair<mpq_class, mpq_class>& u,
+                       const mpq_class& X, const Alg& y) {
+  const mpq_class dx = -u.first, dy = -u.second;
+  // chain edges: vertices[i] -> vertices[i + 1], i + 1 < size (the lid closes the cycle)
+  for (std::size_t i = 0; i + 1 < K.vertices.size(); ++i) {
+    const auto& [px, py] = K.vertices[i];
+    const mpq_class wx = K.vertices[i + 1].first - px, wy = K.vertices[i + 1].second - py;
+    const mpq_class D = dx * wy - dy * wx;
+    if (D == 0) continue;  // parallel: c is off the edge's line, so the ray misses its interior
+    const int sD = sgn(D);
+    // cross(p - c, w) = (px - X) wy - (py - y) wx = [(px - X) wy - py wx] + wx y
+    const int st = affine_sign(mpq_class((px - X) * wy - py * wx), wx, y) * sD;
+    if (st <= 0) continue;
+    // cross(p - c, d) = [(px - X) dy - py dx] + dx y; s in (0, 1): S D > 0 and (D - S) D > 0
+    const mpq_class S0 = (px - X) * dy - py * dx;
+    if (affine_sign(S0, dx, y) * sD <= 0) continue;
+    if (affine_sign(mpq_class(D - S0), mpq_class(-dx), y) * sD <= 0) continue;
+    return false;  // crosses a chain edge: the ray enters int P
+  }
+  return true;
+}
+
 // A rational strictly between two algebraic reals lo < hi (nullopt: not separated in 200
 // refinements), avoiding the doubles in `avoid` (sorted).
 std::optional<double> rational_between(const Alg& lo, const Alg& hi, const std::vector<double>& avoid) {
@@ -516,6 +562,33 @@ void clip_arcs(std::vector<XCurve>& xcurves, const std::vector<char>& clippable,
       pbox = have_pbox ? pbox + eb : eb, have_pbox = true;
       edges.push_back(std::move(E));
     }
+  // Pocket cut lines: per pocket its lid and, per direction u, the line through each of its
+  // vertices parallel to u (u_y x - u_x y + c = 0). Ids after the clip lines and the edges.
+  std::vector<ClipLine> plines;
+  std::vector<std::size_t> pocket_first(opt.clip_pockets.size() + 1, 0);
+  for (std::size_t k = 0; k < opt.clip_pockets.size(); ++k) {
+    const auto& K = opt.clip_pockets[k];
+    pocket_first[k] = plines.size();
+    const auto& [hx, hy] = K.vertices.front();
+    const auto& [jx, jy] = K.vertices.back();
+    plines.push_back({mpq_class(hy - jy), mpq_class(jx - hx), mpq_class(-(hy - jy) * jx - (jx - hx) * jy), jx == hx});
+    // An interior chain vertex whose two chain edges lie on opposite sides of its line only
+    // switches the ray from one of them to the other there ("meets a chain edge" does not
+    // change): no cut needed. The lid's end points have one chain edge: always cut.
+    const std::size_t m = K.vertices.size();
+    for (const auto& [ux, uy] : K.directions)
+      for (std::size_t i = 0; i < m; ++i) {
+        const auto& [vx0, vy0] = K.vertices[i];
+        if (i > 0 && i + 1 < m) {
+          const auto& [ax0, ay0] = K.vertices[i - 1];
+          const auto& [bx0, by0] = K.vertices[i + 1];
+          const int sa = sgn(ux * (ay0 - vy0) - uy * (ax0 - vx0)), sb = sgn(ux * (by0 - vy0) - uy * (bx0 - vx0));
+          if (sa * sb < 0) continue;
+        }
+        plines.push_back({uy, mpq_class(-ux), mpq_class(-(uy * vx0 - ux * vy0)), ux == 0});
+      }
+  }
+  pocket_first[opt.clip_pockets.size()] = plines.size();
   std::sort(vx.begin(), vx.end());
   vx.erase(std::unique(vx.begin(), vx.end()), vx.end());
   auto overlaps = [](const CGAL::Bbox_2& a, const CGAL::Bbox_2& b) {
@@ -586,6 +659,19 @@ void clip_arcs(std::vector<XCurve>& xcurves, const std::vector<char>& clippable,
           near_edges.push_back(e);
           add(crossings_of(cid, f, lines.size() + e, edges[e].line));
         }
+    std::vector<std::size_t> near_pockets;
+    if (near_polygon)
+      for (std::size_t k = 0; k < opt.clip_pockets.size(); ++k) {
+        const auto& K = opt.clip_pockets[k];
+        if (!overlaps(*box, CGAL::Bbox_2(K.x0, K.y0, K.x1, K.y1))) continue;
+        near_pockets.push_back(k);
+        // The pocket test is false outside the closed pocket, so only crossings inside the
+        // pocket's box can change it: test the lines against box ∩ pocket box.
+        const CGAL::Bbox_2 inner(std::max(box->xmin(), K.x0), std::max(box->ymin(), K.y0),
+                                 std::min(box->xmax(), K.x1), std::min(box->ymax(), K.y1));
+        for (std::size_t li = pocket_first[k]; li < pocket_first[k + 1]; ++li)
+          if (box_side(plines[li], inner) == 0) add(crossings_of(cid, f, lines.size() + edges.size() + li, plines[li]));
+      }
     std::sort(cuts.begin(), cuts.end(), [](const Alg& u, const Alg& v) { return CGAL::compare(u, v) == CGAL::SMALLER; });
     cuts.erase(std::unique(cuts.begin(), cuts.end(), [](const Alg& u, const Alg& v) { return CGAL::compare(u, v) == CGAL::EQUAL; }),
                cuts.end());
@@ -595,7 +681,7 @@ void clip_arcs(std::vector<XCurve>& xcurves, const std::vector<char>& clippable,
     ends.insert(ends.end(), cuts.begin(), cuts.end());
     ends.push_back(xb);
     std::vector<char> keep(ends.size() - 1, 1);
-    int outside_count = 0, inside_count = 0;
+    int outside_count = 0, inside_count = 0, pocket_count = 0;
     for (std::size_t k = 0; k + 1 < ends.size(); ++k) {
       const auto X = rational_between(ends[k], ends[k + 1], vx);
       if (!X) continue;  // keep
@@ -627,7 +713,21 @@ void clip_arcs(std::vector<XCurve>& xcurves, const std::vector<char>& clippable,
         if (r == CGAL::EQUAL) { on_edge = true; break; }
         if (r == CGAL::SMALLER) ++above;
       }
-      if (!on_edge && above % 2 == 1) keep[k] = 0, ++inside_count;
+      if (!on_edge && above % 2 == 1) {
+        keep[k] = 0, ++inside_count;
+        continue;
+      }
+      if (on_edge) continue;
+      for (std::size_t pk : near_pockets) {
+        const auto& K = opt.clip_pockets[pk];
+        if (!inside_pocket(K, Xq, y)) continue;
+        for (const auto& u : K.directions)
+          if (ray_leaves_pocket(K, u, Xq, y)) {
+            keep[k] = 0, ++pocket_count;
+            break;
+          }
+        break;  // the pockets are disjoint
+      }
     }
     // Split only where keep changes; emit the kept pieces.
     XCurve cur = xc;
@@ -646,6 +746,7 @@ void clip_arcs(std::vector<XCurve>& xcurves, const std::vector<char>& clippable,
     if (cur_keep) out.push_back(cur), ++res.clip_subarcs_kept;
     res.clip_subarcs_outside += static_cast<std::size_t>(outside_count);
     res.clip_subarcs_inside += static_cast<std::size_t>(inside_count);
+    res.clip_subarcs_pocket += static_cast<std::size_t>(pocket_count);
     (void)any_dropped;
     (void)near_edges;
   }

@@ -17,6 +17,7 @@
 #include <ctime>
 #include <string>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 #include <gmpxx.h>
@@ -93,6 +94,18 @@ struct ArrOptions {
   };
   std::vector<HalfPlane> clip_outside;
   bool clip_polygon_interior = false;
+  /// Pockets (with clip_polygon_interior): a sub-arc strictly inside the simple polygon
+  /// `vertices` (h_i, chain of P ..., h_j, closed by the lid h_j -> h_i) from which, for one of
+  /// `directions` u, the ray {c - t u : t > 0} crosses no chain edge is not inserted. The arc
+  /// is also cut at the lid's line and at the lines through every pocket vertex parallel to each
+  /// u (where that ray test can change), so one exact sample decides each sub-arc. The caller
+  /// proves the dropped parts are off the boundary it labels (caging_set.cpp, "Pockets").
+  struct Pocket {
+    std::vector<std::pair<mpq_class, mpq_class>> vertices;
+    std::vector<std::pair<mpq_class, mpq_class>> directions;
+    double x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // bounding box (exact: vertices of P are doubles)
+  };
+  std::vector<Pocket> clip_pockets;
 };
 
 /// One edge of the arrangement (both halfedges).
@@ -133,7 +146,8 @@ struct ArrResult {
   /// dropped whole by their bounding box alone, sub-arcs after the exact splits kept /
   /// dropped (outside a half-plane, inside the polygon), exact intersection calls.
   std::size_t clip_arcs = 0, clip_dropped_by_box = 0, clip_subarcs_kept = 0,
-              clip_subarcs_outside = 0, clip_subarcs_inside = 0, clip_intersections = 0;
+              clip_subarcs_outside = 0, clip_subarcs_inside = 0, clip_intersections = 0,
+              clip_subarcs_pocket = 0;
   double seconds_clip = 0;
   double seconds_build = 0, seconds_samples = 0, seconds_polylines = 0;
 };

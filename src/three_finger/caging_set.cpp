@@ -606,6 +606,95 @@ std::vector<detail::ArrOptions::HalfPlane> escape_halfplanes(const Polygon& P, c
   return out;
 }
 
+// Pockets (CagingSetOptions::clip_pockets). conv(P) \ P is the disjoint union of the pockets
+// Q_k: simple polygons bounded by a chain of P between two consecutive vertices h_i, h_j of P
+// on ∂conv(P) and the lid h_j h_i (a part of a hull edge). For c strictly inside Q_k and a
+// direction u, the ray {c - t u : t > 0} either crosses a chain edge — then it meets int P — or
+// leaves Q_k through the lid and then never meets P again (it has left the convex conv(P)); a
+// ray through no vertex of Q_k meets ∂P only transversally. So in the second case c ∉ int S_u
+// (S_u = P swept along u, as in (2) above), and when u is admissible (neither base finger's
+// ray meets int P) P translates away along u: c is not caging. The set of such c, minus the
+// lines through the pocket's vertices parallel to u, the lid and the chain edges, is open and
+// consists of non-caging placements: a set U of the safe-drops lemma. The arrangement cuts each
+// arc at those lines and tests one exact point per sub-arc (arrangement_cgal.cpp).
+// Directions per pocket (any choice is sound): u = -n (n the lid's outward normal) and, for the
+// two chain vertices farthest from the lid, -u = (h_i - v) + λ (h_j - h_i), λ ∈ {1/4, 1/2, 3/4}
+// (rays from near v toward points of the lid): those with -u·n > 0 that are admissible.
+std::vector<detail::ArrOptions::Pocket> escape_pockets(const Polygon& P, const Point2& a, const Point2& b) {
+  using Pocket = detail::ArrOptions::Pocket;
+  const auto& V = P.vertices();
+  const std::size_t n = V.size();
+  // Hull (exact, counterclockwise; collinear points dropped), then every vertex of P on ∂conv(P).
+  std::vector<Point2> pts = V;
+  std::sort(pts.begin(), pts.end(), [](const Point2& p, const Point2& q) {
+    return p.x < q.x || (p.x == q.x && p.y < q.y);
+  });
+  std::vector<Point2> H;
+  for (int pass = 0; pass < 2; ++pass) {
+    const std::size_t start = H.size();
+    for (const Point2& p : pts) {
+      while (H.size() >= start + 2 && orientation(H[H.size() - 2], H.back(), p) <= 0) H.pop_back();
+      H.push_back(p);
+    }
+    H.pop_back();
+    std::reverse(pts.begin(), pts.end());
+  }
+  if (H.size() < 3) return {};
+  std::vector<char> on_hull(n, 0);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t h = 0; h < H.size() && !on_hull[i]; ++h) {
+      const Point2 &p = H[h], &q = H[(h + 1) % H.size()];
+      if (orientation(p, q, V[i]) == 0 && std::min(p.x, q.x) <= V[i].x && V[i].x <= std::max(p.x, q.x) &&
+          std::min(p.y, q.y) <= V[i].y && V[i].y <= std::max(p.y, q.y))
+        on_hull[i] = 1;
+    }
+  std::size_t start = n;
+  for (std::size_t i = 0; i < n; ++i)
+    if (on_hull[i]) { start = i; break; }
+  if (start == n) return {};
+  std::vector<Pocket> out;
+  for (std::size_t i = start, steps = 0; steps < n;) {
+    std::size_t j = (i + 1) % n, len = 1;
+    while (!on_hull[j]) j = (j + 1) % n, ++len;
+    if (len >= 2) {  // a pocket: chain V[i], ..., V[j] (P is counterclockwise, so is its hull)
+      Pocket K;
+      double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
+      std::vector<Point2> chain;
+      for (std::size_t k = i;; k = (k + 1) % n) {
+        chain.push_back(V[k]);
+        K.vertices.emplace_back(mpq_class(V[k].x), mpq_class(V[k].y));
+        x0 = std::min(x0, V[k].x), x1 = std::max(x1, V[k].x), y0 = std::min(y0, V[k].y), y1 = std::max(y1, V[k].y);
+        if (k == j) break;
+      }
+      K.x0 = x0, K.y0 = y0, K.x1 = x1, K.y1 = y1;
+      const Exact hix(V[i].x), hiy(V[i].y), wx = Exact(V[j].x) - hix, wy = Exact(V[j].y) - hiy;
+      const Exact nx = wy, ny = -wx;  // outward normal of the hull edge h_i -> h_j
+      std::vector<std::pair<Exact, Exact>> cand{{-nx, -ny}};
+      // the two chain vertices farthest from the lid (largest -n·(v - h_i))
+      std::vector<std::pair<Exact, std::size_t>> depth;
+      for (std::size_t k = 1; k + 1 < chain.size(); ++k)
+        depth.emplace_back(-(nx * (Exact(chain[k].x) - hix) + ny * (Exact(chain[k].y) - hiy)), k);
+      std::sort(depth.begin(), depth.end(), [](const auto& l, const auto& r) { return l.first > r.first; });
+      for (std::size_t q = 0; q < std::min<std::size_t>(2, depth.size()); ++q) {
+        const Point2& v = chain[depth[q].second];
+        for (const Exact& lam : {Exact(1, 4), Exact(1, 2), Exact(3, 4)}) {
+          const Exact ex = hix + lam * wx - Exact(v.x), ey = hiy + lam * wy - Exact(v.y);  // -u
+          cand.emplace_back(-ex, -ey);
+        }
+      }
+      for (const auto& [ux, uy] : cand) {
+        if (sgn(-(ux * nx + uy * ny)) <= 0) continue;  // -u must leave through the lid
+        if (ray_meets_interior(P, a, ux, uy) || ray_meets_interior(P, b, ux, uy)) continue;
+        K.directions.emplace_back(ux, uy);
+      }
+      if (!K.directions.empty()) out.push_back(std::move(K));
+    }
+    steps += len;
+    i = j;
+  }
+  return out;
+}
+
 // Pre-filter for clipping (exact): a whole curve strictly inside one open clip half-plane
 // a x + b y + c > 0 is not given to the arrangement at all (no curve analysis). Circles: the
 // disk's centre at signed distance > radius; limaçons: the disk around the pole of radius
@@ -792,6 +881,7 @@ CagingSet caging_set(const Polygon& P, const Point2& a, const Point2& b,
   if (options.clip_pieces) {
     aopt.clip_outside = clip_hps;
     aopt.clip_polygon_interior = true;
+    if (options.clip_pockets) aopt.clip_pockets = escape_pockets(P, a, b);
   }
   detail::ArrResult arr = detail::build_arrangement(inputs, aopt);
   out.timings.arrangement = arr.seconds_build;
@@ -810,6 +900,9 @@ CagingSet caging_set(const Polygon& P, const Point2& a, const Point2& b,
   out.counts.clip_dropped_outside = arr.clip_dropped_by_box + arr.clip_subarcs_outside;
   out.counts.clip_dropped_inside = arr.clip_subarcs_inside;
   out.counts.clip_kept = arr.clip_subarcs_kept;
+  out.counts.clip_pockets = aopt.clip_pockets.size();
+  for (const auto& K : aopt.clip_pockets) out.counts.clip_pocket_directions += K.directions.size();
+  out.counts.clip_dropped_pocket = arr.clip_subarcs_pocket;
   out.timings.clip = arr.seconds_clip;
   (void)t_arr;
 

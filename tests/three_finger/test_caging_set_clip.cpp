@@ -43,17 +43,26 @@ std::pair<Point2, Point2> at_edges(const Polygon& P, std::size_t i, std::size_t 
   return {out(i), out(j)};
 }
 
-void compare(const Case& c, bool expect_halfplanes = true) {
+// Against: the arrangement without clipping, or (pockets_only) the one clipped by the
+// half-planes and int P but not in the pockets of conv(P) \ P.
+void compare(const Case& c, bool expect_halfplanes = true, bool pockets_only = false) {
   SCOPED_TRACE(c.name);
   PlacementDecider decider(c.P);  // G_δ: exact, never undecided
   const PlacementOracle oracle = [&](const Point2& x, const Point2& y, const Point2& z) {
     return decider.decide(x, y, z).verdict;
   };
   CagingSetOptions clip, old;
-  old.clip_pieces = false;
+  if (pockets_only) old.clip_pockets = false;
+  else old.clip_pieces = false;
   const CagingSet A = caging_set(c.P, c.a, c.b, oracle, clip);
   const CagingSet B = caging_set(c.P, c.a, c.b, oracle, old);
-  EXPECT_EQ(B.counts.clip_arcs, 0u);
+  EXPECT_EQ(B.counts.clip_dropped_pocket, 0u);
+  if (pockets_only) {
+    EXPECT_GT(A.counts.clip_pockets, 0u);
+    EXPECT_GT(A.counts.clip_dropped_pocket, 0u);
+  } else {
+    EXPECT_EQ(B.counts.clip_arcs, 0u);
+  }
   EXPECT_GT(A.counts.clip_arcs, 0u);
   if (expect_halfplanes) EXPECT_GT(A.counts.clip_halfplanes, 0u);
   EXPECT_GT(A.counts.clip_dropped_outside + A.counts.clip_dropped_inside, 0u);
@@ -87,10 +96,11 @@ void compare(const Case& c, bool expect_halfplanes = true) {
     EXPECT_EQ(cage, f.label == PlacementVerdict::caging)
         << "face point (" << f.interior_point.x << ", " << f.interior_point.y << ")";
   }
-  std::printf("[clip] %s: half-planes %zu, faces %zu -> %zu, caging faces %zu -> %zu, caging area "
+  std::printf("[clip%s] %s: half-planes %zu, pockets %zu (%zu directions, %zu sub-arcs dropped), faces %zu -> %zu, caging faces %zu -> %zu, caging area "
               "%.15g / %.15g, %zu old points checked, %zu skipped; check: %zu/%zu decisive agree "
               "(%zu caging)\n",
-              c.name, A.counts.clip_halfplanes, B.counts.faces, A.counts.faces,
+              pockets_only ? " pockets" : "", c.name, A.counts.clip_halfplanes, A.counts.clip_pockets,
+              A.counts.clip_pocket_directions, A.counts.clip_dropped_pocket, B.counts.faces, A.counts.faces,
               B.counts.caging_faces, A.counts.caging_faces, B.caging_area, A.caging_area, checked,
               skipped, agree, decisive, caging);
 }
@@ -121,6 +131,35 @@ TEST(CagingSetClip, SameCagingSetRandomStar) {
   const Polygon P = test::random_star_polygon(rng, 7);
   const auto [a, b] = at_edges(P, 0, 3);
   compare({"random star 7", P, a, b}, /*expect_halfplanes=*/false);  // fingers deep in notches
+}
+
+// Pockets of conv(P) \ P (CagingSetOptions::clip_pockets) against the half-plane clipping alone:
+// the same caging set (area, labels at every face point of the finer arrangement, `check`).
+TEST(CagingSetClipPockets, SameCagingSetStar8AtPart) {
+  const Polygon P = Polygon::from_vertices(star(8, 10, 6));
+  const auto [a, b] = at_edges(P, 0, 3);
+  compare({"star n=8, base at the part", P, a, b}, true, true);
+}
+
+TEST(CagingSetClipPockets, SameCagingSetGlyphHUpperNotch) {
+  const Polygon P = test::load_shape("glyphs", "dejavusans-bold_u0048_H_n12.json");
+  compare({"glyph H, base in the upper notch", P, {-5, 20}, {5, 20}}, true, true);
+}
+
+// A U with its base fingers on top of its arms: P may move down (u = -y), and a third finger
+// in the slot then leaves through the top (its ray along -u = +y meets no part of P).
+TEST(CagingSetClipPockets, SameCagingSetU) {
+  const Polygon P = Polygon::from_vertices({{0, 0}, {6, 0}, {6, 5}, {4, 5}, {4, 2}, {2, 2}, {2, 5}, {0, 5}});
+  compare({"U, base on the arms", P, {1, 5.05}, {5, 5.05}}, true, true);
+}
+
+TEST(CagingSetClipPockets, SameCagingSetRandomStar) {
+  const std::uint64_t seed = test::test_seed(778);
+  std::mt19937_64 rng(seed);
+  SCOPED_TRACE("seed " + std::to_string(seed));
+  const Polygon P = test::random_star_polygon(rng, 6);
+  const auto [a, b] = at_edges(P, 0, 3);
+  compare({"random star 6", P, a, b}, false, true);
 }
 
 // The base pair alone cages (an hourglass waist): no direction is admissible, so only int P is

@@ -111,6 +111,9 @@ struct CagingSetCounts {
   /// arcs examined, arcs / sub-arcs dropped outside K, dropped inside int P, sub-arcs kept.
   std::size_t clip_halfplanes = 0, clip_arcs = 0, clip_dropped_outside = 0,
               clip_dropped_inside = 0, clip_kept = 0;
+  /// clip_pockets: pockets of conv(P) \ P with at least one admissible direction, their
+  /// directions in all, and sub-arcs dropped inside a pocket (a straight escape along u).
+  std::size_t clip_pockets = 0, clip_pocket_directions = 0, clip_dropped_pocket = 0;
   /// Equilibrium curves not given to the arrangement at all: the whole curve lies strictly
   /// outside one clip half-plane (exact disk / end-point test).
   std::size_t clip_curves_skipped = 0;
@@ -164,6 +167,11 @@ struct CagingSetOptions {
   /// inserted. Exact (split at exact intersections, one exact sample per sub-arc). false: the
   /// earlier arrangement (same caging set; the tests compare the two).
   bool clip_pieces = true;
+  /// With clip_pieces: also clip inside the pockets of conv(P) \ P (deep notches, where T_u is
+  /// no help): a part strictly inside a pocket from which the ray {c - t u} leaves through the
+  /// pocket's lid without meeting P, for an admissible u, lets P translate away along u
+  /// (docs/three-finger.md, "Clipping"). false: half-planes and int P only (tests compare).
+  bool clip_pockets = true;
   /// Also find a second exact interior point per face (CagingFace::second_point; tests check
   /// the label there). Off by default: it doubles the interior-point phase.
   bool second_interior_points = false;
