@@ -16,5 +16,6 @@ void add_free_space_command(CLI::App& app);  // cmd_free_space.cpp
 void add_grasps_command(CLI::App& app);  // cmd_grasps.cpp
 void add_caging_set_command(CLI::App& app);  // cmd_caging_set.cpp
 void add_preprocess_command(CLI::App& app);  // cmd_preprocess.cpp
+void add_escaping_distance_command(CLI::App& app);  // cmd_escaping_distance.cpp
 
 }  // namespace cagekit::cli

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   cli::add_grasps_command(app);
   cli::add_caging_set_command(app);
   cli::add_preprocess_command(app);
+  cli::add_escaping_distance_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
