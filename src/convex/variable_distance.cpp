@@ -172,6 +172,8 @@ LowerRigidTranslateStructure::LowerRigidTranslateStructure(const Polygon& polygo
     de.push_back(c.e);
     dd.push_back({c.d[0], c.d[1]});
     dirs_.push_back(c.dir);
+    dirs_d_.push_back(c.d[0]);
+    dirs_d_.push_back(c.d[1]);
   }
   const std::size_t K = dirs_.size();
   order_.resize(K * n_);
@@ -184,6 +186,11 @@ LowerRigidTranslateStructure::LowerRigidTranslateStructure(const Polygon& polygo
   std::vector<double> hd(n_), he(n_);
   std::vector<double> vx(n_), vy(n_);
   for (std::size_t i = 0; i < n_; ++i) vx[i] = polygon_.vertex(i).x, vy[i] = polygon_.vertex(i).y;
+  vd_.resize(2 * n_);
+  for (std::size_t i = 0; i < n_; ++i) {
+    vd_[2 * i] = vx[i], vd_[2 * i + 1] = vy[i];
+    rmax_ = std::max(rmax_, std::fabs(vx[i]) + std::fabs(vy[i]));
+  }
   for (std::size_t k = 0; k < K; ++k) {
     const ExactPoint2 smp = add(de[k], de[(k + 1) % K]);
     const ExactPoint2 nu = perp(smp);
@@ -235,10 +242,24 @@ LowerRigidTranslateStructure::LowerRigidTranslateStructure(const Polygon& polygo
 std::size_t LowerRigidTranslateStructure::interval_of(const ExactPoint2& w) const {
   // The last critical direction <= w (cyclically): binary search on the exact angular order.
   std::size_t lo = 0, hi = dirs_.size();  // invariant: dirs_[< lo] <= w, dirs_[>= hi] > w
+  const double wd[2] = {to_double(w.x), to_double(w.y)};
+  const int hw = half(w);
   while (lo < hi) {
     const std::size_t mid = (lo + hi) / 2;
-    const ExactPoint2 e = sub(v_[dirs_[mid].j], v_[dirs_[mid].i]);
-    if (compare_angle(e, w) <= 0) lo = mid + 1;
+    const double* ed = dirs_d_.data() + 2 * mid;
+    // the half of a direction is exact from the double approximation (to_double keeps signs)
+    const int he = (ed[1] > 0 || (ed[1] == 0 && ed[0] > 0)) ? 0 : 1;
+    int cmp;
+    if (he != hw) {
+      cmp = he < hw ? -1 : 1;
+    } else {
+      const double t1 = ed[0] * wd[1], t2 = ed[1] * wd[0], c = t1 - t2;
+      const double err = 8 * kU * (std::fabs(t1) + std::fabs(t2));
+      if (c > err) cmp = -1;
+      else if (c < -err) cmp = 1;
+      else cmp = compare_angle(sub(v_[dirs_[mid].j], v_[dirs_[mid].i]), w);
+    }
+    if (cmp <= 0) lo = mid + 1;
     else hi = mid;
   }
   return lo == 0 ? dirs_.size() - 1 : lo - 1;
@@ -262,30 +283,98 @@ Exact LowerRigidTranslateStructure::width_at(std::size_t k, std::size_t pos, con
   return W;
 }
 
+bool LowerRigidTranslateStructure::approx_width(std::size_t k, std::size_t pos, const double* wd, double M, double& val,
+                                                double& err) const {
+  const std::int32_t as = assoc_[k * n_ + pos];
+  if (as < 0) {
+    val = 0, err = 0;
+    return true;
+  }
+  const std::size_t v = order_[k * n_ + pos];
+  const bool left = (as >> 30) & 1;
+  const std::size_t e = static_cast<std::size_t>(as & ((1 << 30) - 1)), f = (e + 1) % n_;
+  auto h = [&](std::size_t i) { return -wd[1] * vd_[2 * i] + wd[0] * vd_[2 * i + 1]; };
+  auto s = [&](std::size_t i) { return wd[0] * vd_[2 * i] + wd[1] * vd_[2 * i + 1]; };
+  // Every h, s above is within eh = 4 u M of its exact value (w rounded: u M; products, sum: 3 u M).
+  const double eh = 4 * kU * M;
+  const double y = h(v), h0 = h(e), h1 = h(f), s0 = s(e), s1 = s(f), sv = s(v);
+  const double den = h1 - h0, num = y - h0;
+  if (!(std::fabs(den) > 64 * eh)) return false;
+  const double r = num / den;
+  const double er = (3 * eh + (std::fabs(r) + 0.01) * 3 * eh) / (std::fabs(den) - 3 * eh) + 4 * kU * (1 + std::fabs(r));
+  const double so = s0 + r * (s1 - s0);
+  const double es = eh + std::fabs(s1 - s0) * er + std::fabs(r) * 2 * eh + 8 * kU * (std::fabs(s0) + std::fabs(r * (s1 - s0)));
+  val = left ? so - sv : sv - so;
+  err = 2 * (eh + es + 4 * kU * (std::fabs(so) + std::fabs(sv)));  // factor 2: safety
+  return true;
+}
+
+// The binary searches of base_lines / query: width comparisons settled by the filter where its
+// bound proves them, otherwise exactly.
+struct LowerRigidTranslateStructure::Searcher {
+  const LowerRigidTranslateStructure& S;
+  std::size_t k;
+  const ExactPoint2& w;
+  double wd[2];
+  double M, d2d, d2e;
+  std::vector<Exact> cache;
+  std::vector<double> av, ae;
+  std::vector<signed char> state;  // 0 unknown, 1 approx ok, 2 approx refused
+  Searcher(const LowerRigidTranslateStructure& s, std::size_t k_, const ExactPoint2& w_)
+      : S(s), k(k_), w(w_), cache(s.n_, Exact(-1)), av(s.n_), ae(s.n_), state(s.n_, 0) {
+    wd[0] = to_double(w.x), wd[1] = to_double(w.y);
+    M = (std::fabs(wd[0]) + std::fabs(wd[1])) * S.rmax_;
+    d2d = wd[0] * wd[0] + wd[1] * wd[1];
+    d2e = 8 * kU * d2d;
+  }
+  bool approx(std::size_t pos) {
+    if (state[pos] == 0) state[pos] = S.approx_width(k, pos, wd, M, av[pos], ae[pos]) ? 1 : 2;
+    return state[pos] == 1;
+  }
+  Exact exact(std::size_t pos) { return S.width_at(k, pos, w, &cache); }
+  // W(i) <= W(j)?
+  bool le(std::size_t i, std::size_t j) {
+    if (approx(i) && approx(j)) {
+      const double g = av[j] - av[i], e = ae[i] + ae[j];
+      if (g > e) return true;
+      if (g < -e) return false;
+    }
+    return exact(i) <= exact(j);
+  }
+  // W(i) >= x, with x exact and approximated by xd +- xe
+  bool ge(std::size_t i, const Exact& x, double xd, double xe) {
+    if (approx(i)) {
+      const double g = av[i] - xd, e = ae[i] + xe;
+      if (g > e) return true;
+      if (g < -e) return false;
+    }
+    return exact(i) >= x;
+  }
+};
+
 LowerRigidTranslateStructure::BaseLines LowerRigidTranslateStructure::base_lines(const ExactPoint2& w) const {
   if (sgn(w.x) == 0 && sgn(w.y) == 0) throw InputError(InputErrorCode::bad_finger, "base lines: zero direction");
   const std::size_t k = interval_of(w);
-  std::vector<Exact> cache(n_, Exact(-1));
+  Searcher X(*this, k, w);
   // The chord width is concave in the height (P convex): W(pos + 1) <= W(pos) is monotone in pos.
   std::size_t lo = 0, hi = n_ - 2;
   while (lo < hi) {
     const std::size_t mid = (lo + hi) / 2;
-    if (width_at(k, mid + 1, w, &cache) <= width_at(k, mid, w, &cache)) hi = mid;
+    if (X.le(mid + 1, mid)) hi = mid;
     else lo = mid + 1;
   }
   const std::size_t first = lo;
-  const Exact Wmax = width_at(k, first, w, &cache);
   std::size_t a = first, b = n_ - 1;  // last pos with W == Wmax
   while (a < b) {
     const std::size_t mid = (a + b + 1) / 2;
-    if (width_at(k, mid, w, &cache) >= Wmax) a = mid;
+    if (X.le(first, mid)) a = mid;
     else b = mid - 1;
   }
   const ExactPoint2 nu = perp(w);
   BaseLines out;
   out.lower = dot(nu, v_[order_[k * n_ + first]]);
   out.upper = dot(nu, v_[order_[k * n_ + a]]);
-  out.width = Wmax;
+  out.width = X.exact(first);
   return out;
 }
 
@@ -294,20 +383,20 @@ std::optional<RigidTranslate> LowerRigidTranslateStructure::query(const ExactPoi
   const Exact d2 = dot(w, w);
   if (sgn(d2) == 0) throw InputError(InputErrorCode::bad_finger, "lower rigid translate: the base fingers coincide");
   const std::size_t k = interval_of(w);
-  std::vector<Exact> cache(n_, Exact(-1));
+  Searcher X(*this, k, w);
   std::size_t lo = 0, hi = n_ - 2;
   while (lo < hi) {
     const std::size_t mid = (lo + hi) / 2;
-    if (width_at(k, mid + 1, w, &cache) <= width_at(k, mid, w, &cache)) hi = mid;
+    if (X.le(mid + 1, mid)) hi = mid;
     else lo = mid + 1;
   }
   const std::size_t top = lo;
-  if (width_at(k, top, w, &cache) < d2) return std::nullopt;
+  if (!X.ge(top, d2, X.d2d, X.d2e)) return std::nullopt;
   // The first position (in [1, top]) whose width reaches |w|^2 (W(0) = 0 < |w|^2).
   std::size_t x = 1, y = top;
   while (x < y) {
     const std::size_t mid = (x + y) / 2;
-    if (width_at(k, mid, w, &cache) >= d2) y = mid;
+    if (X.ge(mid, d2, X.d2d, X.d2e)) y = mid;
     else x = mid + 1;
   }
   const std::size_t i = x;
@@ -324,7 +413,7 @@ std::optional<RigidTranslate> LowerRigidTranslateStructure::query(const ExactPoi
     if (left) le = (u + n_ - 1) % n_, re = e;
     else re = u, le = e;
   }
-  if (dot(nu, v_[u]) == dot(nu, v_[ord[i]]) && width_at(k, i, w, &cache) > d2) throw_family();
+  if (dot(nu, v_[u]) == dot(nu, v_[ord[i]]) && X.exact(i) > d2) throw_family();
   // At a direction parallel to the bottom edge the interval's lowest vertex may be either end of
   // it; the edge on the chain of the other end is then horizontal and the solve still holds.
   return solve_chord(v_, le, re, a, w);

@@ -93,11 +93,18 @@ class LowerRigidTranslateStructure {
   // critical direction maps to the interval following it (its combinatorics is valid there too).
   std::size_t interval_of(const ExactPoint2& w) const;
   Exact width_at(std::size_t k, std::size_t pos, const ExactPoint2& w, std::vector<Exact>* cache) const;
+  // The chord width at position pos in double with a proven error bound (false: the bound is
+  // too weak, use width_at). wd: w rounded to doubles, M = (|w_x| + |w_y|) max(|x| + |y|).
+  bool approx_width(std::size_t k, std::size_t pos, const double* wd, double M, double& v, double& err) const;
+  struct Searcher;
 
   Polygon polygon_;
   std::size_t n_ = 0;
   std::vector<ExactPoint2> v_;          // exact vertices
   std::vector<Dir> dirs_;               // distinct critical directions, increasing angle in [0, 2 pi)
+  std::vector<double> dirs_d_;          // their double approximations (x, y), a filter only
+  std::vector<double> vd_;              // vertex coordinates (x, y) as doubles (exact)
+  double rmax_ = 0;                     // max |x| + |y| over the vertices
   std::vector<std::uint32_t> order_;    // interval k: order_[k n + i], vertices by increasing height
   std::vector<std::int32_t> assoc_;     // interval k: associated edge of order_[k n + i] (-1: none);
                                         // bit 30 set: the vertex is on the left chain
