@@ -48,7 +48,7 @@ void add_escaping_distance_command(CLI::App& app) {
   auto json = std::make_shared<bool>(false);
   sub->add_option("POLYGON", *path, "convex polygon file (JSON, WKT or GeoJSON)")->required();
   sub->add_flag("--json", *json, "one JSON object per line with the escaping distance, canonical arrangement, features");
-  set_example(sub, "echo '0 -1 3 -1 1.5 9' | cagekit escaping-distance docs/examples/convex-hexagon.json --json");
+  set_example(sub, "echo '-0.8 -0.4 0.8 -0.4 -0.1 0.76' | cagekit escaping-distance docs/examples/convex-hexagon.json");
   sub->callback([path, json] {
     const Polygon p = read_polygon(*path);
     if (!p.is_convex())
