@@ -83,11 +83,19 @@ struct Level {
 // Returns the moved fingers, or nothing when no such translation was found.
 std::optional<std::vector<Point2>> lift_off(const Polygon& P, double r, const Exact& r2,
                                             const std::vector<Point2>& f, double step) {
-  double sx = 0, sy = 0, maxabs = 0;
-  bool close = false;
+  // Contact directions: for every finger and every edge closer than r + 4 step, the unit vector
+  // from the edge's nearest point to the finger. A translation v of the hand with v . u > 0 for
+  // all of them moves every close finger away from every close edge to first order. A finger
+  // can be close to two edges (touching at a vertex of P, or in a notch), so all are kept: the
+  // sum of one nearest direction per finger (the old choice) fails when the contacts span more
+  // than a half-plane between them, e.g. three disks touching P at three vertices with a free
+  // direction in a narrow cone (session-6 hunt, docs/testing.md finding 5).
+  double maxabs = 0;
+  std::vector<std::pair<double, double>> u;
+  double sx = 0, sy = 0;
   for (const Point2& q : f) {
     maxabs = std::max({maxabs, std::fabs(q.x), std::fabs(q.y)});
-    double best = std::numeric_limits<double>::infinity(), ux = 0, uy = 0;
+    double best = std::numeric_limits<double>::infinity(), bx = 0, by = 0;
     for (std::size_t i = 0; i < P.size(); ++i) {
       const Point2 &a = P.edge_source(i), &b = P.edge_target(i);
       const double ex = b.x - a.x, ey = b.y - a.y, l2 = ex * ex + ey * ey;
@@ -95,34 +103,61 @@ std::optional<std::vector<Point2>> lift_off(const Polygon& P, double r, const Ex
       t = std::clamp(t, 0.0, 1.0);
       const double px = a.x + t * ex, py = a.y + t * ey, dx = q.x - px, dy = q.y - py;
       const double dd = std::hypot(dx, dy);
+      if (dd < r + 4 * step && dd > 0) u.emplace_back(dx / dd, dy / dd);
       if (dd < best) {
         best = dd;
-        ux = dd > 0 ? dx / dd : 0;
-        uy = dd > 0 ? dy / dd : 0;
+        bx = dd > 0 ? dx / dd : 0;
+        by = dd > 0 ? dy / dd : 0;
       }
     }
     if (best < r + 4 * step) {
-      close = true;
-      sx += ux;
-      sy += uy;
+      sx += bx;
+      sy += by;
     }
   }
-  const double norm = std::hypot(sx, sy);
-  if (!close || !(norm > 0.25)) return std::nullopt;  // contacts roughly opposed: no such v
+  if (u.empty()) return std::nullopt;
+  // Candidate directions (a heuristic in doubles; only the exact checks below decide): the sum,
+  // every contact direction and 256 directions around the circle, ordered by their worst
+  // first-order clearance min_j v . u_j; only those with a positive one are tried.
+  auto margin = [&](double vx, double vy) {
+    double m = std::numeric_limits<double>::infinity();
+    for (const auto& [ux, uy] : u) m = std::min(m, vx * ux + vy * uy);
+    return m;
+  };
+  std::vector<std::pair<double, double>> dirs;
+  if (std::hypot(sx, sy) > 0) dirs.emplace_back(sx / std::hypot(sx, sy), sy / std::hypot(sx, sy));
+  for (const auto& d : u) dirs.push_back(d);
+  for (int k = 0; k < 256; ++k) dirs.emplace_back(std::cos(k * M_PI / 128), std::sin(k * M_PI / 128));
+  std::vector<std::pair<double, std::size_t>> order;
+  for (std::size_t k = 0; k < dirs.size(); ++k)
+    if (const double m = margin(dirs[k].first, dirs[k].second); m > 1e-3) order.emplace_back(-m, k);
+  std::stable_sort(order.begin(), order.end());
   const double unit = std::ldexp(1.0, std::ilogb(std::max(maxabs, std::numeric_limits<double>::min())) - 52);
-  const double vx = std::round(step * sx / norm / unit) * unit, vy = std::round(step * sy / norm / unit) * unit;
-  const Exact evx(vx), evy(vy);
-  std::vector<Point2> moved;
-  for (const Point2& q : f) {
-    const Point2 m{q.x + vx, q.y + vy};
-    if (Exact(m.x) != Exact(q.x) + evx || Exact(m.y) != Exact(q.y) + evy) return std::nullopt;
-    // The swept segment q -> m keeps distance >= r from P: it then meets no edge and no
-    // interior point of P either (q is outside P and the segment never gets closer than r > 0).
-    for (std::size_t i = 0; i < P.size(); ++i)
-      if (squared_distance_segment_segment(q, m, P.edge_source(i), P.edge_target(i)) < r2) return std::nullopt;
-    moved.push_back(m);
+  int tried = 0;
+  for (const auto& [neg_m, k] : order) {
+    if (tried++ == 3) break;
+    // a small clearance gains distance slowly: lengthen the step (up to 20 times)
+    const double len = step / std::max(-neg_m, 0.05);
+    const double vx = std::round(len * dirs[k].first / unit) * unit, vy = std::round(len * dirs[k].second / unit) * unit;
+    const Exact evx(vx), evy(vy);
+    std::vector<Point2> moved;
+    bool ok = true;
+    for (const Point2& q : f) {
+      const Point2 m{q.x + vx, q.y + vy};
+      if (Exact(m.x) != Exact(q.x) + evx || Exact(m.y) != Exact(q.y) + evy) {
+        ok = false;
+        break;
+      }
+      // The swept segment q -> m keeps distance >= r from P: it then meets no edge and no
+      // interior point of P either (q is outside P and the segment never gets closer than r > 0).
+      for (std::size_t i = 0; ok && i < P.size(); ++i)
+        if (squared_distance_segment_segment(q, m, P.edge_source(i), P.edge_target(i)) < r2) ok = false;
+      if (!ok) break;
+      moved.push_back(m);
+    }
+    if (ok) return moved;
   }
-  return moved;
+  return std::nullopt;
 }
 
 
