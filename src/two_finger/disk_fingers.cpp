@@ -81,8 +81,9 @@ struct Level {
 // doubles. v is a multiple of a power of two no smaller than every finger coordinate's ulp, and
 // each moved coordinate is checked to be the exact sum, so the translation is exactly rigid.
 // Returns the moved fingers, or nothing when no such translation was found.
+template <class Accept>
 std::optional<std::vector<Point2>> lift_off(const Polygon& P, double r, const Exact& r2,
-                                            const std::vector<Point2>& f, double step) {
+                                            const std::vector<Point2>& f, double step, const Accept& accept) {
   // Contact directions: for every finger and every edge closer than r + 4 step, the unit vector
   // from the edge's nearest point to the finger. A translation v of the hand with v . u > 0 for
   // all of them moves every close finger away from every close edge to first order. A finger
@@ -117,8 +118,12 @@ std::optional<std::vector<Point2>> lift_off(const Polygon& P, double r, const Ex
   }
   if (u.empty()) return std::nullopt;
   // Candidate directions (a heuristic in doubles; only the exact checks below decide): the sum,
-  // every contact direction and 256 directions around the circle, ordered by their worst
-  // first-order clearance min_j v . u_j; only those with a positive one are tried.
+  // every contact direction, the tangents of every contact and 256 directions around the circle,
+  // ordered by their worst first-order clearance min_j v . u_j; those with a clearance >= 0 (up
+  // to rounding) are tried. A tangent direction (clearance 0) still lifts a finger off a vertex
+  // contact at second order (|q - vertex| grows like sqrt(r^2 + s^2)) and slides a finger along
+  // an edge contact at distance exactly r, which the exact check accepts, until it passes the
+  // edge's end; so several lengths are tried.
   auto margin = [&](double vx, double vy) {
     double m = std::numeric_limits<double>::infinity();
     for (const auto& [ux, uy] : u) m = std::min(m, vx * ux + vy * uy);
@@ -126,36 +131,42 @@ std::optional<std::vector<Point2>> lift_off(const Polygon& P, double r, const Ex
   };
   std::vector<std::pair<double, double>> dirs;
   if (std::hypot(sx, sy) > 0) dirs.emplace_back(sx / std::hypot(sx, sy), sy / std::hypot(sx, sy));
-  for (const auto& d : u) dirs.push_back(d);
+  for (const auto& d : u) {
+    dirs.push_back(d);
+    dirs.emplace_back(-d.second, d.first);
+    dirs.emplace_back(d.second, -d.first);
+  }
   for (int k = 0; k < 256; ++k) dirs.emplace_back(std::cos(k * M_PI / 128), std::sin(k * M_PI / 128));
   std::vector<std::pair<double, std::size_t>> order;
   for (std::size_t k = 0; k < dirs.size(); ++k)
-    if (const double m = margin(dirs[k].first, dirs[k].second); m > 1e-3) order.emplace_back(-m, k);
+    if (const double m = margin(dirs[k].first, dirs[k].second); m > -1e-12) order.emplace_back(-m, k);
   std::stable_sort(order.begin(), order.end());
   const double unit = std::ldexp(1.0, std::ilogb(std::max(maxabs, std::numeric_limits<double>::min())) - 52);
   int tried = 0;
   for (const auto& [neg_m, k] : order) {
-    if (tried++ == 3) break;
-    // a small clearance gains distance slowly: lengthen the step (up to 20 times)
-    const double len = step / std::max(-neg_m, 0.05);
-    const double vx = std::round(len * dirs[k].first / unit) * unit, vy = std::round(len * dirs[k].second / unit) * unit;
-    const Exact evx(vx), evy(vy);
-    std::vector<Point2> moved;
-    bool ok = true;
-    for (const Point2& q : f) {
-      const Point2 m{q.x + vx, q.y + vy};
-      if (Exact(m.x) != Exact(q.x) + evx || Exact(m.y) != Exact(q.y) + evy) {
-        ok = false;
-        break;
+    if (tried++ == 6) break;
+    for (double stretch : {1.0, 4.0, 16.0}) {
+      // a small clearance gains distance slowly: lengthen the step (up to 20 times)
+      const double len = stretch * step / std::max(-neg_m, 0.05);
+      const double vx = std::round(len * dirs[k].first / unit) * unit, vy = std::round(len * dirs[k].second / unit) * unit;
+      const Exact evx(vx), evy(vy);
+      std::vector<Point2> moved;
+      bool ok = true;
+      for (const Point2& q : f) {
+        const Point2 m{q.x + vx, q.y + vy};
+        if (Exact(m.x) != Exact(q.x) + evx || Exact(m.y) != Exact(q.y) + evy) {
+          ok = false;
+          break;
+        }
+        // The swept segment q -> m keeps distance >= r from P: it then meets no edge and no
+        // interior point of P either (q is outside P and the segment never gets closer than r > 0).
+        for (std::size_t i = 0; ok && i < P.size(); ++i)
+          if (squared_distance_segment_segment(q, m, P.edge_source(i), P.edge_target(i)) < r2) ok = false;
+        if (!ok) break;
+        moved.push_back(m);
       }
-      // The swept segment q -> m keeps distance >= r from P: it then meets no edge and no
-      // interior point of P either (q is outside P and the segment never gets closer than r > 0).
-      for (std::size_t i = 0; ok && i < P.size(); ++i)
-        if (squared_distance_segment_segment(q, m, P.edge_source(i), P.edge_target(i)) < r2) ok = false;
-      if (!ok) break;
-      moved.push_back(m);
+      if (ok && accept(moved)) return moved;
     }
-    if (ok) return moved;
   }
   return std::nullopt;
 }
@@ -463,7 +474,8 @@ DiskDecision DiskFingerDecider::decide(const std::vector<Point2>& f, const DiskQ
   auto lift_off_outer = [&](const Level& L, const std::vector<Point2>& fingers) -> std::optional<std::vector<Point2>> {
     for (double factor : {3.0, 30.0}) {
       const double step = factor * std::max(L.stats.outer_gap, 1e-300);
-      if (auto g = lift_off(I.polygon, I.radius, I.r2, fingers, step); g && L.outer.admits(*g)) return g;
+      if (auto g = lift_off(I.polygon, I.radius, I.r2, fingers, step, [&](const std::vector<Point2>& m) { return L.outer.admits(m); }))
+        return g;
     }
     return std::nullopt;
   };
