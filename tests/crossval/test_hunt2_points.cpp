@@ -6,7 +6,7 @@
 // a mirror (the file then clockwise), 2^k scalings, the reversed vertex order, another start
 // vertex, every edge split at its midpoint where that is a double, and every permutation of the
 // fingers. Any verdict change, any valid line without a verdict, and any disagreement with
-// `check` where it decides is a bug. Always on: two countries with n = 200, 100 lines each (about 20-40 s on the loaded machine);
+// `check` where it decides is a bug. Always on: two countries with n = 200, 100 lines each (48 s wall on the loaded machine);
 // CAGEKIT_HUNT2_SWEEP=1 runs every country with n >= 150 and 400 lines each (scripts/hunt2_points.py
 // is the same hunt in Python, for other binaries).
 #include <gtest/gtest.h>
