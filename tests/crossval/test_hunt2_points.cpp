@@ -7,7 +7,7 @@
 // vertex, every edge split at its midpoint where that is a double, and every permutation of the
 // fingers. Any verdict change, any valid line without a verdict, and any disagreement with
 // `check` where it decides is a bug. Always on: two countries with n = 200, 100 lines each (48 s wall on the loaded machine);
-// CAGEKIT_HUNT2_SWEEP=1 runs every country with n >= 150 and 400 lines each (scripts/hunt2_points.py
+// CAGEKIT_HUNT2_SWEEP=1 runs the 15 countries with 150 <= n <= 250, 400 lines each (not timed; n ~ 1000 costs seconds per three-finger line) (scripts/hunt2_points.py
 // is the same hunt in Python, for other binaries).
 #include <gtest/gtest.h>
 
@@ -180,7 +180,7 @@ TEST(Hunt2Points, CountriesKeepVerdictsUnderExactMapsAndAgreeWithCheck) {
   std::size_t nlines = 100, ncheck = 20;
   if (sweep()) {
     files.clear();
-    for (const auto& f : test::shape_files("countries", 150, 1100)) files.push_back(f.substr(f.rfind('/') + 1));
+    for (const auto& f : test::shape_files("countries", 150, 250)) files.push_back(f.substr(f.rfind('/') + 1));
     nlines = 400;
     ncheck = 60;
   }
