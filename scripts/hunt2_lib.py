@@ -52,7 +52,7 @@ def fmt(x):
 def line_of(fs):
     return " ".join(fmt(c) for p in fs for c in p)
 
-BIN = os.environ.get("CAGEKIT", "/work/wt/hunt2/build/bin/cagekit")
+BIN = os.environ.get("CAGEKIT", os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "build", "bin", "cagekit"))
 
 def run(cmd, poly, args, lines, timeout=3600):
     """-> list of (line, verdict or None, error text), total seconds"""
