@@ -1785,6 +1785,7 @@ struct CagingSolver::Impl {
   struct Term {
     Val v;
     std::string wall;
+    long circle = -1;  // the term of a two-finger equilibrium wall: its curve (else -1)
   };
 
   // Everything the column formula of one column depends on (docs/convex.md, "Certified piece
@@ -1802,6 +1803,13 @@ struct CagingSolver::Impl {
     mutable bool built = false, buildable = true;
     mutable std::vector<XCand*> cands;  // into the solver's block cache (stable map nodes) and `own`
     mutable std::vector<XCand> own;
+    // ExactCurveOptions::lean_empty (docs/convex.md, "Empty columns from one walk"): an empty
+    // column (K = ∂P[α]) keeps only the walk of one direction that made it empty.
+    bool lean_empty = false;
+    // set by `column` when the lean structure was kept: the equilibrium curve of the wall whose
+    // term is ∂P[α] (-1: an x-only wall); `circles` is then only that curve
+    bool lean = false;
+    long wall_circle = -1;
   };
 
   // One direction of the column formula at x = X/Dx. M starts at the floor (∂P[α] over x).
@@ -1819,9 +1827,9 @@ struct CagingSolver::Impl {
     std::optional<Term> K;
     const ExactPoint2 cbig{x, Exact(0)};
     const std::string side = dir > 0 ? "increasing theta: " : "decreasing theta: ";
-    auto term = [&](const Val& v, const std::string& wall) {
+    auto term = [&](const Val& v, const std::string& wall, long circle = -1) {
       Val w = v;
-      if (!K || cmp_vals(w, K->v) < 0) K = Term{w, side + wall};
+      if (!K || cmp_vals(w, K->v) < 0) K = Term{w, side + wall, circle};
     };
     // Pruning (every later term is >= M >= K) is off when collecting the structure.
     auto pruned = [&]() { return !stc && K && cmp_vals(*M, K->v) >= 0; };
@@ -1917,7 +1925,7 @@ struct CagingSolver::Impl {
             if (wall_at(cv, eq[ev.i].orr, I, static_cast<long>(span), probe) == 1) {
               collect(w);
               if (cmp_vals(w, *M) < 0) w = *M;
-              term(w, wall_name(cv));
+              term(w, wall_name(cv), static_cast<long>(eq[ev.i].curve));
             }
           }
         }
@@ -2062,15 +2070,46 @@ struct CagingSolver::Impl {
         throw InputError(InputErrorCode::unsupported, "exact caging curve: an equilibrium wall exactly at alpha");
     }
     const std::size_t span = static_cast<std::size_t>(st.span);
-    auto up = column_walk(+1, L.s0, L.t0, L.inf_after, x, span, eq, floor, &out.ivs, &out.evs, stc);
-    auto dn = column_walk(-1, L.s0, L.t0, L.inf_after, x, span, eq, floor, &out.ivs, &out.evs, stc);
+    // certification: the two walks' structures apart (an empty column keeps one, see below)
+    Structure su, sd;
+    auto up = column_walk(+1, L.s0, L.t0, L.inf_after, x, span, eq, floor, &out.ivs, &out.evs, stc ? &su : nullptr);
+    auto dn = column_walk(-1, L.s0, L.t0, L.inf_after, x, span, eq, floor, &out.ivs, &out.evs, stc ? &sd : nullptr);
+    if (stc) {
+      // Empty columns from one walk (ExactCurveOptions::lean_empty; proof at `Cert`, "Empty
+      // columns"): K >= ∂P[α] always (every term is >= M >= the floor), so when the walk of
+      // one direction alone reaches the value ∂P[α], the other walk cannot change K while that
+      // walk's structure holds: only that walk is kept.
+      const bool up_f = up && up->v.key == "F", dn_f = dn && dn->v.key == "F";
+      const bool keep_up = !(stc->lean_empty && dn_f && !up_f), keep_dn = !(stc->lean_empty && up_f);
+      stc->lean = !keep_up || !keep_dn;
+      if (stc->lean) stc->wall_circle = keep_up ? up->circle : dn->circle;
+      for (auto [keep, sx] : {std::pair{keep_up, &su}, std::pair{keep_dn, &sd}}) {
+        if (!keep) continue;
+        if (stc->lean) {
+          // the walk's M-raising candidates, and the wall whose term is ∂P[α] (other walls'
+          // terms max(y_e, M) >= ∂P[α] cannot change K = ∂P[α])
+          for (const Val& v : sx->inst)
+            if (v.kind != "two_finger_equilibrium" || static_cast<long>(v.idx) == stc->wall_circle) stc->inst.push_back(v);
+        } else {
+          stc->inst.insert(stc->inst.end(), sx->inst.begin(), sx->inst.end());
+        }
+        stc->spans.insert(stc->spans.end(), sx->spans.begin(), sx->spans.end());
+        stc->ev_verts.insert(stc->ev_verts.end(), sx->ev_verts.begin(), sx->ev_verts.end());
+        stc->ev_spans.insert(stc->ev_spans.end(), sx->ev_spans.begin(), sx->ev_spans.end());
+      }
+    }
     for (auto* v : {&out.ivs, &out.evs}) {
       std::sort(v->begin(), v->end());
       v->erase(std::unique(v->begin(), v->end()), v->end());
     }
     if (stc) {
       stc->ivs = out.ivs, stc->evs = out.evs;
-      for (const auto& e : eq) stc->circles.push_back(e.curve);
+      if (!stc->lean) {
+        for (const auto& e : eq) stc->circles.push_back(e.curve);
+      } else if (stc->wall_circle >= 0) {
+        stc->circles.push_back(static_cast<std::size_t>(stc->wall_circle));
+      }
+
       auto& c = stc->circles;
       std::sort(c.begin(), c.end());
       c.erase(std::unique(c.begin(), c.end()), c.end());
@@ -2786,14 +2825,21 @@ struct CagingSolver::Impl {
       });
     // equilibrium circles: extreme x (a root appears), piece ends, at alpha = pi, at visited
     // events, and where the equilibrium point meets the span edge (the wall switches on / off)
-    blk("extremes", [&](std::vector<XCand>& v) {
-      for (std::size_t ci = 0; ci < curves.size(); ++ci) {
-        const auto& cv = curves[ci];
-        const Exact bx = cv.base_finger == 1 ? Exact(0) : d;
-        const ZPoly q = to_z(Poly{Exact(bx * bx - cv.radius_squared), Exact(-2 * bx), Exact(1)});
-        for (auto& r : all_roots(q)) v.push_back({r, ident, one, "extreme x of " + wall_name(cv), ""});
-      }
-    });
+    auto extremes = [&](std::vector<XCand>& v, std::size_t ci) {
+      const auto& cv = curves[ci];
+      const Exact bx = cv.base_finger == 1 ? Exact(0) : d;
+      const ZPoly q = to_z(Poly{Exact(bx * bx - cv.radius_squared), Exact(-2 * bx), Exact(1)});
+      for (auto& r : all_roots(q)) v.push_back({r, ident, one, "extreme x of " + wall_name(cv), ""});
+    };
+    if (!S.lean) {
+      blk("extremes", [&](std::vector<XCand>& v) {
+        for (std::size_t ci = 0; ci < curves.size(); ++ci) extremes(v, ci);
+      });
+    } else {
+      // lean empty column: only the deciding wall's circle matters (a new root of another
+      // circle is a wall with term >= ∂P[α], see "Empty columns" at `Cert`)
+      for (std::size_t ci : S.circles) blk("X " + std::to_string(ci), [&](std::vector<XCand>& v) { extremes(v, ci); });
+    }
     for (std::size_t ci : S.circles) {
       const auto& cv = curves[ci];
       const PCurve pc = circle_curve(ci);
@@ -3385,6 +3431,7 @@ struct CagingSolver::Impl {
       Sample sm;
       sm.x = x;
       sm.st = std::make_shared<Structure>();
+      sm.st->lean_empty = opt.lean_empty;
       sm.c = column(o, L, x, opt.certify ? sm.st.get() : nullptr);
       out.seconds_columns += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       return sm;

@@ -217,6 +217,10 @@ struct ExactCurveOptions {
                                     // signs, comparisons and root isolation (each decision it
                                     // settles is proven, docs/numeric-model.md); false: every
                                     // step exact, the slow reference path (tests)
+  bool lean_empty = true;           // certification: an empty column (K = ∂P[α]) keeps the
+                                    // structure of only the one walk that reaches ∂P[α]
+                                    // (docs/convex.md, "Empty columns from one walk"); false:
+                                    // both walks (the previous path, tests)
 };
 
 /// The reusable structure for (P, d): canonical space + two-finger equilibrium curves.
