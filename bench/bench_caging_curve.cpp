@@ -112,7 +112,7 @@ void BM_CagingSet(benchmark::State& state) {
 void BM_ExactCurve(benchmark::State& state) {
   const Setup s = make(static_cast<std::size_t>(state.range(0)));
   const CagingSolver solver(s.P, s.d);
-  std::size_t pieces = 0, walks = 0, exact = 0, certified = 0, uncert = 0;
+  std::size_t pieces = 0, walks = 0, exact = 0, certified = 0, uncert = 0, igaps = 0;
   double sc = 0, sb = 0, sz = 0;
   ExactCurveOptions opt;
   opt.certify = state.range(1) != 0;
@@ -122,7 +122,7 @@ void BM_ExactCurve(benchmark::State& state) {
     const auto k = solver.exact_caging_curve(s.o, opt);
     fd = k.filter_decided, ff = k.filter_fallbacks;
     pieces = k.pieces.size(), walks = k.column_walks, exact = k.exact;
-    certified = k.sequence_certified, uncert = k.uncertified_gaps;
+    certified = k.sequence_certified, uncert = k.uncertified_gaps, igaps = k.interval_gaps;
     sc = k.seconds_columns, sb = k.seconds_breaks, sz = k.seconds_certify;
   }
   state.counters["s_columns"] = sc;
@@ -130,6 +130,7 @@ void BM_ExactCurve(benchmark::State& state) {
   state.counters["s_certify"] = sz;
   state.counters["certified"] = static_cast<double>(certified);
   state.counters["uncertified_gaps"] = static_cast<double>(uncert);
+  state.counters["interval_gaps"] = static_cast<double>(igaps);
   state.counters["n"] = static_cast<double>(state.range(0));
   state.counters["pieces"] = static_cast<double>(pieces);
   state.counters["column_walks"] = static_cast<double>(walks);

@@ -1810,6 +1810,7 @@ struct CagingSolver::Impl {
     // term is ∂P[α] (-1: an x-only wall); `circles` is then only that curve
     bool lean = false;
     long wall_circle = -1;
+    int lean_dir = 0;  // the direction of the kept walk (+1 increasing θ, -1 decreasing)
   };
 
   // One direction of the column formula at x = X/Dx. M starts at the floor (∂P[α] over x).
@@ -2082,7 +2083,7 @@ struct CagingSolver::Impl {
       const bool up_f = up && up->v.key == "F", dn_f = dn && dn->v.key == "F";
       const bool keep_up = !(stc->lean_empty && dn_f && !up_f), keep_dn = !(stc->lean_empty && up_f);
       stc->lean = !keep_up || !keep_dn;
-      if (stc->lean) stc->wall_circle = keep_up ? up->circle : dn->circle;
+      if (stc->lean) stc->wall_circle = keep_up ? up->circle : dn->circle, stc->lean_dir = keep_up ? 1 : -1;
       for (auto [keep, sx] : {std::pair{keep_up, &su}, std::pair{keep_dn, &sd}}) {
         if (!keep) continue;
         if (stc->lean) {
@@ -3386,6 +3387,250 @@ struct CagingSolver::Impl {
     return sgn((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
   }
 
+  // ---- Interval certificate of an empty gap (ExactCurveOptions::interval_empty) ----
+  //
+  // Claim. Let x_a < x_b be exact columns that are both empty (K = ∂P[α]) over the same edge e
+  // of P[α] (so [x_a, x_b] lies inside e's x-range: the upper chain is concave and e is one
+  // of its edges), and L(x) the line of e at α. Suppose for one direction dir: the walk's
+  // segments from α up to the first event junction into an interval where P[θ] does not exist
+  // (the critical-angle wall, section 6.3.3) avoid θ = π, and for every θ in that range except
+  // α itself, every point of P[θ] with x ∈ [x_a, x_b] lies strictly below L. Then K = ∂P[α]
+  // on all of [x_a, x_b].
+  // Proof. Fix x in the gap. Along dir, U(x, θ) < L(x) = U(x, α) wherever the column meets
+  // P[θ], so M(θ) = U(x, α) on the whole range. The walk meets its first x-only wall (a vertex
+  // passing with the column leaving the x-range or a non-triangular edge, a triangular border
+  // at an event) or at the latest the critical angle inside the range, and that wall's term is
+  // M = ∂P[α](x) (docs/convex.md, the column formula). Every term is >= M >= ∂P[α](x), so
+  // K(x) = ∂P[α](x). No structure of the walk is used: only the polygon P[θ] itself.
+  // The test, on boxes T of t = tan(θ/2) (each segment's t-range widened to its roots'
+  // isolating intervals; the interval's polynomials there include the true ones): the maximum
+  // of g = y − L(x) over P[θ] ∩ strip is attained at a vertex of that clipped convex polygon —
+  // a vertex of P[θ] inside the strip or a crossing of an edge with x = x_a or x = x_b. So it
+  // suffices that for every edge that may meet the strip, each end vertex that may lie in the
+  // strip has g < 0 and each possible crossing with x = x_a, x_b has height below L there
+  // (the edge's line a(t) x + b(t) y + c(t) = 0 evaluated in intervals). Near α (the box
+  // starting at t0) e itself has g = 0 at t0: there e's end vertices must stay strictly
+  // outside the strip on both sides (then e spans it and is the upper chain over it, being
+  // an upper edge of a convex polygon that cannot turn vertical), and its heights at x_a, x_b
+  // are h(t) = (t − t0) Q(t) / b(t) with Q = N / (t − t0) exactly (N(t0) = 0): the sign of
+  // Q / b over the box decides. Boxes that fail are bisected (budget `boxes`). All
+  // enclosures are the rounded-outward doubles of docs/numeric-model.md; exact rationals
+  // enter widened by one ulp; an enclosure that cannot be formed refuses (then the exact
+  // columns of `analyze` certify the gap as before).
+  static DI di_div(const DI& a, const DI& b) {
+    const double q1 = a.lo / b.lo, q2 = a.lo / b.hi, q3 = a.hi / b.lo, q4 = a.hi / b.hi;
+    return {dn(std::min(std::min(q1, q2), std::min(q3, q4))), upw(std::max(std::max(q1, q2), std::max(q3, q4)))};
+  }
+  static DI di_neg(const DI& a) { return {-a.hi, -a.lo}; }
+  static DI di_wide(const Exact& q) {
+    const DI v = di_of(q);
+    return {dn(v.lo), upw(v.hi)};
+  }
+  static bool di_eval0(const ZPoly& p, const DI& t, DI& out) {
+    long sc = 0;
+    return di_eval(p, t, out, sc) && sc == 0 && finite(out);
+  }
+  // The polynomials of one interval with their coefficients converted once (enclosures).
+  using DPoly = std::vector<DI>;
+  struct IvDI {
+    bool ok = true;
+    std::vector<DPoly> X, Y, W, A, B, C;  // vertex curves, edge lines
+  };
+  mutable std::map<std::size_t, IvDI> ivdi_cache;
+  static DPoly dpoly(const ZPoly& p, bool& ok) {
+    DPoly d;
+    if (di_scale(p) != 0) ok = false;
+    for (const auto& c : p) {
+      d.push_back(di_of(c));
+      if (!finite(d.back())) ok = false;
+    }
+    return d;
+  }
+  static bool deval(const DPoly& p, const DI& t, DI& out) {
+    if (p.empty()) {
+      out = {0, 0};
+      return true;
+    }
+    DI v = p.back();
+    for (std::size_t i = p.size() - 1; i-- > 0;) v = di_add(di_mul(v, t), p[i]);
+    out = v;
+    return finite(v);
+  }
+  const IvDI& ivdi(std::size_t iv) const {
+    auto it = ivdi_cache.find(iv);
+    if (it != ivdi_cache.end()) return it->second;
+    IvDI r;
+    for (std::size_t v = 0; v < n; ++v) {
+      const PCurve pc = vertex_curve(iv, v);
+      r.X.push_back(dpoly(pc.X, r.ok)), r.Y.push_back(dpoly(pc.Y, r.ok)), r.W.push_back(dpoly(pc.W, r.ok));
+      const LineT lj = edge_line(iv, v);
+      r.A.push_back(dpoly(lj.a, r.ok)), r.B.push_back(dpoly(lj.b, r.ok)), r.C.push_back(dpoly(lj.c, r.ok));
+    }
+    return ivdi_cache.emplace(iv, std::move(r)).first->second;
+  }
+  static Exact qeval(const ZPoly& p, const Exact& t) {
+    Exact v = 0;
+    for (std::size_t i = p.size(); i-- > 0;) v = v * t + Exact(p[i]);
+    return v;
+  }
+  bool empty_gap(const Located& Lc, const Exact& t0, const Exact& xa, const Exact& xb, std::size_t e,
+                 std::size_t budget, int first_dir) const {
+    if (Lc.inf_after || !(xa < xb)) return false;
+    const LineT le = edge_line(Lc.k, e);
+    const Exact A0 = qeval(le.a, t0), B0 = qeval(le.b, t0), C0 = qeval(le.c, t0);
+    if (sgn(B0) == 0) return false;
+    const Exact slope = -A0 / B0, icpt = -C0 / B0;
+    const Exact La = slope * xa + icpt, Lb = slope * xb + icpt;
+    // Q = N / (t − t0), N(t) = −(a(t) x + c(t)) − L(x) b(t), for x = x_a, x_b
+    auto near_poly = [&](const Exact& x, const Exact& Lx, ZPoly& Q) {
+      const std::size_t k = std::max(le.a.size(), std::max(le.b.size(), le.c.size()));
+      auto co = [](const ZPoly& p, std::size_t i) { return i < p.size() ? Exact(p[i]) : Exact(0); };
+      Poly N(k);
+      for (std::size_t i = 0; i < k; ++i) N[i] = -(co(le.a, i) * x + co(le.c, i)) - Lx * co(le.b, i);
+      if (N.size() < 2) return false;
+      Poly q(N.size() - 1);
+      Exact carry = 0;
+      for (std::size_t i = N.size(); i-- > 1;) carry = N[i] + carry * t0, q[i - 1] = carry;
+      if (sgn(N[0] + carry * t0) != 0) return false;  // N(t0) = 0 by construction
+      Q = to_z(q);
+      return !Q.empty();
+    };
+    ZPoly Qa, Qb;
+    if (!near_poly(xa, La, Qa) || !near_poly(xb, Lb, Qb)) return false;
+    const DI da = di_wide(xa), db = di_wide(xb), dLa = di_wide(La), dLb = di_wide(Lb);
+    const DI ds = di_wide(slope), dc = di_wide(icpt);
+    std::size_t used = 0;
+    bool violated = false;  // a box proved a point of P[θ] above L over the strip
+    // one box [tl, th] of interval iv; near: the box starts at t0 (α) in direction dir
+    // signs of Q_a, Q_b and b over a box (scaled Horner: a positive scale keeps the sign)
+    auto sign_over = [](const ZPoly& p, const DI& t) {
+      DI v;
+      long sc = 0;
+      if (!di_eval(p, t, v, sc) || !finite(v)) return 0;
+      return v.lo > 0 ? 1 : (v.hi < 0 ? -1 : 0);
+    };
+    auto box_ok = [&](std::size_t iv, const Exact& tl, const Exact& th, bool near, int dir) {
+      const DI t{di_of(tl).lo, di_of(th).hi};
+      if (!finite(t)) return false;
+      const IvDI& P = ivdi(iv);
+      if (!P.ok) return false;
+      std::vector<DI> xv(n), gv(n);
+      for (std::size_t v = 0; v < n; ++v) {
+        DI X, Y, W;
+        if (!deval(P.X[v], t, X) || !deval(P.Y[v], t, Y) || !deval(P.W[v], t, W)) return false;
+        if (!(W.lo > 0 || W.hi < 0)) return false;
+        xv[v] = di_div(X, W);
+        const DI y = di_div(Y, W);
+        gv[v] = di_add(y, di_neg(di_add(di_mul(ds, xv[v]), dc)));
+        if (!finite(xv[v]) || !finite(gv[v])) return false;
+      }
+      auto in_strip = [&](std::size_t v) { return xv[v].hi >= da.lo && xv[v].lo <= db.hi; };
+      // edge e of the interval at α: its heights at x_a, x_b are (t − t0) Q(t) / b(t) (exact
+      // factorization), decided by signs when the box lies on one side of t0
+      const int side_t0 = !(tl < t0) ? 1 : (!(th > t0) ? -1 : 0);
+      for (std::size_t j = 0; j < n; ++j) {
+        const std::size_t j2 = (j + 1) % n;
+        const double lo = std::min(xv[j].lo, xv[j2].lo), hi = std::max(xv[j].hi, xv[j2].hi);
+        if (hi < da.lo || lo > db.hi) continue;  // the edge does not meet the strip
+        const bool floor_edge = iv == Lc.k && j == e && side_t0 != 0;
+        if (near && j == e) {
+          // at t0 itself e's end vertices lie on L: they must stay outside the strip, on both
+          // sides (e then spans the strip)
+          if (in_strip(j) || in_strip(j2)) return false;
+          if (!((xv[j].hi < da.lo && xv[j2].lo > db.hi) || (xv[j2].hi < da.lo && xv[j].lo > db.hi))) return false;
+        } else {
+          for (std::size_t v : {j, j2})
+            if (in_strip(v) && !(gv[v].hi < 0)) {
+              // a vertex surely inside the strip and surely above L: the test cannot succeed
+              if (xv[v].lo > da.hi && xv[v].hi < db.lo && gv[v].lo > 0) violated = true;
+              return false;
+            }
+        }
+        if (floor_edge) {
+          const int sb = sign_over(le.b, t);
+          for (int side = 0; side < 2; ++side) {
+            const DI& xs = side == 0 ? da : db;
+            if (hi < xs.lo || lo > xs.hi) continue;
+            const int sq = sign_over(side == 0 ? Qa : Qb, t);
+            if (sb == 0 || sq == 0) return false;
+            if (side_t0 * sq * sb > 0) {
+              // the height is surely above L there (when the edge surely crosses)
+              const bool crosses = (xv[j].hi < xs.lo && xv[j2].lo > xs.hi) || (xv[j2].hi < xs.lo && xv[j].lo > xs.hi);
+              if (crosses) violated = true;
+              return false;
+            }
+          }
+          continue;
+        }
+        if (near && j == e) return false;  // (not reached: the near box lies in the interval at α)
+        for (int side = 0; side < 2; ++side) {
+          const DI& xs = side == 0 ? da : db;
+          if (hi < xs.lo || lo > xs.hi) continue;  // no crossing with this vertical
+          DI A, B, C;
+          if (!deval(P.A[j], t, A) || !deval(P.B[j], t, B) || !deval(P.C[j], t, C)) return false;
+          if (!(B.lo > 0 || B.hi < 0)) return false;
+          const DI y = di_neg(di_div(di_add(di_mul(A, xs), C), B));
+          if (!finite(y) || !(y.hi < (side == 0 ? dLa : dLb).lo)) {
+            const bool crosses = (xv[j].hi < xs.lo && xv[j2].lo > xs.hi) || (xv[j2].hi < xs.lo && xv[j].lo > xs.hi);
+            if (finite(y) && crosses && y.lo > (side == 0 ? dLa : dLb).hi) violated = true;
+            return false;
+          }
+        }
+      }
+      return true;
+    };
+    auto range_ok = [&](std::size_t iv, const Exact& lo, const Exact& hi, bool near_lo, bool near_hi, int dir) {
+      struct Box {
+        Exact lo, hi;
+        bool nl, nh;
+        int depth;
+      };
+      std::vector<Box> st{{lo, hi, near_lo, near_hi, 0}};
+      used = 0;  // the budget is per segment
+      while (!st.empty()) {
+        Box b = st.back();
+        st.pop_back();
+        if (++used > budget) return false;
+        if (box_ok(iv, b.lo, b.hi, b.nl || b.nh, dir)) continue;
+        if (violated || b.depth >= 30) return false;
+        const Exact mid = (b.lo + b.hi) / 2;
+        st.push_back({b.lo, mid, b.nl, false, b.depth + 1});
+        st.push_back({mid, b.hi, false, b.nh, b.depth + 1});
+      }
+      return true;
+    };
+    const std::size_t m = segs.size();
+    const Root t0r = exact_root(t0);
+    for (int dir : {first_dir, -first_dir}) {
+      violated = false;
+      std::size_t s = Lc.s0;
+      bool first = true, ok = true, done = false;
+      for (std::size_t laps = 0; laps <= m && ok && !done; ++laps) {
+        auto [start, end, last] = lap_range(s, Lc.s0, first, dir, t0r, false);
+        if (!start || !end || last) {
+          ok = false;
+          break;
+        }
+        const Exact lo = std::min(start->lo, end->lo), hi = std::max(start->hi, end->hi);
+        const bool nl = first && dir > 0, nh = first && dir < 0;
+        if (!range_ok(segs[s].interval, lo, hi, nl, nh, dir)) {
+          ok = false;
+          break;
+        }
+        const std::size_t ns = dir > 0 ? (s + 1) % m : (s + m - 1) % m;
+        const Seg& jseg = dir > 0 ? segs[s] : segs[ns];
+        if (jseg.next == Junction::infinity) {
+          ok = false;
+          break;
+        }
+        if (!space.intervals()[segs[ns].interval].defined) done = true;
+        s = ns, first = false;
+      }
+      if (ok && done) return true;
+    }
+    return false;
+  }
+
   // ---- assembly: samples, bisection, breaks, pieces ----
   struct Sample {
     Exact x;
@@ -3490,6 +3735,15 @@ struct CagingSolver::Impl {
         return;
       }
       const auto tb = std::chrono::steady_clock::now();
+      // both columns empty over one edge of P[α]: the interval certificate (`empty_gap`) needs
+      // no exact column inside the gap
+      if (opt.interval_empty && l.c.v.key == "F" && r.c.v.key == "F" && l.c.v.idx == r.c.v.idx &&
+          empty_gap(L, o.t, l.x, r.x, l.c.v.idx, opt.interval_boxes, l.st && l.st->lean_dir != 0 ? l.st->lean_dir : 1)) {
+        out.seconds_certify += std::chrono::duration<double>(std::chrono::steady_clock::now() - tb).count();
+        ++out.certified_gaps, ++out.interval_gaps;
+        pcs.back().pts.push_back(r);
+        return;
+      }
       Cert a = analyze(l.c.v, *l.st, l.x, r.c.v, *r.st, r.x, cp->vertices);
       out.seconds_certify += std::chrono::duration<double>(std::chrono::steady_clock::now() - tb).count();
       if (a.kind == Cert::same) {

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The certified exact caging curve with lean empty-column structures
-// (ExactCurveOptions::lean_empty, docs/convex.md "Empty columns from one walk") against the
-// previous certification (both walks' full structures at every column) on random convex
+// The certified exact caging curve with lean empty-column structures and the interval
+// certificate of empty gaps (ExactCurveOptions::lean_empty, interval_empty; docs/convex.md
+// "Empty columns from one walk", "Interval certificate of empty gaps") against the previous
+// certification (both walks' full structures, exact columns in every gap) on random convex
 // polygons: the same pieces (kind, features, curve polynomials), the same break points (exact
 // enclosures that overlap), the same certification, and no more exact columns.
 #include <gtest/gtest.h>
@@ -24,9 +25,9 @@ using cagekit::convex::test_util::pick_orientation;
 
 }  // namespace
 
-TEST(ExactCurveLean, LeanEqualsPreviousCertification) {
+TEST(ExactCurveLean, NewEqualsPreviousCertification) {
   std::mt19937_64 rng(test::test_seed(20261402));
-  std::size_t scenes = 0, pieces = 0, breaks = 0, cols_lean = 0, cols_old = 0, unsupported = 0;
+  std::size_t scenes = 0, pieces = 0, breaks = 0, cols_lean = 0, cols_old = 0, igaps = 0, unsupported = 0;
   for (std::size_t i = 0; scenes < 6 && i < 40; ++i) {
     const Polygon P = test::random_convex_polygon(rng, 4 + i % 6);
     const double d = mid_distance(P, 0.3 + 0.2 * static_cast<double>(i % 3));
@@ -35,6 +36,7 @@ TEST(ExactCurveLean, LeanEqualsPreviousCertification) {
     ExactCurveOptions on, off;
     on.samples = off.samples = 16;
     off.lean_empty = false;
+    off.interval_empty = false;
     try {
       // separate solvers: the certification caches of one solver would be shared
       const CagingSolver s1(P, d), s2(P, d);
@@ -71,10 +73,11 @@ TEST(ExactCurveLean, LeanEqualsPreviousCertification) {
       }
     }
     pieces += lean.pieces.size(), breaks += lean.breaks.size();
-    cols_lean += lean.column_walks, cols_old += old.column_walks;
+    cols_lean += lean.column_walks, cols_old += old.column_walks, igaps += lean.interval_gaps;
   }
-  std::cerr << "lean vs previous certification: " << scenes << " scenes, " << pieces << " pieces, " << breaks
-            << " breaks equal; exact columns " << cols_lean << " (lean) vs " << cols_old << " (previous), unsupported scenes "
+  std::cerr << "new vs previous certification: " << scenes << " scenes, " << pieces << " pieces, " << breaks
+            << " breaks equal; exact columns " << cols_lean << " (new) vs " << cols_old << " (previous), "
+            << igaps << " gaps by the interval certificate, unsupported scenes "
             << unsupported << "\n";
   EXPECT_GE(scenes, 4u);
 }

@@ -183,6 +183,7 @@ struct ExactCagingCurve {
   /// points. false: some gap was only sampled (`uncertified_gaps`, `uncertified_why`).
   bool sequence_certified = false;
   std::size_t certified_gaps = 0, uncertified_gaps = 0;
+  std::size_t interval_gaps = 0;    // of certified_gaps: by the interval certificate of empty gaps
   std::string uncertified_why;      // the first reason a gap was not certified
   double seconds_certify = 0;       // reports only
   std::vector<ExactBreak> breaks;   // increasing; front/back: the ends of P[α]'s x-range
@@ -217,6 +218,11 @@ struct ExactCurveOptions {
                                     // signs, comparisons and root isolation (each decision it
                                     // settles is proven, docs/numeric-model.md); false: every
                                     // step exact, the slow reference path (tests)
+  bool interval_empty = true;       // certification: a gap between two empty columns over one
+                                    // edge of P[α] is certified by interval bounds on P[θ] along
+                                    // one walk (docs/convex.md, "Interval certificate of empty
+                                    // gaps"), without exact columns inside; false: exact columns
+  std::size_t interval_boxes = 200;  // t-boxes per walk segment before that test gives up
   bool lean_empty = true;           // certification: an empty column (K = ∂P[α]) keeps the
                                     // structure of only the one walk that reaches ∂P[α]
                                     // (docs/convex.md, "Empty columns from one walk"); false:
