@@ -2517,6 +2517,21 @@ struct CagingSolver::Impl {
   // splits the gap. All tests are exact (enclosures of algebraic x, refinement, identical
   // representations deduplicated); anything undecided falls back to bisection and, at the depth
   // limit, to the uncertified search (the curve then says `sequence_certified = false`).
+  //
+  // Empty columns (ExactCurveOptions::lean_empty). Every term of the column formula is
+  // max(h_i, M(θ_i)) >= M >= ∂P[α](x), so K >= ∂P[α] everywhere. Let the column x_l be empty
+  // through the walk of direction d (its K_d = ∂P[α]: the first wall w of that walk whose term
+  // is ∂P[α]). The structure S_l then keeps only that walk: its M-raising candidates (floor,
+  // vertex passings, envelope critical points, event edges), w itself when w is a two-finger
+  // equilibrium wall (and only w's circle for the circle points: extremes, piece ends, at
+  // α = π, meeting a visited span edge), and the walk's spans, events and vertices at events.
+  // The claim above applied to the walk of d alone: on [x_l, y) the walk of d keeps its
+  // structure, so its term at w is a fixed max of these candidates (and h_w) and stays equal to
+  // ∂P[α] until one of them crosses ∂P[α] (a point of X_F) or w itself disappears (its
+  // circle's points, kept). Other walls of d (terms >= M >= ∂P[α]) and the whole walk of the
+  // other direction can only add terms >= ∂P[α]: min(K_d, ·) = ∂P[α] = K. So K = ∂P[α] on
+  // [x_l, y) with y the first special point of the lean S_l — the same conclusion the claim
+  // draws from the full structure, from fewer special points.
   struct Cert {
     enum Kind { same, brk, split, fail } kind = fail;
     ExactBreak b;
@@ -3509,6 +3524,9 @@ struct CagingSolver::Impl {
       if (!di_eval(p, t, v, sc) || !finite(v)) return 0;
       return v.lo > 0 ? 1 : (v.hi < 0 ? -1 : 0);
     };
+    // edges of interval iv that may meet the strip over the whole segment box (a sub-box can
+    // only meet fewer: its enclosures are contained in the segment's)
+    std::vector<char> emask(n, 1), vmask(n, 1);
     auto box_ok = [&](std::size_t iv, const Exact& tl, const Exact& th, bool near, int dir) {
       const DI t{di_of(tl).lo, di_of(th).hi};
       if (!finite(t)) return false;
@@ -3516,6 +3534,7 @@ struct CagingSolver::Impl {
       if (!P.ok) return false;
       std::vector<DI> xv(n), gv(n);
       for (std::size_t v = 0; v < n; ++v) {
+        if (!vmask[v]) continue;
         DI X, Y, W;
         if (!deval(P.X[v], t, X) || !deval(P.Y[v], t, Y) || !deval(P.W[v], t, W)) return false;
         if (!(W.lo > 0 || W.hi < 0)) return false;
@@ -3529,6 +3548,7 @@ struct CagingSolver::Impl {
       // factorization), decided by signs when the box lies on one side of t0
       const int side_t0 = !(tl < t0) ? 1 : (!(th > t0) ? -1 : 0);
       for (std::size_t j = 0; j < n; ++j) {
+        if (!emask[j]) continue;
         const std::size_t j2 = (j + 1) % n;
         const double lo = std::min(xv[j].lo, xv[j2].lo), hi = std::max(xv[j].hi, xv[j2].hi);
         if (hi < da.lo || lo > db.hi) continue;  // the edge does not meet the strip
@@ -3587,6 +3607,29 @@ struct CagingSolver::Impl {
       };
       std::vector<Box> st{{lo, hi, near_lo, near_hi, 0}};
       used = 0;  // the budget is per segment
+      // the masks from the segment box: every vertex, then only the edges that may meet the
+      // strip there and their end vertices (a refused enclosure keeps everything)
+      std::fill(emask.begin(), emask.end(), 1), std::fill(vmask.begin(), vmask.end(), 1);
+      {
+        const DI t{di_of(lo).lo, di_of(hi).hi};
+        const IvDI& P = ivdi(iv);
+        std::vector<DI> xv(n);
+        bool all = finite(t) && P.ok;
+        for (std::size_t v = 0; v < n && all; ++v) {
+          DI X, W;
+          all = deval(P.X[v], t, X) && deval(P.W[v], t, W) && (W.lo > 0 || W.hi < 0);
+          if (all) xv[v] = di_div(X, W), all = finite(xv[v]);
+        }
+        if (all) {
+          std::fill(vmask.begin(), vmask.end(), 0);
+          for (std::size_t j = 0; j < n; ++j) {
+            const std::size_t j2 = (j + 1) % n;
+            const double elo = std::min(xv[j].lo, xv[j2].lo), ehi = std::max(xv[j].hi, xv[j2].hi);
+            emask[j] = !(ehi < da.lo || elo > db.hi);
+            if (emask[j]) vmask[j] = vmask[j2] = 1;
+          }
+        }
+      }
       while (!st.empty()) {
         Box b = st.back();
         st.pop_back();
