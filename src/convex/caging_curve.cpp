@@ -1785,6 +1785,7 @@ struct CagingSolver::Impl {
   struct Term {
     Val v;
     std::string wall;
+    long circle = -1;  // the term of a two-finger equilibrium wall: its curve (else -1)
   };
 
   // Everything the column formula of one column depends on (docs/convex.md, "Certified piece
@@ -1802,6 +1803,14 @@ struct CagingSolver::Impl {
     mutable bool built = false, buildable = true;
     mutable std::vector<XCand*> cands;  // into the solver's block cache (stable map nodes) and `own`
     mutable std::vector<XCand> own;
+    // ExactCurveOptions::lean_empty (docs/convex.md, "Empty columns from one walk"): an empty
+    // column (K = ∂P[α]) keeps only the walk of one direction that made it empty.
+    bool lean_empty = false;
+    // set by `column` when the lean structure was kept: the equilibrium curve of the wall whose
+    // term is ∂P[α] (-1: an x-only wall); `circles` is then only that curve
+    bool lean = false;
+    long wall_circle = -1;
+    int lean_dir = 0;  // the direction of the kept walk (+1 increasing θ, -1 decreasing)
   };
 
   // One direction of the column formula at x = X/Dx. M starts at the floor (∂P[α] over x).
@@ -1819,9 +1828,9 @@ struct CagingSolver::Impl {
     std::optional<Term> K;
     const ExactPoint2 cbig{x, Exact(0)};
     const std::string side = dir > 0 ? "increasing theta: " : "decreasing theta: ";
-    auto term = [&](const Val& v, const std::string& wall) {
+    auto term = [&](const Val& v, const std::string& wall, long circle = -1) {
       Val w = v;
-      if (!K || cmp_vals(w, K->v) < 0) K = Term{w, side + wall};
+      if (!K || cmp_vals(w, K->v) < 0) K = Term{w, side + wall, circle};
     };
     // Pruning (every later term is >= M >= K) is off when collecting the structure.
     auto pruned = [&]() { return !stc && K && cmp_vals(*M, K->v) >= 0; };
@@ -1917,7 +1926,7 @@ struct CagingSolver::Impl {
             if (wall_at(cv, eq[ev.i].orr, I, static_cast<long>(span), probe) == 1) {
               collect(w);
               if (cmp_vals(w, *M) < 0) w = *M;
-              term(w, wall_name(cv));
+              term(w, wall_name(cv), static_cast<long>(eq[ev.i].curve));
             }
           }
         }
@@ -2062,15 +2071,46 @@ struct CagingSolver::Impl {
         throw InputError(InputErrorCode::unsupported, "exact caging curve: an equilibrium wall exactly at alpha");
     }
     const std::size_t span = static_cast<std::size_t>(st.span);
-    auto up = column_walk(+1, L.s0, L.t0, L.inf_after, x, span, eq, floor, &out.ivs, &out.evs, stc);
-    auto dn = column_walk(-1, L.s0, L.t0, L.inf_after, x, span, eq, floor, &out.ivs, &out.evs, stc);
+    // certification: the two walks' structures apart (an empty column keeps one, see below)
+    Structure su, sd;
+    auto up = column_walk(+1, L.s0, L.t0, L.inf_after, x, span, eq, floor, &out.ivs, &out.evs, stc ? &su : nullptr);
+    auto dn = column_walk(-1, L.s0, L.t0, L.inf_after, x, span, eq, floor, &out.ivs, &out.evs, stc ? &sd : nullptr);
+    if (stc) {
+      // Empty columns from one walk (ExactCurveOptions::lean_empty; proof at `Cert`, "Empty
+      // columns"): K >= ∂P[α] always (every term is >= M >= the floor), so when the walk of
+      // one direction alone reaches the value ∂P[α], the other walk cannot change K while that
+      // walk's structure holds: only that walk is kept.
+      const bool up_f = up && up->v.key == "F", dn_f = dn && dn->v.key == "F";
+      const bool keep_up = !(stc->lean_empty && dn_f && !up_f), keep_dn = !(stc->lean_empty && up_f);
+      stc->lean = !keep_up || !keep_dn;
+      if (stc->lean) stc->wall_circle = keep_up ? up->circle : dn->circle, stc->lean_dir = keep_up ? 1 : -1;
+      for (auto [keep, sx] : {std::pair{keep_up, &su}, std::pair{keep_dn, &sd}}) {
+        if (!keep) continue;
+        if (stc->lean) {
+          // the walk's M-raising candidates, and the wall whose term is ∂P[α] (other walls'
+          // terms max(y_e, M) >= ∂P[α] cannot change K = ∂P[α])
+          for (const Val& v : sx->inst)
+            if (v.kind != "two_finger_equilibrium" || static_cast<long>(v.idx) == stc->wall_circle) stc->inst.push_back(v);
+        } else {
+          stc->inst.insert(stc->inst.end(), sx->inst.begin(), sx->inst.end());
+        }
+        stc->spans.insert(stc->spans.end(), sx->spans.begin(), sx->spans.end());
+        stc->ev_verts.insert(stc->ev_verts.end(), sx->ev_verts.begin(), sx->ev_verts.end());
+        stc->ev_spans.insert(stc->ev_spans.end(), sx->ev_spans.begin(), sx->ev_spans.end());
+      }
+    }
     for (auto* v : {&out.ivs, &out.evs}) {
       std::sort(v->begin(), v->end());
       v->erase(std::unique(v->begin(), v->end()), v->end());
     }
     if (stc) {
       stc->ivs = out.ivs, stc->evs = out.evs;
-      for (const auto& e : eq) stc->circles.push_back(e.curve);
+      if (!stc->lean) {
+        for (const auto& e : eq) stc->circles.push_back(e.curve);
+      } else if (stc->wall_circle >= 0) {
+        stc->circles.push_back(static_cast<std::size_t>(stc->wall_circle));
+      }
+
       auto& c = stc->circles;
       std::sort(c.begin(), c.end());
       c.erase(std::unique(c.begin(), c.end()), c.end());
@@ -2477,6 +2517,21 @@ struct CagingSolver::Impl {
   // splits the gap. All tests are exact (enclosures of algebraic x, refinement, identical
   // representations deduplicated); anything undecided falls back to bisection and, at the depth
   // limit, to the uncertified search (the curve then says `sequence_certified = false`).
+  //
+  // Empty columns (ExactCurveOptions::lean_empty). Every term of the column formula is
+  // max(h_i, M(θ_i)) >= M >= ∂P[α](x), so K >= ∂P[α] everywhere. Let the column x_l be empty
+  // through the walk of direction d (its K_d = ∂P[α]: the first wall w of that walk whose term
+  // is ∂P[α]). The structure S_l then keeps only that walk: its M-raising candidates (floor,
+  // vertex passings, envelope critical points, event edges), w itself when w is a two-finger
+  // equilibrium wall (and only w's circle for the circle points: extremes, piece ends, at
+  // α = π, meeting a visited span edge), and the walk's spans, events and vertices at events.
+  // The claim above applied to the walk of d alone: on [x_l, y) the walk of d keeps its
+  // structure, so its term at w is a fixed max of these candidates (and h_w) and stays equal to
+  // ∂P[α] until one of them crosses ∂P[α] (a point of X_F) or w itself disappears (its
+  // circle's points, kept). Other walls of d (terms >= M >= ∂P[α]) and the whole walk of the
+  // other direction can only add terms >= ∂P[α]: min(K_d, ·) = ∂P[α] = K. So K = ∂P[α] on
+  // [x_l, y) with y the first special point of the lean S_l — the same conclusion the claim
+  // draws from the full structure, from fewer special points.
   struct Cert {
     enum Kind { same, brk, split, fail } kind = fail;
     ExactBreak b;
@@ -2786,14 +2841,21 @@ struct CagingSolver::Impl {
       });
     // equilibrium circles: extreme x (a root appears), piece ends, at alpha = pi, at visited
     // events, and where the equilibrium point meets the span edge (the wall switches on / off)
-    blk("extremes", [&](std::vector<XCand>& v) {
-      for (std::size_t ci = 0; ci < curves.size(); ++ci) {
-        const auto& cv = curves[ci];
-        const Exact bx = cv.base_finger == 1 ? Exact(0) : d;
-        const ZPoly q = to_z(Poly{Exact(bx * bx - cv.radius_squared), Exact(-2 * bx), Exact(1)});
-        for (auto& r : all_roots(q)) v.push_back({r, ident, one, "extreme x of " + wall_name(cv), ""});
-      }
-    });
+    auto extremes = [&](std::vector<XCand>& v, std::size_t ci) {
+      const auto& cv = curves[ci];
+      const Exact bx = cv.base_finger == 1 ? Exact(0) : d;
+      const ZPoly q = to_z(Poly{Exact(bx * bx - cv.radius_squared), Exact(-2 * bx), Exact(1)});
+      for (auto& r : all_roots(q)) v.push_back({r, ident, one, "extreme x of " + wall_name(cv), ""});
+    };
+    if (!S.lean) {
+      blk("extremes", [&](std::vector<XCand>& v) {
+        for (std::size_t ci = 0; ci < curves.size(); ++ci) extremes(v, ci);
+      });
+    } else {
+      // lean empty column: only the deciding wall's circle matters (a new root of another
+      // circle is a wall with term >= ∂P[α], see "Empty columns" at `Cert`)
+      for (std::size_t ci : S.circles) blk("X " + std::to_string(ci), [&](std::vector<XCand>& v) { extremes(v, ci); });
+    }
     for (std::size_t ci : S.circles) {
       const auto& cv = curves[ci];
       const PCurve pc = circle_curve(ci);
@@ -3340,6 +3402,278 @@ struct CagingSolver::Impl {
     return sgn((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
   }
 
+  // ---- Interval certificate of an empty gap (ExactCurveOptions::interval_empty) ----
+  //
+  // Claim. Let x_a < x_b be exact columns that are both empty (K = ∂P[α]) over the same edge e
+  // of P[α] (so [x_a, x_b] lies inside e's x-range: the upper chain is concave and e is one
+  // of its edges), and L(x) the line of e at α. Suppose for one direction dir: the walk's
+  // segments from α up to the first event junction into an interval where P[θ] does not exist
+  // (the critical-angle wall, section 6.3.3) avoid θ = π, and for every θ in that range except
+  // α itself, every point of P[θ] with x ∈ [x_a, x_b] lies strictly below L. Then K = ∂P[α]
+  // on all of [x_a, x_b].
+  // Proof. Fix x in the gap. Along dir, U(x, θ) < L(x) = U(x, α) wherever the column meets
+  // P[θ], so M(θ) = U(x, α) on the whole range. The walk meets its first x-only wall (a vertex
+  // passing with the column leaving the x-range or a non-triangular edge, a triangular border
+  // at an event) or at the latest the critical angle inside the range, and that wall's term is
+  // M = ∂P[α](x) (docs/convex.md, the column formula). Every term is >= M >= ∂P[α](x), so
+  // K(x) = ∂P[α](x). No structure of the walk is used: only the polygon P[θ] itself.
+  // The test, on boxes T of t = tan(θ/2) (each segment's t-range widened to its roots'
+  // isolating intervals; the interval's polynomials there include the true ones): the maximum
+  // of g = y − L(x) over P[θ] ∩ strip is attained at a vertex of that clipped convex polygon —
+  // a vertex of P[θ] inside the strip or a crossing of an edge with x = x_a or x = x_b. So it
+  // suffices that for every edge that may meet the strip, each end vertex that may lie in the
+  // strip has g < 0 and each possible crossing with x = x_a, x_b has height below L there
+  // (the edge's line a(t) x + b(t) y + c(t) = 0 evaluated in intervals). Near α (the box
+  // starting at t0) e itself has g = 0 at t0: there e's end vertices must stay strictly
+  // outside the strip on both sides (then e spans it and is the upper chain over it, being
+  // an upper edge of a convex polygon that cannot turn vertical), and its heights at x_a, x_b
+  // are h(t) = (t − t0) Q(t) / b(t) with Q = N / (t − t0) exactly (N(t0) = 0): the sign of
+  // Q / b over the box decides. Boxes that fail are bisected (budget `boxes`). All
+  // enclosures are the rounded-outward doubles of docs/numeric-model.md; exact rationals
+  // enter widened by one ulp; an enclosure that cannot be formed refuses (then the exact
+  // columns of `analyze` certify the gap as before).
+  static DI di_div(const DI& a, const DI& b) {
+    const double q1 = a.lo / b.lo, q2 = a.lo / b.hi, q3 = a.hi / b.lo, q4 = a.hi / b.hi;
+    return {dn(std::min(std::min(q1, q2), std::min(q3, q4))), upw(std::max(std::max(q1, q2), std::max(q3, q4)))};
+  }
+  static DI di_neg(const DI& a) { return {-a.hi, -a.lo}; }
+  static DI di_wide(const Exact& q) {
+    const DI v = di_of(q);
+    return {dn(v.lo), upw(v.hi)};
+  }
+  static bool di_eval0(const ZPoly& p, const DI& t, DI& out) {
+    long sc = 0;
+    return di_eval(p, t, out, sc) && sc == 0 && finite(out);
+  }
+  // The polynomials of one interval with their coefficients converted once (enclosures).
+  using DPoly = std::vector<DI>;
+  struct IvDI {
+    bool ok = true;
+    std::vector<DPoly> X, Y, W, A, B, C;  // vertex curves, edge lines
+  };
+  mutable std::map<std::size_t, IvDI> ivdi_cache;
+  static DPoly dpoly(const ZPoly& p, bool& ok) {
+    DPoly d;
+    if (di_scale(p) != 0) ok = false;
+    for (const auto& c : p) {
+      d.push_back(di_of(c));
+      if (!finite(d.back())) ok = false;
+    }
+    return d;
+  }
+  static bool deval(const DPoly& p, const DI& t, DI& out) {
+    if (p.empty()) {
+      out = {0, 0};
+      return true;
+    }
+    DI v = p.back();
+    for (std::size_t i = p.size() - 1; i-- > 0;) v = di_add(di_mul(v, t), p[i]);
+    out = v;
+    return finite(v);
+  }
+  const IvDI& ivdi(std::size_t iv) const {
+    auto it = ivdi_cache.find(iv);
+    if (it != ivdi_cache.end()) return it->second;
+    IvDI r;
+    for (std::size_t v = 0; v < n; ++v) {
+      const PCurve pc = vertex_curve(iv, v);
+      r.X.push_back(dpoly(pc.X, r.ok)), r.Y.push_back(dpoly(pc.Y, r.ok)), r.W.push_back(dpoly(pc.W, r.ok));
+      const LineT lj = edge_line(iv, v);
+      r.A.push_back(dpoly(lj.a, r.ok)), r.B.push_back(dpoly(lj.b, r.ok)), r.C.push_back(dpoly(lj.c, r.ok));
+    }
+    return ivdi_cache.emplace(iv, std::move(r)).first->second;
+  }
+  static Exact qeval(const ZPoly& p, const Exact& t) {
+    Exact v = 0;
+    for (std::size_t i = p.size(); i-- > 0;) v = v * t + Exact(p[i]);
+    return v;
+  }
+  bool empty_gap(const Located& Lc, const Exact& t0, const Exact& xa, const Exact& xb, std::size_t e,
+                 std::size_t budget, int first_dir) const {
+    if (Lc.inf_after || !(xa < xb)) return false;
+    const LineT le = edge_line(Lc.k, e);
+    const Exact A0 = qeval(le.a, t0), B0 = qeval(le.b, t0), C0 = qeval(le.c, t0);
+    if (sgn(B0) == 0) return false;
+    const Exact slope = -A0 / B0, icpt = -C0 / B0;
+    const Exact La = slope * xa + icpt, Lb = slope * xb + icpt;
+    // Q = N / (t − t0), N(t) = −(a(t) x + c(t)) − L(x) b(t), for x = x_a, x_b
+    auto near_poly = [&](const Exact& x, const Exact& Lx, ZPoly& Q) {
+      const std::size_t k = std::max(le.a.size(), std::max(le.b.size(), le.c.size()));
+      auto co = [](const ZPoly& p, std::size_t i) { return i < p.size() ? Exact(p[i]) : Exact(0); };
+      Poly N(k);
+      for (std::size_t i = 0; i < k; ++i) N[i] = -(co(le.a, i) * x + co(le.c, i)) - Lx * co(le.b, i);
+      if (N.size() < 2) return false;
+      Poly q(N.size() - 1);
+      Exact carry = 0;
+      for (std::size_t i = N.size(); i-- > 1;) carry = N[i] + carry * t0, q[i - 1] = carry;
+      if (sgn(N[0] + carry * t0) != 0) return false;  // N(t0) = 0 by construction
+      Q = to_z(q);
+      return !Q.empty();
+    };
+    ZPoly Qa, Qb;
+    if (!near_poly(xa, La, Qa) || !near_poly(xb, Lb, Qb)) return false;
+    const DI da = di_wide(xa), db = di_wide(xb), dLa = di_wide(La), dLb = di_wide(Lb);
+    const DI ds = di_wide(slope), dc = di_wide(icpt);
+    std::size_t used = 0;
+    bool violated = false;  // a box proved a point of P[θ] above L over the strip
+    // one box [tl, th] of interval iv; near: the box starts at t0 (α) in direction dir
+    // signs of Q_a, Q_b and b over a box (scaled Horner: a positive scale keeps the sign)
+    auto sign_over = [](const ZPoly& p, const DI& t) {
+      DI v;
+      long sc = 0;
+      if (!di_eval(p, t, v, sc) || !finite(v)) return 0;
+      return v.lo > 0 ? 1 : (v.hi < 0 ? -1 : 0);
+    };
+    // edges of interval iv that may meet the strip over the whole segment box (a sub-box can
+    // only meet fewer: its enclosures are contained in the segment's)
+    std::vector<char> emask(n, 1), vmask(n, 1);
+    auto box_ok = [&](std::size_t iv, const Exact& tl, const Exact& th, bool near, int dir) {
+      const DI t{di_of(tl).lo, di_of(th).hi};
+      if (!finite(t)) return false;
+      const IvDI& P = ivdi(iv);
+      if (!P.ok) return false;
+      std::vector<DI> xv(n), gv(n);
+      for (std::size_t v = 0; v < n; ++v) {
+        if (!vmask[v]) continue;
+        DI X, Y, W;
+        if (!deval(P.X[v], t, X) || !deval(P.Y[v], t, Y) || !deval(P.W[v], t, W)) return false;
+        if (!(W.lo > 0 || W.hi < 0)) return false;
+        xv[v] = di_div(X, W);
+        const DI y = di_div(Y, W);
+        gv[v] = di_add(y, di_neg(di_add(di_mul(ds, xv[v]), dc)));
+        if (!finite(xv[v]) || !finite(gv[v])) return false;
+      }
+      auto in_strip = [&](std::size_t v) { return xv[v].hi >= da.lo && xv[v].lo <= db.hi; };
+      // edge e of the interval at α: its heights at x_a, x_b are (t − t0) Q(t) / b(t) (exact
+      // factorization), decided by signs when the box lies on one side of t0
+      const int side_t0 = !(tl < t0) ? 1 : (!(th > t0) ? -1 : 0);
+      for (std::size_t j = 0; j < n; ++j) {
+        if (!emask[j]) continue;
+        const std::size_t j2 = (j + 1) % n;
+        const double lo = std::min(xv[j].lo, xv[j2].lo), hi = std::max(xv[j].hi, xv[j2].hi);
+        if (hi < da.lo || lo > db.hi) continue;  // the edge does not meet the strip
+        const bool floor_edge = iv == Lc.k && j == e && side_t0 != 0;
+        if (near && j == e) {
+          // at t0 itself e's end vertices lie on L: they must stay outside the strip, on both
+          // sides (e then spans the strip)
+          if (in_strip(j) || in_strip(j2)) return false;
+          if (!((xv[j].hi < da.lo && xv[j2].lo > db.hi) || (xv[j2].hi < da.lo && xv[j].lo > db.hi))) return false;
+        } else {
+          for (std::size_t v : {j, j2})
+            if (in_strip(v) && !(gv[v].hi < 0)) {
+              // a vertex surely inside the strip and surely above L: the test cannot succeed
+              if (xv[v].lo > da.hi && xv[v].hi < db.lo && gv[v].lo > 0) violated = true;
+              return false;
+            }
+        }
+        if (floor_edge) {
+          const int sb = sign_over(le.b, t);
+          for (int side = 0; side < 2; ++side) {
+            const DI& xs = side == 0 ? da : db;
+            if (hi < xs.lo || lo > xs.hi) continue;
+            const int sq = sign_over(side == 0 ? Qa : Qb, t);
+            if (sb == 0 || sq == 0) return false;
+            if (side_t0 * sq * sb > 0) {
+              // the height is surely above L there (when the edge surely crosses)
+              const bool crosses = (xv[j].hi < xs.lo && xv[j2].lo > xs.hi) || (xv[j2].hi < xs.lo && xv[j].lo > xs.hi);
+              if (crosses) violated = true;
+              return false;
+            }
+          }
+          continue;
+        }
+        if (near && j == e) return false;  // (not reached: the near box lies in the interval at α)
+        for (int side = 0; side < 2; ++side) {
+          const DI& xs = side == 0 ? da : db;
+          if (hi < xs.lo || lo > xs.hi) continue;  // no crossing with this vertical
+          DI A, B, C;
+          if (!deval(P.A[j], t, A) || !deval(P.B[j], t, B) || !deval(P.C[j], t, C)) return false;
+          if (!(B.lo > 0 || B.hi < 0)) return false;
+          const DI y = di_neg(di_div(di_add(di_mul(A, xs), C), B));
+          if (!finite(y) || !(y.hi < (side == 0 ? dLa : dLb).lo)) {
+            const bool crosses = (xv[j].hi < xs.lo && xv[j2].lo > xs.hi) || (xv[j2].hi < xs.lo && xv[j].lo > xs.hi);
+            if (finite(y) && crosses && y.lo > (side == 0 ? dLa : dLb).hi) violated = true;
+            return false;
+          }
+        }
+      }
+      return true;
+    };
+    auto range_ok = [&](std::size_t iv, const Exact& lo, const Exact& hi, bool near_lo, bool near_hi, int dir) {
+      struct Box {
+        Exact lo, hi;
+        bool nl, nh;
+        int depth;
+      };
+      std::vector<Box> st{{lo, hi, near_lo, near_hi, 0}};
+      used = 0;  // the budget is per segment
+      // the masks from the segment box: every vertex, then only the edges that may meet the
+      // strip there and their end vertices (a refused enclosure keeps everything)
+      std::fill(emask.begin(), emask.end(), 1), std::fill(vmask.begin(), vmask.end(), 1);
+      {
+        const DI t{di_of(lo).lo, di_of(hi).hi};
+        const IvDI& P = ivdi(iv);
+        std::vector<DI> xv(n);
+        bool all = finite(t) && P.ok;
+        for (std::size_t v = 0; v < n && all; ++v) {
+          DI X, W;
+          all = deval(P.X[v], t, X) && deval(P.W[v], t, W) && (W.lo > 0 || W.hi < 0);
+          if (all) xv[v] = di_div(X, W), all = finite(xv[v]);
+        }
+        if (all) {
+          std::fill(vmask.begin(), vmask.end(), 0);
+          for (std::size_t j = 0; j < n; ++j) {
+            const std::size_t j2 = (j + 1) % n;
+            const double elo = std::min(xv[j].lo, xv[j2].lo), ehi = std::max(xv[j].hi, xv[j2].hi);
+            emask[j] = !(ehi < da.lo || elo > db.hi);
+            if (emask[j]) vmask[j] = vmask[j2] = 1;
+          }
+        }
+      }
+      while (!st.empty()) {
+        Box b = st.back();
+        st.pop_back();
+        if (++used > budget) return false;
+        if (box_ok(iv, b.lo, b.hi, b.nl || b.nh, dir)) continue;
+        if (violated || b.depth >= 30) return false;
+        const Exact mid = (b.lo + b.hi) / 2;
+        st.push_back({b.lo, mid, b.nl, false, b.depth + 1});
+        st.push_back({mid, b.hi, false, b.nh, b.depth + 1});
+      }
+      return true;
+    };
+    const std::size_t m = segs.size();
+    const Root t0r = exact_root(t0);
+    for (int dir : {first_dir, -first_dir}) {
+      violated = false;
+      std::size_t s = Lc.s0;
+      bool first = true, ok = true, done = false;
+      for (std::size_t laps = 0; laps <= m && ok && !done; ++laps) {
+        auto [start, end, last] = lap_range(s, Lc.s0, first, dir, t0r, false);
+        if (!start || !end || last) {
+          ok = false;
+          break;
+        }
+        const Exact lo = std::min(start->lo, end->lo), hi = std::max(start->hi, end->hi);
+        const bool nl = first && dir > 0, nh = first && dir < 0;
+        if (!range_ok(segs[s].interval, lo, hi, nl, nh, dir)) {
+          ok = false;
+          break;
+        }
+        const std::size_t ns = dir > 0 ? (s + 1) % m : (s + m - 1) % m;
+        const Seg& jseg = dir > 0 ? segs[s] : segs[ns];
+        if (jseg.next == Junction::infinity) {
+          ok = false;
+          break;
+        }
+        if (!space.intervals()[segs[ns].interval].defined) done = true;
+        s = ns, first = false;
+      }
+      if (ok && done) return true;
+    }
+    return false;
+  }
+
   // ---- assembly: samples, bisection, breaks, pieces ----
   struct Sample {
     Exact x;
@@ -3385,6 +3719,7 @@ struct CagingSolver::Impl {
       Sample sm;
       sm.x = x;
       sm.st = std::make_shared<Structure>();
+      sm.st->lean_empty = opt.lean_empty;
       sm.c = column(o, L, x, opt.certify ? sm.st.get() : nullptr);
       out.seconds_columns += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       return sm;
@@ -3443,6 +3778,15 @@ struct CagingSolver::Impl {
         return;
       }
       const auto tb = std::chrono::steady_clock::now();
+      // both columns empty over one edge of P[α]: the interval certificate (`empty_gap`) needs
+      // no exact column inside the gap
+      if (opt.interval_empty && l.c.v.key == "F" && r.c.v.key == "F" && l.c.v.idx == r.c.v.idx &&
+          empty_gap(L, o.t, l.x, r.x, l.c.v.idx, opt.interval_boxes, l.st && l.st->lean_dir != 0 ? l.st->lean_dir : 1)) {
+        out.seconds_certify += std::chrono::duration<double>(std::chrono::steady_clock::now() - tb).count();
+        ++out.certified_gaps, ++out.interval_gaps;
+        pcs.back().pts.push_back(r);
+        return;
+      }
       Cert a = analyze(l.c.v, *l.st, l.x, r.c.v, *r.st, r.x, cp->vertices);
       out.seconds_certify += std::chrono::duration<double>(std::chrono::steady_clock::now() - tb).count();
       if (a.kind == Cert::same) {
