@@ -36,9 +36,21 @@ struct Scene {
   double d = 0;
   std::unique_ptr<FixedDistanceStructure> S;      // with the certified subdivision (default)
   std::unique_ptr<FixedDistanceStructure> S_old;  // version-1 path: filters, interval walk, exact
+  std::unique_ptr<FixedDistanceStructure> S_plain;  // the same without the quiet-segment shortcut
   std::unique_ptr<CagingSolver> solver;
   std::vector<Placement> random, near;
 };
+
+// The structure with the certified subdivision, built on first use (its build dominates the
+// set-up time and only BM_Structure* / BM_Preprocess need it).
+const FixedDistanceStructure& with_tree(Scene& s) {
+  if (!s.S) {
+    FixedDistanceOptions o;
+    o.tree = true;  // default budget (FixedDistanceOptions::tree_max_nodes)
+    s.S = std::make_unique<FixedDistanceStructure>(s.P, s.d, o);
+  }
+  return *s.S;
+}
 
 Scene& scene(std::size_t n) {
   static std::map<std::size_t, std::unique_ptr<Scene>> cache;
@@ -49,12 +61,11 @@ Scene& scene(std::size_t n) {
     auto sc = std::make_unique<Scene>(Scene{test::random_convex_polygon(rng, n)});
     sc->d = pick_distance(sc->P, 0.65);
     try {
-      FixedDistanceOptions with_tree;
-      with_tree.tree = true;  // default budget (FixedDistanceOptions::tree_max_nodes)
-      sc->S = std::make_unique<FixedDistanceStructure>(sc->P, sc->d, with_tree);
       FixedDistanceOptions old;
       old.tree = false;
       sc->S_old = std::make_unique<FixedDistanceStructure>(sc->P, sc->d, old);
+      old.quiet_segments = false;
+      sc->S_plain = std::make_unique<FixedDistanceStructure>(sc->P, sc->d, old);
       sc->solver = std::make_unique<CagingSolver>(sc->P, sc->d);
       if (!sc->solver->skipped().empty()) continue;
     } catch (const InputError&) {
@@ -99,7 +110,7 @@ double median_us(std::vector<double> v) {
 
 void preprocess(benchmark::State& st, bool tree) {
   const std::size_t n = static_cast<std::size_t>(st.range(0));
-  const Scene& s = scene(n);
+  Scene& s = scene(n);
   std::size_t bytes = 0;
   FixedDistanceTreeInfo info;
   double load_s = 0;
@@ -120,7 +131,7 @@ void preprocess(benchmark::State& st, bool tree) {
     st.ResumeTiming();
     benchmark::DoNotOptimize(bytes);
   }
-  st.counters["events"] = static_cast<double>(s.S->event_count());
+  st.counters["events"] = static_cast<double>(s.S_old->event_count());
   st.counters["file_bytes"] = static_cast<double>(bytes);
   st.counters["d"] = s.d;
   st.counters["tree_nodes"] = static_cast<double>(info.nodes);
@@ -153,12 +164,38 @@ void run_set(benchmark::State& st, const std::vector<Placement>& set, F&& one) {
   st.counters["placements"] = static_cast<double>(set.size());
 }
 
-void structure_set(benchmark::State& st, bool near, bool old = false) {
-  const Scene& s = scene(static_cast<std::size_t>(st.range(0)));
+void structure_set(benchmark::State& st, bool near, bool old = false, bool plain = false) {
+  Scene& s = scene(static_cast<std::size_t>(st.range(0)));
   const auto& set = near ? s.near : s.random;
-  const FixedDistanceStructure& S = old ? *s.S_old : *s.S;
+  const FixedDistanceStructure& S = plain ? *s.S_plain : old ? *s.S_old : with_tree(s);
   S.reset_stats();
   std::size_t caging = 0;
+  // per-stage times of the first pass over the set (which stage answered each placement)
+  std::vector<double> t_filter, t_walk, t_exact, t_all;
+  for (const auto& p : set) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto a = S.query(p.a, p.b, p.c);
+    const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+    t_all.push_back(us);
+    (a.exact ? t_exact : a.method.rfind("filter", 0) == 0 ? t_filter : t_walk).push_back(us);
+  }
+  auto mean = [](const std::vector<double>& v) {
+    double m = 0;
+    for (double x : v) m += x;
+    return v.empty() ? 0.0 : m / static_cast<double>(v.size());
+  };
+  st.counters["mean_us"] = mean(t_all);
+  st.counters["filter_median_us"] = median_us(t_filter);
+  st.counters["walk_median_us"] = median_us(t_walk);
+  st.counters["walk_mean_us"] = mean(t_walk);
+  st.counters["exact_mean_us"] = mean(t_exact);
+  {
+    const auto& k = S.stats();
+    const double w = static_cast<double>(std::max<std::size_t>(1, k.walked + k.exact));
+    st.counters["segs_walked"] = static_cast<double>(k.segments_walked) / w;  // per interval walk
+    st.counters["segs_skipped"] = static_cast<double>(k.segments_skipped) / w;
+  }
+  S.reset_stats();
   run_set(st, set, [&](const Placement& p) {
     const auto a = S.query(p.a, p.b, p.c);
     caging += a.verdict == FixedDistanceVerdict::caging;
@@ -176,6 +213,8 @@ void BM_StructureRandom(benchmark::State& st) { structure_set(st, false); }
 void BM_StructureNear(benchmark::State& st) { structure_set(st, true); }
 void BM_OldStructureRandom(benchmark::State& st) { structure_set(st, false, true); }
 void BM_OldStructureNear(benchmark::State& st) { structure_set(st, true, true); }
+void BM_PlainWalkRandom(benchmark::State& st) { structure_set(st, false, true, true); }
+void BM_PlainWalkNear(benchmark::State& st) { structure_set(st, true, true, true); }
 
 void direct_set(benchmark::State& st, bool near) {
   const Scene& s = scene(static_cast<std::size_t>(st.range(0)));
@@ -267,6 +306,8 @@ BENCHMARK(BM_StructureRandom) SIZES;
 BENCHMARK(BM_OldStructureRandom) SIZES;
 BENCHMARK(BM_StructureNear) SIZES;
 BENCHMARK(BM_OldStructureNear) SIZES;
+BENCHMARK(BM_PlainWalkRandom) SIZES;
+BENCHMARK(BM_PlainWalkNear) SIZES;
 BENCHMARK(BM_TreeCanonical) SIZES;
 BENCHMARK(BM_DirectRandom) SIZES;
 BENCHMARK(BM_DirectNear) SIZES;

@@ -95,7 +95,10 @@ struct FixedDistanceStructure::Impl {
       : polygon(P), d_double(dd), d(dd), d2(Exact(dd) * Exact(dd)), options(opt), solver(P, dd) {
     const auto curves = two_finger_equilibrium_curves(solver.space(), EquilibriumOptions{true});
     curve_count = curves.size();
-    if (solver.skipped().empty()) walker = std::make_unique<detail::FloatWalker>(solver.space(), curves);
+    if (solver.skipped().empty()) {
+      walker = std::make_unique<detail::FloatWalker>(solver.space(), curves);
+      walker->set_quiet_skip(options.quiet_segments);
+    }
     if (build_tree) make_tree();
   }
 
@@ -358,7 +361,10 @@ struct FixedDistanceStructure::Impl {
             }
           }
           std::string why;
-          const int r = walker->decide(t, tx, ty, &why, at_pi);
+          detail::WalkDetail wd;
+          const int r = walker->decide(t, tx, ty, &why, at_pi, 0, &wd);
+          stats.segments_walked += wd.walked;
+          stats.segments_skipped += wd.skipped;
           if (r != 0) {
             out.verdict = r > 0 ? FixedDistanceVerdict::caging : FixedDistanceVerdict::not_caging;
             out.method = "interval theta-walk (certified, Cor. 7.4.3)";

@@ -205,6 +205,8 @@ struct WalkCtx {
     int in_piece;  // 1, 0 (not), -1 (unknown)
   };
   std::vector<EqR> eq;
+  std::vector<Iv> rel;  // the roots of eq that may be walls (in_piece != 0)
+  std::size_t walked = 0, skipped = 0;
   std::string why;
   // the height of c is A + s * cx (decide()'s shear; cy above is the box A + s * cx)
   Iv A{0, 0};
@@ -219,8 +221,28 @@ struct WalkCtx {
       for (const auto& c : q.a) r.a.push_back(c);
       return r;
     };
-    const IP w2 = w2_ip();
+    const IP& w2 = w2_ip();
     const IP cxw = ip_scale(w2, cx);
+    const bool wide = cx.hi - cx.lo > 1e-9 * (1 + std::fabs(cx.lo));
+    if (!wide && s == 0) {
+      // point query: g_j = A g1 + c_x g2 + g3 from the precomputed exact products (every
+      // coefficient an enclosure of the exact one, combined with outward rounding)
+      const auto &G1 = D.g1[j].a, &G2 = D.g2[j].a, &G3 = D.g3[j].a;
+      IP g;
+      const std::size_t deg = std::max(G1.size(), std::max(G2.size(), G3.size()));
+      g.a.assign(deg, pt(0));
+      for (std::size_t i = 0; i < G1.size(); ++i) g.a[i] = mul(A, G1[i]);
+      for (std::size_t i = 0; i < G2.size(); ++i) g.a[i] = add(g.a[i], mul(cx, G2[i]));
+      for (std::size_t i = 0; i < G3.size(); ++i) g.a[i] = add(g.a[i], G3[i]);
+      f[0].p = g;
+      f[1].p = ip_add(P(D.vx[k]), ip_scale(cxw, pt(-1)));  // left end vertex
+      f[2].p = ip_add(P(D.vx[j]), ip_scale(cxw, pt(-1)));  // right end vertex
+      for (int i = 0; i < 3; ++i) {
+        f[i].dp = ip_deriv(f[i].p);
+        f[i].wide = false;
+      }
+      return;
+    }
     // g_j = nx (cy w2 - vy) - ny (cx w2 - vx) with cy = A + s cx, grouped as
     // nx (A w2 - vy) + (s nx - ny) cx w2 + ny vx so that a sheared box along edge j stays thin
     const IP nx = P(D.nx[j]), ny = P(D.ny[j]);
@@ -229,7 +251,6 @@ struct WalkCtx {
     f[0].p = ip_add(ip_add(ip_mul(nx, a1), ip_mul(sn, cxw)), ip_mul(ny, P(D.vx[j])));
     f[1].p = ip_add(P(D.vx[k]), ip_scale(cxw, pt(-1)));  // left end vertex
     f[2].p = ip_add(P(D.vx[j]), ip_scale(cxw, pt(-1)));  // right end vertex
-    const bool wide = cx.hi - cx.lo > 1e-9 * (1 + std::fabs(cx.lo));
     if (wide) {
       f[0].p0 = ip_add(ip_mul(nx, a1), ip_mul(ny, P(D.vx[j])));
       f[0].q = ip_mul(sn, w2);
@@ -367,6 +388,29 @@ struct WalkCtx {
     return -1;
   }
 
+  // Quiet segment (docs/convex.md, "Fixed base distance", quiet segments): over the whole closed
+  // t-range of segment s (its end-event enclosures included) c_x lies strictly between the
+  // certified x-bounds of the two end vertices of edge j, and c_y is strictly above the
+  // certified height bound of both end vertices. Then for every θ there, c is strictly right of
+  // the left end, strictly left of the right end and strictly above the edge (its height over
+  // c_x is a convex combination of the two end heights), so g_j, f_j and f_{j+1} have no root in
+  // the segment: the exact walk (CagingSolver::Impl::walk) meets no event of edge j there. With
+  // no possible wall root (in_piece != 0) in the same range it meets no equilibrium wall
+  // either, so it reaches the segment's end with the same span: exactly what the plain walk
+  // certifies when it walks the segment without finding anything. The bounds hold for every
+  // point of the box cx × cy, so the shortcut is valid for boxes (the subdivision) too.
+  bool quiet(std::size_t s, std::size_t j) const {
+    if (!W.quiet_skip_ || !W.quiet_ok_[s]) return false;
+    const std::size_t n = W.n_, k = (j + 1) % n, b = s * n;
+    if (!(cx.lo > W.q_xmax_[b + k] && cx.hi < W.q_xmin_[b + j])) return false;
+    if (!(cy.lo > std::max(W.q_ymax_[b + j], W.q_ymax_[b + k]))) return false;
+    const auto& sg = W.segs_[s];
+    const double lo = sg.lo.t.lo, hi = sg.hi.t.hi;
+    for (const Iv& r : rel)
+      if (!(r.hi < lo || r.lo > hi)) return false;
+    return true;
+  }
+
   // 1 blocked, 0 wall (not caging), -1 undecided
   // inf_after: t0 = ∞ (α = π) at the junction after segment s0 (CagingSolver's lap_range).
   int walk(int dir, std::size_t s0, const Iv& t0, bool inf_after, std::size_t span0) {
@@ -392,6 +436,12 @@ struct WalkCtx {
       if (hi_t0) hi = {false, t0};
       const FloatWalker::Bound& start = dir > 0 ? lo : hi;
       const FloatWalker::Bound& end = dir > 0 ? hi : lo;
+      // the first segment starts at t0 with the start status: always walked
+      const bool skip = !first && quiet(s, span);
+      if (skip) {
+        ++skipped;
+      } else {
+      ++walked;
       line(iv, span, f);
       auto bound_R = [&]() -> double {
         double R = 1;
@@ -492,11 +542,13 @@ struct WalkCtx {
         if (sgn(fv(f[k == 1 ? 2 : 1], pt(dir > 0 ? ehi : elo))) == 0) return -1;
         cur = dir > 0 ? ehi : elo;
       }
+      }  // walked
       if (last) return 1;  // full turn without walls
       first = false;
       const std::size_t ns = dir > 0 ? (s + 1) % m : (s + m - 1) % m;
       const auto& jseg = dir > 0 ? sg : segs[ns];
       if (jseg.next_infinity) {
+        if (skip) line(iv, span, f);  // (a segment at t = ∞ is infinite, never quiet: defensive)
         for (int i = 0; i < 3; ++i)
           if (sgn(f[i].p.a.back()) == 0) return -1;  // a relevant polynomial may vanish at α = π
         for (const auto& cv : W.curves_)
@@ -563,18 +615,29 @@ FloatWalker::FloatWalker(const CanonicalSpace& space, const std::vector<Equilibr
       const Exact inv = 1 / delta;
       const QP tx = qscale(qadd(qscale(qmul(n2x, w), k1), qmul(n1x, mm)), inv);
       const QP ty = qscale(qadd(qscale(qmul(n2y, w), k1), qmul(n1y, mm)), inv);
+      std::vector<QP> EX(n_), EY(n_), NX(n_), NY(n_);
       for (std::size_t v = 0; v < n_; ++v) {
         QP vx, vy, dx, dy;
         rot(edges[v].ax, edges[v].ay, vx, vy);
-        D.vx.push_back(to_poly(qadd(qmul(vx, w), tx)));
-        D.vy.push_back(to_poly(qadd(qmul(vy, w), ty)));
+        EX[v] = qadd(qmul(vx, w), tx);
+        EY[v] = qadd(qmul(vy, w), ty);
+        D.vx.push_back(to_poly(EX[v]));
+        D.vy.push_back(to_poly(EY[v]));
         rot(edges[v].ux, edges[v].uy, dx, dy);
+        NX[v] = dx;
+        NY[v] = dy;
         D.nx.push_back(to_poly(dx));
         D.ny.push_back(to_poly(dy));
         // leftward: sign of the rotated x-direction at the interval's sample (constant inside)
         Exact val = 0;
         for (std::size_t i = dx.size(); i-- > 0;) val = val * iv.sample_t + dx[i];
         D.leftward[v] = sgn(val) < 0;
+      }
+      const QP w2 = qmul(w, w);
+      for (std::size_t j = 0; j < n_; ++j) {
+        D.g1.push_back(to_poly(qmul(NX[j], w2)));
+        D.g2.push_back(to_poly(qscale(qmul(NY[j], w2), Exact(-1))));
+        D.g3.push_back(to_poly(qadd(qmul(NY[j], EX[j]), qscale(qmul(NX[j], EY[j]), Exact(-1)))));
       }
     }
     ivs_.push_back(std::move(D));
@@ -611,6 +674,7 @@ FloatWalker::FloatWalker(const CanonicalSpace& space, const std::vector<Equilibr
       segs_.push_back({i, bound_of(ivs[i].from_event), bound_of(ivs[i].to_event), false});
     }
   }
+  build_quiet_bounds();
   for (const auto& cv : curves) {
     Curve c;
     c.base_finger = cv.base_finger;
@@ -694,19 +758,32 @@ int FloatWalker::decide(const Iv& t, const Iv& cx, const Iv& A, std::string* why
   // P[α] iff it is on the outer side of j's line; other vertices' columns and other edges' lines
   // do not matter then (c is certainly outside P). Only when no such edge exists is "c inside
   // P[α]" (every g certainly > 0) the other certain status.
+  // The x-signs of all vertices first; g only for the (at most one) leftward edge whose ends
+  // certainly straddle c_x, and for every edge only when that one does not give the span (the
+  // "inside" test needs them all): the same result as evaluating every g, with n + 4 instead
+  // of 5 n polynomial evaluations in the common case.
   long span = -1;
-  bool all_in = true;
-  std::vector<int> f(n_);
-  for (std::size_t v = 0; v < n_; ++v) f[v] = sgn(sub(at(D.vx[v]), mul(cx, W2)));
-  for (std::size_t j = 0; j < n_; ++j) {
-    const std::size_t kk = (j + 1) % n_;
+  auto g_sign = [&](std::size_t j) {
     const Iv nx = at(D.nx[j]), ny = at(D.ny[j]);
     const Iv g = add(add(mul(nx, sub(mul(A, W2), at(D.vy[j]))), mul(sub(mul(pt(shear), nx), ny), mul(cx, W2))),
                      mul(ny, at(D.vx[j])));
-    const int sg = sgn(g);
-    if (sg <= 0) all_in = false;
-    if (D.leftward[j] && f[kk] < 0 && f[j] > 0 && sg < 0) span = static_cast<long>(j);
+    return sgn(g);
+  };
+  int f_small[64];
+  std::vector<int> f_big;
+  int* f = f_small;
+  if (n_ > 64) {
+    f_big.resize(n_);
+    f = f_big.data();
   }
+  for (std::size_t v = 0; v < n_; ++v) f[v] = sgn(sub(at(D.vx[v]), mul(cx, W2)));
+  for (std::size_t j = 0; j < n_ && span < 0; ++j) {
+    const std::size_t kk = (j + 1) % n_;
+    if (D.leftward[j] && f[kk] < 0 && f[j] > 0 && g_sign(j) < 0) span = static_cast<long>(j);
+  }
+  bool all_in = span < 0;
+  for (std::size_t j = 0; j < n_ && all_in; ++j)
+    if (g_sign(j) <= 0) all_in = false;
   if (span < 0 && all_in) {
     if (why) *why = "c inside P[alpha]";
     if (detail) detail->inside = true;
@@ -718,7 +795,7 @@ int FloatWalker::decide(const Iv& t, const Iv& cx, const Iv& A, std::string* why
     if (why) *why = "not enclosing (triangular border)";
     return -1;
   }
-  WalkCtx ctx{*this, cx, cy, {}, {}};
+  WalkCtx ctx{*this, cx, cy, {}, {}, 0, 0, {}};
   ctx.A = A;
   ctx.s = shear;
   // roots of c_x(t) = x on every equilibrium circle: A cos + B sin + C = 0, A = wx, B = -wy,
@@ -754,6 +831,8 @@ int FloatWalker::decide(const Iv& t, const Iv& cx, const Iv& A, std::string* why
       if (sgn(sub(add(cv.bx, sub(mul(cs, cv.wx), mul(sn, cv.wy))), cx)) == 0) return 0;
     }
   }
+  for (const auto& e : ctx.eq)
+    if (e.in_piece != 0) ctx.rel.push_back(e.t);
   // the segment of t
   std::size_t s0 = segs_.size();
   for (std::size_t s = 0; s < segs_.size(); ++s) {
@@ -769,6 +848,13 @@ int FloatWalker::decide(const Iv& t, const Iv& cx, const Iv& A, std::string* why
   if (s0 == segs_.size()) return 0;
   // c ∈ C(α) iff both directions are blocked (Lemma 7.4.2): one certain wall already decides
   // "not caging", whatever the other direction would do.
+  struct Count {  // segment counts for the caller, whatever the return path
+    WalkDetail* d;
+    const WalkCtx& c;
+    ~Count() {
+      if (d) d->walked = c.walked, d->skipped = c.skipped;
+    }
+  } count{detail, ctx};
   const int up = ctx.walk(+1, s0, t, at_pi, static_cast<std::size_t>(span));
   const std::string wu = up < 0 ? std::string("undecided") : ctx.why;
   if (up == 0) {
@@ -784,6 +870,62 @@ int FloatWalker::decide(const Iv& t, const Iv& cx, const Iv& A, std::string* why
   if (up < 0 || dn2 < 0) return 0;
   if (why) *why = "increasing: " + (up ? std::string("blocked") : wu) + "; decreasing: " + (dn2 ? std::string("blocked") : ctx.why);
   return (up > 0 && dn2 > 0) ? 1 : -1;
+}
+
+// Certified bounds of every vertex of P[θ] over every finite segment (the quiet-segment
+// shortcut of WalkCtx::quiet). The closed t-range [lo.t.lo, hi.t.hi] is cut into kPieces pieces
+// whose ends are shared doubles (so they cover it exactly); on each piece the numerators vx, vy
+// and W2 = (1 + t^2)^2 are enclosed by the naive interval Horner value intersected with the
+// centred form p(m) + p'(T)(T - m) (both contain the range), and x = vx / W2, y = vy / W2 by
+// interval division (W2 >= 1). The hull over the pieces encloses the vertex's path.
+void FloatWalker::build_quiet_bounds() {
+  constexpr int kPieces = 16;
+  const std::size_t m = segs_.size();
+  q_xmin_.assign(m * n_, kInf);
+  q_xmax_.assign(m * n_, -kInf);
+  q_ymax_.assign(m * n_, -kInf);
+  quiet_ok_.assign(m, 0);
+  auto P = [](const Poly& q) {
+    IP x;
+    for (const auto& c : q.a) x.a.push_back(c);
+    return x;
+  };
+  auto range = [](const IP& p, const Iv& T) {
+    const double mid = 0.5 * (T.lo + T.hi);
+    const Iv naive = ip_eval(p, T);
+    const Iv c = add(ip_eval(p, pt(mid)), mul(ip_eval(ip_deriv(p), T), sub(T, pt(mid))));
+    return Iv{std::max(naive.lo, c.lo), std::min(naive.hi, c.hi)};
+  };
+  for (std::size_t s = 0; s < m; ++s) {
+    const Seg& sg = segs_[s];
+    if (sg.lo.infinite || sg.hi.infinite || !ivs_[sg.interval].defined) continue;
+    const double lo = sg.lo.t.lo, hi = sg.hi.t.hi;
+    if (!(std::isfinite(lo) && std::isfinite(hi) && lo <= hi)) continue;
+    const IntervalData& D = ivs_[sg.interval];
+    bool ok = true;
+    for (int i = 0; i < kPieces && ok; ++i) {
+      const double a = i == 0 ? lo : lo + (hi - lo) * i / kPieces;
+      const double b = i + 1 == kPieces ? hi : lo + (hi - lo) * (i + 1) / kPieces;
+      const Iv T{std::min(a, b), std::max(a, b)};
+      const Iv W2 = range(w2_ip(), T);
+      if (!(W2.lo > 0)) {
+        ok = false;
+        break;
+      }
+      for (std::size_t v = 0; v < n_; ++v) {
+        const Iv x = div(range(P(D.vx[v]), T), W2), y = div(range(P(D.vy[v]), T), W2);
+        if (!(std::isfinite(x.lo) && std::isfinite(x.hi) && std::isfinite(y.hi))) {
+          ok = false;
+          break;
+        }
+        double& xmin = q_xmin_[s * n_ + v];
+        double& xmax = q_xmax_[s * n_ + v];
+        double& ymax = q_ymax_[s * n_ + v];
+        xmin = std::min(xmin, x.lo), xmax = std::max(xmax, x.hi), ymax = std::max(ymax, y.hi);
+      }
+    }
+    quiet_ok_[s] = ok;
+  }
 }
 
 FloatWalker::SegmentInfo FloatWalker::segment(std::size_t s) const {

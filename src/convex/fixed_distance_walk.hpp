@@ -26,6 +26,7 @@ struct WalkDetail {
   long span = -1;       // the upper-chain edge of P[α] below c (the same for every point of the box)
   bool inside = false;  // the -1 verdict is "c inside P[α]" (not a walk verdict: Lemma 6.2.10 does not apply)
   long interval = -1;   // the canonical interval located for t
+  std::size_t walked = 0, skipped = 0;  // segments walked by root bracketing / skipped as quiet
 };
 
 class FloatWalker {
@@ -68,6 +69,13 @@ class FloatWalker {
   bool certainly_above_edge(std::size_t k, std::size_t j, const Iv& t, const Iv& cx, const Iv& cy, double shear) const;
 
   std::size_t interval_count() const { return ivs_.size(); }
+
+  /// The quiet-segment shortcut of the walk (on by default; docs/convex.md, "Fixed base
+  /// distance", quiet segments). Off: every segment is walked by root bracketing (the plain
+  /// walk; tests compare the two).
+  void set_quiet_skip(bool on) { quiet_skip_ = on; }
+  bool quiet_skip() const { return quiet_skip_; }
+
   /// Locates t among the events by binary search: the interval index, or nullopt when t is not
   /// certainly inside one interval (near an event).
   std::optional<std::size_t> locate(const Iv& t) const;
@@ -80,6 +88,10 @@ class FloatWalker {
     bool defined = false;
     std::vector<Poly> vx, vy;    // world vertex numerators (x, y) = (vx, vy) / (1 + t^2)^2
     std::vector<Poly> nx, ny;    // rotated edge directions times (1 + t^2)
+    // g_j = A g1 + c_x g2 + g3 for a point query (no shear): g1 = nx w2, g2 = -ny w2,
+    // g3 = ny vx - nx vy (w2 = (1 + t^2)^2), multiplied out exactly and then rounded, so that a
+    // query only combines them (WalkCtx::line)
+    std::vector<Poly> g1, g2, g3;
     std::vector<char> leftward;  // upper-chain direction of each edge (constant in the interval)
     std::vector<char> triangular;
   };
@@ -111,6 +123,14 @@ class FloatWalker {
   std::vector<std::size_t> from_event_, to_event_;
   std::vector<Curve> curves_;
   Iv d_;
+  // Per finite segment s and vertex v (index s * n_ + v): certified bounds over the closed
+  // t-range [lo.t.lo, hi.t.hi] of the segment of the vertex's x (xmin, xmax) and of its height
+  // (ymax) in P[θ] (thesis frame). quiet_ok_[s]: the bounds exist (finite segment, defined
+  // interval, finite enclosures).
+  std::vector<double> q_xmin_, q_xmax_, q_ymax_;
+  std::vector<char> quiet_ok_;
+  bool quiet_skip_ = true;
+  void build_quiet_bounds();
 
   friend struct WalkCtx;
 };

@@ -49,6 +49,11 @@ struct FixedDistanceOptions {
   /// build in seconds it answers only a few per cent of the queries (docs/performance.md).
   /// Needs `filters`. load(): a stored subdivision is verified and used when this is on.
   bool tree = false;
+  /// The quiet-segment shortcut of the interval θ-walk (docs/convex.md, "Quiet segments"):
+  /// segments where c certainly stays above the edge below it, between its end vertices, and
+  /// away from every equilibrium wall are crossed in O(1) without root bracketing. Verdicts are
+  /// the same either way (off: the plain walk, for comparisons).
+  bool quiet_segments = true;
   double tree_tolerance = 1e-2;           // wanted certified gap around K per cell, relative to P's size
   int tree_max_depth = 20;                // per canonical segment
   std::size_t tree_max_nodes = 1u << 16;  // all segments together
@@ -81,6 +86,9 @@ struct FixedDistanceAnswer {
 struct FixedDistanceStats {
   std::size_t queries = 0, filtered = 0, walked = 0, exact = 0, not_applicable = 0;  // walked: interval θ-walk
   std::size_t tree = 0;  // answered by the certified subdivision
+  /// Canonical segments the interval θ-walks crossed: walked by root bracketing, or skipped as
+  /// quiet (certified: nothing can happen there for this c; docs/convex.md, quiet segments).
+  std::size_t segments_walked = 0, segments_skipped = 0;
 };
 
 /// Size of the certified subdivision (0 nodes: none).
