@@ -615,17 +615,12 @@ FloatWalker::FloatWalker(const CanonicalSpace& space, const std::vector<Equilibr
       const Exact inv = 1 / delta;
       const QP tx = qscale(qadd(qscale(qmul(n2x, w), k1), qmul(n1x, mm)), inv);
       const QP ty = qscale(qadd(qscale(qmul(n2y, w), k1), qmul(n1y, mm)), inv);
-      std::vector<QP> EX(n_), EY(n_), NX(n_), NY(n_);
       for (std::size_t v = 0; v < n_; ++v) {
         QP vx, vy, dx, dy;
         rot(edges[v].ax, edges[v].ay, vx, vy);
-        EX[v] = qadd(qmul(vx, w), tx);
-        EY[v] = qadd(qmul(vy, w), ty);
-        D.vx.push_back(to_poly(EX[v]));
-        D.vy.push_back(to_poly(EY[v]));
+        D.vx.push_back(to_poly(qadd(qmul(vx, w), tx)));
+        D.vy.push_back(to_poly(qadd(qmul(vy, w), ty)));
         rot(edges[v].ux, edges[v].uy, dx, dy);
-        NX[v] = dx;
-        NY[v] = dy;
         D.nx.push_back(to_poly(dx));
         D.ny.push_back(to_poly(dy));
         // leftward: sign of the rotated x-direction at the interval's sample (constant inside)
@@ -633,11 +628,24 @@ FloatWalker::FloatWalker(const CanonicalSpace& space, const std::vector<Equilibr
         for (std::size_t i = dx.size(); i-- > 0;) val = val * iv.sample_t + dx[i];
         D.leftward[v] = sgn(val) < 0;
       }
-      const QP w2 = qmul(w, w);
+      // in interval arithmetic on the rounded polynomials (the products the query formed
+      // before; exact GMP products here tripled the build time at n = 64)
+      auto ip_of = [](const Poly& q) {
+        IP x;
+        for (const auto& c : q.a) x.a.push_back(c);
+        return x;
+      };
+      auto poly_of = [](const IP& x) {
+        Poly q;
+        for (std::size_t i = 0; i < x.a.size(); ++i) q.a.push_back(x.a[i]);
+        return q;
+      };
+      const IP& W2 = w2_ip();
       for (std::size_t j = 0; j < n_; ++j) {
-        D.g1.push_back(to_poly(qmul(NX[j], w2)));
-        D.g2.push_back(to_poly(qscale(qmul(NY[j], w2), Exact(-1))));
-        D.g3.push_back(to_poly(qadd(qmul(NY[j], EX[j]), qscale(qmul(NX[j], EY[j]), Exact(-1)))));
+        const IP nx = ip_of(D.nx[j]), ny = ip_of(D.ny[j]);
+        D.g1.push_back(poly_of(ip_mul(nx, W2)));
+        D.g2.push_back(poly_of(ip_scale(ip_mul(ny, W2), pt(-1))));
+        D.g3.push_back(poly_of(ip_add(ip_mul(ny, ip_of(D.vx[j])), ip_scale(ip_mul(nx, ip_of(D.vy[j])), pt(-1)))));
       }
     }
     ivs_.push_back(std::move(D));

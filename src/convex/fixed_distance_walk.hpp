@@ -89,8 +89,8 @@ class FloatWalker {
     std::vector<Poly> vx, vy;    // world vertex numerators (x, y) = (vx, vy) / (1 + t^2)^2
     std::vector<Poly> nx, ny;    // rotated edge directions times (1 + t^2)
     // g_j = A g1 + c_x g2 + g3 for a point query (no shear): g1 = nx w2, g2 = -ny w2,
-    // g3 = ny vx - nx vy (w2 = (1 + t^2)^2), multiplied out exactly and then rounded, so that a
-    // query only combines them (WalkCtx::line)
+    // g3 = ny vx - nx vy (w2 = (1 + t^2)^2), multiplied out once at build in interval
+    // arithmetic, so that a query only combines them (WalkCtx::line)
     std::vector<Poly> g1, g2, g3;
     std::vector<char> leftward;  // upper-chain direction of each edge (constant in the interval)
     std::vector<char> triangular;
