@@ -46,10 +46,24 @@ inline Iv fix(double lo, double hi) {
   if (std::isnan(lo) || std::isnan(hi)) return whole();
   return {lo, hi};
 }
-inline Iv add(const Iv& a, const Iv& b) { return fix(dn(a.lo + b.lo), upr(a.hi + b.hi)); }
-inline Iv sub(const Iv& a, const Iv& b) { return fix(dn(a.lo - b.hi), upr(a.hi - b.lo)); }
+// An exact zero operand needs no rounding: x + 0 = x and x * 0 = 0 exactly (every interval
+// encloses a real number). Besides the tighter result this keeps the many zero coefficients of
+// the walk's polynomials (w2 = 1 + 2t^2 + t^4, ...) from turning into [-denorm_min, denorm_min],
+// whose subnormal arithmetic took most of a query's time (microcode assists).
+inline bool is_zero(const Iv& a) { return a.lo == 0 && a.hi == 0; }
 inline Iv neg(const Iv& a) { return {-a.hi, -a.lo}; }
+inline Iv add(const Iv& a, const Iv& b) {
+  if (is_zero(b)) return a;
+  if (is_zero(a)) return b;
+  return fix(dn(a.lo + b.lo), upr(a.hi + b.hi));
+}
+inline Iv sub(const Iv& a, const Iv& b) {
+  if (is_zero(b)) return a;
+  if (is_zero(a)) return neg(b);
+  return fix(dn(a.lo - b.hi), upr(a.hi - b.lo));
+}
 inline Iv mul(const Iv& a, const Iv& b) {
+  if (is_zero(a) || is_zero(b)) return {0, 0};
   const double p1 = a.lo * b.lo, p2 = a.lo * b.hi, p3 = a.hi * b.lo, p4 = a.hi * b.hi;
   if (std::isnan(p1) || std::isnan(p2) || std::isnan(p3) || std::isnan(p4)) return whole();
   return {dn(std::min(std::min(p1, p2), std::min(p3, p4))), upr(std::max(std::max(p1, p2), std::max(p3, p4)))};
@@ -75,6 +89,8 @@ inline int sgn(const Iv& a) { return a.lo > 0 ? 1 : (a.hi < 0 ? -1 : 0); }
 inline Iv ex(const Exact& q) {
   const double v = q.get_d();
   if (!std::isfinite(v)) return whole();
+  // an integer below 2^53 (zero included) converts exactly
+  if (q.get_den() == 1 && std::fabs(v) < 9007199254740992.0) return {v, v};
   return {dn(v), upr(v)};
 }
 Iv root_iv(const OrientationRoot& r) {
