@@ -656,6 +656,13 @@ FloatWalker::FloatWalker(const CanonicalSpace& space, const std::vector<Equilibr
         for (std::size_t i = 0; i < x.a.size(); ++i) q.a.push_back(x.a[i]);
         return q;
       };
+      // the upper chain: the cyclic run of leftward edges (convex P: one run)
+      std::size_t runs = 0, L = 0;
+      for (std::size_t j = 0; j < n_; ++j) {
+        L += D.leftward[j] != 0;
+        if (D.leftward[j] && !D.leftward[(j + n_ - 1) % n_]) ++runs, D.chain_first = j;
+      }
+      D.chain_len = runs == 1 ? L : 0;
       const IP& W2 = w2_ip();
       for (std::size_t j = 0; j < n_; ++j) {
         const IP nx = ip_of(D.nx[j]), ny = ip_of(D.ny[j]);
@@ -793,17 +800,37 @@ int FloatWalker::decide(const Iv& t, const Iv& cx, const Iv& A, std::string* why
                      mul(ny, at(D.vx[j])));
     return sgn(g);
   };
-  int f_small[64];
-  std::vector<int> f_big;
-  int* f = f_small;
-  if (n_ > 64) {
-    f_big.resize(n_);
-    f = f_big.data();
+  auto x_sign = [&](std::size_t v) { return sgn(sub(at(D.vx[v]), mul(cx, W2))); };
+  // Binary search along the upper chain first (its vertices have strictly decreasing x, the
+  // chain being the run of leftward edges): with certain signs it ends at the edge whose right
+  // end is certainly right of c_x and whose left end is certainly left of it, which is the
+  // unique edge the linear scan below would accept; any uncertain sign falls back to the scan.
+  if (D.chain_len > 0) {
+    auto vert = [&](std::size_t i) { return (D.chain_first + i) % n_; };
+    std::size_t lo = 0, hi = D.chain_len;
+    bool ok = x_sign(vert(lo)) > 0 && x_sign(vert(hi)) < 0;
+    while (ok && hi - lo > 1) {
+      const std::size_t mid = (lo + hi) / 2;
+      const int sm = x_sign(vert(mid));
+      if (sm > 0) lo = mid;
+      else if (sm < 0) hi = mid;
+      else ok = false;
+    }
+    if (ok && g_sign(vert(lo)) < 0) span = static_cast<long>(vert(lo));
   }
-  for (std::size_t v = 0; v < n_; ++v) f[v] = sgn(sub(at(D.vx[v]), mul(cx, W2)));
-  for (std::size_t j = 0; j < n_ && span < 0; ++j) {
-    const std::size_t kk = (j + 1) % n_;
-    if (D.leftward[j] && f[kk] < 0 && f[j] > 0 && g_sign(j) < 0) span = static_cast<long>(j);
+  if (span < 0) {
+    int f_small[64];
+    std::vector<int> f_big;
+    int* f = f_small;
+    if (n_ > 64) {
+      f_big.resize(n_);
+      f = f_big.data();
+    }
+    for (std::size_t v = 0; v < n_; ++v) f[v] = x_sign(v);
+    for (std::size_t j = 0; j < n_ && span < 0; ++j) {
+      const std::size_t kk = (j + 1) % n_;
+      if (D.leftward[j] && f[kk] < 0 && f[j] > 0 && g_sign(j) < 0) span = static_cast<long>(j);
+    }
   }
   bool all_in = span < 0;
   for (std::size_t j = 0; j < n_ && all_in; ++j)

@@ -94,6 +94,9 @@ class FloatWalker {
     std::vector<Poly> g1, g2, g3;
     std::vector<char> leftward;  // upper-chain direction of each edge (constant in the interval)
     std::vector<char> triangular;
+    // the upper chain = edges chain_first, chain_first + 1, ... (mod n), chain_len of them (0:
+    // not one run, the start status scans linearly)
+    std::size_t chain_first = 0, chain_len = 0;
   };
   struct Bound {
     bool infinite = false;  // ±∞ (by position)
