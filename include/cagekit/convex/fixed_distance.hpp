@@ -100,9 +100,10 @@ struct FixedDistanceTreeInfo {
 /// The preprocessed structure for (P, d). P convex (InputError bad_parameter otherwise), d > 0
 /// finite; the general-position checks of CanonicalSpace apply (InputError unsupported).
 /// Build: O(n^2) event candidates sorted exactly, the equilibrium curves, O(n) exact polynomials
-/// per canonical interval (0.13 s at n = 32, 0.5 s at n = 64; docs/performance.md). Query: O(n)
-/// certified filter operations, then the interval θ-walk (O(log n) location + O(walk length)),
-/// the exact θ-walk only when a sign is uncertain. Not thread-safe (counters).
+/// per canonical interval, quiet-segment bounds (0.19 s at n = 32, 0.86 s at n = 64;
+/// docs/performance.md). Query: O(n) certified filter operations, then the interval θ-walk
+/// (O(log n) location + O(walk length), quiet segments in O(1) each), the exact θ-walk only
+/// when a sign is uncertain. Not thread-safe (counters).
 class FixedDistanceStructure {
  public:
   FixedDistanceStructure(const Polygon& polygon, double d, const FixedDistanceOptions& options = {});
