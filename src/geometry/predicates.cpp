@@ -117,4 +117,21 @@ Exact squared_distance_segment_segment(const Point2& a, const Point2& b, const P
   return best;
 }
 
+std::vector<Point2> convex_hull(std::vector<Point2> pts) {
+  std::sort(pts.begin(), pts.end(), [](const Point2& a, const Point2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+  pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
+  if (pts.size() < 3) return pts;
+  std::vector<Point2> h;
+  for (int pass = 0; pass < 2; ++pass) {  // lower chain, then upper chain
+    const std::size_t start = h.size();
+    for (const Point2& p : pts) {
+      while (h.size() >= start + 2 && orientation(h[h.size() - 2], h.back(), p) <= 0) h.pop_back();
+      h.push_back(p);
+    }
+    h.pop_back();
+    std::reverse(pts.begin(), pts.end());
+  }
+  return h;
+}
+
 }  // namespace cagekit

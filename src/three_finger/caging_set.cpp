@@ -515,22 +515,7 @@ bool ray_meets_interior(const Polygon& P, const Point2& f, const Exact& ux, cons
 std::vector<detail::ArrOptions::HalfPlane> escape_halfplanes(const Polygon& P, const Point2& a,
                                                              const Point2& b, double pad) {
   using HP = detail::ArrOptions::HalfPlane;
-  // H = conv(P), counterclockwise, exact (Andrew's chain with exact orientation).
-  std::vector<Point2> pts = P.vertices();
-  std::sort(pts.begin(), pts.end(), [](const Point2& p, const Point2& q) {
-    return p.x < q.x || (p.x == q.x && p.y < q.y);
-  });
-  pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
-  std::vector<Point2> H;
-  for (int pass = 0; pass < 2; ++pass) {
-    const std::size_t start = H.size();
-    for (const Point2& p : pts) {
-      while (H.size() >= start + 2 && orientation(H[H.size() - 2], H.back(), p) <= 0) H.pop_back();
-      H.push_back(p);
-    }
-    H.pop_back();
-    std::reverse(pts.begin(), pts.end());
-  }
+  const std::vector<Point2> H = convex_hull(P.vertices());  // conv(P), counterclockwise, exact
   if (H.size() < 3) return {};
   struct Line {
     Exact nx, ny, h;  // n·x <= h
@@ -625,20 +610,7 @@ std::vector<detail::ArrOptions::Pocket> escape_pockets(const Polygon& P, const P
   const auto& V = P.vertices();
   const std::size_t n = V.size();
   // Hull (exact, counterclockwise; collinear points dropped), then every vertex of P on ∂conv(P).
-  std::vector<Point2> pts = V;
-  std::sort(pts.begin(), pts.end(), [](const Point2& p, const Point2& q) {
-    return p.x < q.x || (p.x == q.x && p.y < q.y);
-  });
-  std::vector<Point2> H;
-  for (int pass = 0; pass < 2; ++pass) {
-    const std::size_t start = H.size();
-    for (const Point2& p : pts) {
-      while (H.size() >= start + 2 && orientation(H[H.size() - 2], H.back(), p) <= 0) H.pop_back();
-      H.push_back(p);
-    }
-    H.pop_back();
-    std::reverse(pts.begin(), pts.end());
-  }
+  const std::vector<Point2> H = convex_hull(V);
   if (H.size() < 3) return {};
   std::vector<char> on_hull(n, 0);
   for (std::size_t i = 0; i < n; ++i)

@@ -33,21 +33,7 @@ Polygon hexagon() {
 }
 
 // Andrew's monotone chain (exact orientation predicate), for convex hulls of shared shapes.
-Polygon convex_hull(const Polygon& P) {
-  std::vector<Point2> v = P.vertices();
-  std::sort(v.begin(), v.end(), [](const Point2& a, const Point2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
-  std::vector<Point2> h;
-  for (int pass = 0; pass < 2; ++pass) {
-    const std::size_t start = h.size();
-    for (const auto& p : v) {
-      while (h.size() >= start + 2 && orientation(h[h.size() - 2], h.back(), p) <= 0) h.pop_back();
-      h.push_back(p);
-    }
-    h.pop_back();
-    std::reverse(v.begin(), v.end());
-  }
-  return Polygon::from_vertices(h);
-}
+Polygon convex_hull(const Polygon& P) { return Polygon::from_vertices(cagekit::convex_hull(P.vertices())); }
 
 struct Tally {
   int placements = 0, caging = 0, filtered = 0, walked = 0, exact = 0, not_applicable = 0, gdelta = 0, near = 0;

@@ -24,21 +24,7 @@ using namespace cagekit::convex;
 
 namespace {
 
-Polygon convex_hull(const Polygon& P) {
-  std::vector<Point2> v = P.vertices();
-  std::sort(v.begin(), v.end(), [](const Point2& a, const Point2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
-  std::vector<Point2> h;
-  for (int pass = 0; pass < 2; ++pass) {
-    const std::size_t start = h.size();
-    for (const auto& p : v) {
-      while (h.size() >= start + 2 && orientation(h[h.size() - 2], h.back(), p) <= 0) h.pop_back();
-      h.push_back(p);
-    }
-    h.pop_back();
-    std::reverse(v.begin(), v.end());
-  }
-  return Polygon::from_vertices(h);
-}
+Polygon convex_hull(const Polygon& P) { return Polygon::from_vertices(cagekit::convex_hull(P.vertices())); }
 
 double grid(double x) { return std::round(x * 1048576.0) / 1048576.0; }  // multiples of 2^-20
 

@@ -59,24 +59,6 @@ std::string first_line(const std::string& s) {
 
 bool decided(const std::string& v) { return v == "caging" || v == "not-caging"; }
 
-// Convex hull (Andrew's monotone chain) with the exact orientation predicate; collinear points
-// dropped.
-std::vector<Point2> convex_hull(std::vector<Point2> pts) {
-  std::sort(pts.begin(), pts.end(), [](const Point2& a, const Point2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
-  pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
-  std::vector<Point2> h(2 * pts.size());
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < pts.size(); ++i) {
-    while (k >= 2 && orientation(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
-    h[k++] = pts[i];
-  }
-  for (std::size_t i = pts.size() - 1, t = k + 1; i > 0; --i) {
-    while (k >= t && orientation(h[k - 2], h[k - 1], pts[i - 1]) <= 0) --k;
-    h[k++] = pts[i - 1];
-  }
-  h.resize(k - 1);
-  return h;
-}
 
 Polygon snapped_polygon(const Polygon& p) {
   const double u = snap_unit(p);

@@ -6,6 +6,8 @@
 // sign; otherwise GMP rationals decide. "Distances are compared, not computed."
 #pragma once
 
+#include <vector>
+
 #include "cagekit/geometry/kernel.hpp"
 
 namespace cagekit {
@@ -32,5 +34,10 @@ bool on_segment(const Point2& p, const Point2& a, const Point2& b);
 /// Exact squared distance between closed segments [a,b] and [c,d] (0 if they meet).
 Exact squared_distance_segment_segment(const Point2& a, const Point2& b, const Point2& c,
                                        const Point2& d);
+
+/// The convex hull of `points`, counterclockwise, by Andrew's monotone chain with the exact
+/// orientation predicate: duplicates and collinear points on the hull's edges are dropped.
+/// Fewer than 3 points in the result: the points are collinear (or fewer than 3 distinct).
+std::vector<Point2> convex_hull(std::vector<Point2> points);
 
 }  // namespace cagekit
