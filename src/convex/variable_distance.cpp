@@ -350,20 +350,24 @@ struct LowerRigidTranslateStructure::Searcher {
     }
     return exact(i) >= x;
   }
+  // The first position of maximal chord width: the width is concave in the height (P convex),
+  // so W(pos + 1) <= W(pos) is monotone in pos.
+  std::size_t first_widest() {
+    std::size_t lo = 0, hi = S.n_ - 2;
+    while (lo < hi) {
+      const std::size_t mid = (lo + hi) / 2;
+      if (le(mid + 1, mid)) hi = mid;
+      else lo = mid + 1;
+    }
+    return lo;
+  }
 };
 
 LowerRigidTranslateStructure::BaseLines LowerRigidTranslateStructure::base_lines(const ExactPoint2& w) const {
   if (sgn(w.x) == 0 && sgn(w.y) == 0) throw InputError(InputErrorCode::bad_finger, "base lines: zero direction");
   const std::size_t k = interval_of(w);
   Searcher X(*this, k, w);
-  // The chord width is concave in the height (P convex): W(pos + 1) <= W(pos) is monotone in pos.
-  std::size_t lo = 0, hi = n_ - 2;
-  while (lo < hi) {
-    const std::size_t mid = (lo + hi) / 2;
-    if (X.le(mid + 1, mid)) hi = mid;
-    else lo = mid + 1;
-  }
-  const std::size_t first = lo;
+  const std::size_t first = X.first_widest();
   std::size_t a = first, b = n_ - 1;  // last pos with W == Wmax
   while (a < b) {
     const std::size_t mid = (a + b + 1) / 2;
@@ -384,13 +388,7 @@ std::optional<RigidTranslate> LowerRigidTranslateStructure::query(const ExactPoi
   if (sgn(d2) == 0) throw InputError(InputErrorCode::bad_finger, "lower rigid translate: the base fingers coincide");
   const std::size_t k = interval_of(w);
   Searcher X(*this, k, w);
-  std::size_t lo = 0, hi = n_ - 2;
-  while (lo < hi) {
-    const std::size_t mid = (lo + hi) / 2;
-    if (X.le(mid + 1, mid)) hi = mid;
-    else lo = mid + 1;
-  }
-  const std::size_t top = lo;
+  const std::size_t top = X.first_widest();
   if (!X.ge(top, d2, X.d2d, X.d2e)) return std::nullopt;
   // The first position (in [1, top]) whose width reaches |w|^2 (W(0) = 0 < |w|^2).
   std::size_t x = 1, y = top;
