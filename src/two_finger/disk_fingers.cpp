@@ -8,6 +8,7 @@
 #include <limits>
 #include <utility>
 #include <cmath>
+#include <cstdio>
 #include <optional>
 #include <stdexcept>
 
@@ -16,6 +17,7 @@
 #include "cagekit/geometry/offset.hpp"
 #include "cagekit/geometry/predicates.hpp"
 #include "cagekit/three_finger/placement.hpp"
+#include "disk_rotation.hpp"
 #include "disk_snap.hpp"
 
 namespace cagekit::two_finger {
@@ -296,6 +298,10 @@ struct DiskFingerDecider::Impl {
   // certified inner polygon is unavailable (e.g. P ⊕ Q_in has holes). Shared by all levels.
   Side p_itself;
   std::optional<detail::GraspDistances> grasp_distances;  // snapping candidates, built on first use
+  // Rotational lift-off (try_rotation in decide): the decider at the widened radius r' > r that
+  // decides the rotated, rounded hand; it never rotates again (one rotation per line).
+  bool rotation_allowed = true;
+  std::unique_ptr<DiskFingerDecider> widened;
 
   const detail::GraspDistances& candidates() {
     if (!grasp_distances) grasp_distances = detail::GraspDistances::build(polygon, radius);
@@ -495,6 +501,79 @@ DiskDecision DiskFingerDecider::decide(const std::vector<Point2>& f, const DiskQ
                " direction), every finger keeping distance >= r from P (exact): P escapes";
     return true;
   };
+  // Rotational lift-off (docs/two-finger.md, "Lifting the hand off ∂P_r by a rotation"). A
+  // rotation of the hand about c by φ = 2 atan(t) whose every swept arc keeps distance >= r from P
+  // (detail::arc_clear, exact) is a collision-free motion of P_r: the rotated hand h' (exact
+  // rationals) lies in the start component. h' is rounded to doubles h'' with |h'_i − h''_i| <= ε
+  // (exact), and h'' is decided for the widened radius r' = r + δ >= r + ε (the disks of radius
+  // r' at h'' must be admissible, exact): an escape path g of P for disks r' at h'' keeps
+  // dist(h'_i, gP) >= dist(h''_i, gP) − ε >= r' − ε >= r, so it is an escape for disks r at h'
+  // too. Hence "not caging" at (h'', r') proves "not caging" for the original hand (only that
+  // side transfers). The centre is chosen in doubles (first-order separation of every contact,
+  // detail::rotation_centres) and t = ±2^-k, largest first; the widened decider translates and
+  // lifts as usual but never rotates again.
+  bool rotation_tried = false;
+  auto try_rotation = [&]() {
+    if (rotation_tried || !I.rotation_allowed) return false;
+    rotation_tried = true;
+    double maxabs = std::max(I.radius, I.polygon.max_abs_coordinate());
+    for (const Point2& p : f) maxabs = std::max({maxabs, std::fabs(p.x), std::fabs(p.y)});
+    const auto centres = detail::rotation_centres(I.polygon, I.radius, f, 1e-7 * maxabs);
+    int decides = 0;
+    for (const auto& [c, w] : centres) {
+      const ExactPoint2 C(c);
+      for (int k = 1; k <= 30 && decides < 4; ++k) {
+        const Exact t(mpz_class(w), mpz_class(1) << k);
+        bool clear = true;
+        for (const Point2& p : f) clear = clear && detail::arc_clear(I.polygon, I.r2, C, p, t);
+        if (!clear) continue;  // a smaller angle may pass
+        std::vector<ExactPoint2> h1;
+        double big = maxabs;
+        for (const Point2& p : f) {
+          h1.push_back(detail::rotate_about(C, p, t));
+          big = std::max({big, std::fabs(h1.back().x.get_d()), std::fabs(h1.back().y.get_d())});
+        }
+        // δ: 2^6 ulps of the largest coordinate, far above the rounding of h' (<= 1 ulp each)
+        const double rw = I.radius + std::ldexp(1.0, std::ilogb(big) - 46);
+        const Exact delta = Exact(rw) - Exact(I.radius);
+        if (delta <= 0) break;
+        const Exact rw2 = Exact(rw) * Exact(rw);
+        std::vector<Point2> h2;
+        bool ok = true;
+        for (const auto& p : h1) {
+          const Point2 q{p.x.get_d(), p.y.get_d()};
+          const Exact ex = Exact(q.x) - p.x, ey = Exact(q.y) - p.y;
+          ok = ok && ex * ex + ey * ey <= delta * delta && I.polygon.admits_disk(q, rw2);
+          h2.push_back(q);
+        }
+        // The largest clear angle gave too little clearance for r': smaller angles give less.
+        if (!ok) break;
+        if (!I.widened || Exact(I.widened->impl_->radius) != Exact(rw)) {
+          DiskFingerOptions o = I.options;
+          o.use_free_space_pockets = false;
+          I.widened = std::make_unique<DiskFingerDecider>(I.polygon, rw, o);
+          I.widened->impl_->rotation_allowed = false;
+        }
+        ++decides;
+        DiskDecision m;
+        try {
+          m = I.widened->decide(h2);
+        } catch (const InputError&) {
+          break;
+        }
+        if (m.verdict != DiskVerdict::not_caging) break;
+        d.verdict = DiskVerdict::not_caging;
+        d.sides = m.sides;
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "rotation about (%.17g, %.17g) by 2 atan(%s2^-%d)", c.x, c.y, w > 0 ? "" : "-", k);
+        d.method = std::string("theorem: ") + buf +
+                   " with every swept arc at distance >= r from P (exact), hand rounded to doubles and decided at r' = " +
+                   std::to_string(rw) + " > r + rounding: " + m.method;
+        return true;
+      }
+    }
+    return false;
+  };
   auto try_snap = [&](Level& L, const std::optional<QueryResult>& ri_plain, const std::optional<QueryResult>& ro_plain) {
     if (!I.options.snap || !ro_plain) return false;
     QueryOptions qx;
@@ -655,6 +734,8 @@ DiskDecision DiskFingerDecider::decide(const std::vector<Point2>& f, const DiskQ
   // Left undecided by every level: a straight escape of the whole hand (also at zero clearance,
   // where no level can decide: fingers sliding along sides of P at distance exactly r).
   if (try_straight()) return done();
+  // Then a rotation that lifts every contact off P (contact normals spanning the plane).
+  if (try_rotation()) return done();
   // No inner bound at any level because r is below the offset's rounding margin (r <= 4m with
   // m ~ max|P| 2^-50: the double vertices of P ⊕ Q_in cannot resolve D_r): only P itself is an
   // inner bound, and a line whose verdict depends on the disks' size (e.g. exactly at the
