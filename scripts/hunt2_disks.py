@@ -5,8 +5,12 @@ Placements: disks touching P exactly at a vertex (centre = vertex + R u, u a rat
 vector), touching an edge (edge point + R n for edges with a rational unit normal), those pushed
 out by R/4, and free points. Every query line must get a verdict (missing verdicts = exit 1 /
 error: are counted and printed); decided lines are compared with `check` (--budget CHECK).
-usage: hunt2_disks.py [SEED] [LINES_PER_SHAPE] [QUERY_BUDGET] [CHECK_BUDGET] [NFINGERS]"""
+usage: hunt2_disks.py [SEED] [LINES_PER_SHAPE] [QUERY_BUDGET] [CHECK_BUDGET] [NFINGERS]
+With HUNT2_BASELINE=BIN every batch is also queried with that (older) binary on the same lines:
+its missing verdicts, the lines only one of them answers, verdict changes between them (must be
+none) and both query times are printed (before/after side by side in one run)."""
 import random, sys
+import hunt2_lib
 from fractions import Fraction as F
 from hunt2_lib import *
 
@@ -57,6 +61,9 @@ def main():
     only = os.environ.get("HUNT2_SHAPES")
     rng = random.Random(seed)
     tot = dict(lines=0, missing=0, compared=0, disagree=0, caging=0)
+    base = os.environ.get("HUNT2_BASELINE")
+    if base:
+        tot.update(base_missing=0, newly=0, lost=0, changed=0, base_secs=0.0, secs=0.0)
     for name, v0 in SHAPES.items():
         if only and name not in only.split(","): continue
         v = [(8 * F(x), 8 * F(y)) for x, y in v0]
@@ -69,6 +76,21 @@ def main():
                 fs = [rng.choice(touch if rng.random() < 0.7 else cand)[1] for _ in range(nf)]
                 lines.append(line_of(fs))
             res, secs = run("query", poly, ["--radius", fmt(r), "--budget", qb], lines)
+            if base:
+                cur = hunt2_lib.BIN
+                hunt2_lib.BIN = base
+                bres, bsecs = run("query", poly, ["--radius", fmt(r), "--budget", qb], lines)
+                hunt2_lib.BIN = cur
+                bmiss = sum(1 for x in bres if x[1] not in ("caging", "not-caging"))
+                newly = [x for x, y in zip(res, bres) if x[1] in ("caging", "not-caging") and y[1] not in ("caging", "not-caging")]
+                lost = [x for x, y in zip(res, bres) if y[1] in ("caging", "not-caging") and x[1] not in ("caging", "not-caging")]
+                changed = [x for x, y in zip(res, bres) if x[1] in ("caging", "not-caging") and y[1] in ("caging", "not-caging") and x[1] != y[1]]
+                print(f"  baseline: {bmiss} without verdict, {bsecs:.1f} s; now {len(newly)} newly answered "
+                      f"({sum(1 for x in newly if x[1] == 'not-caging')} not-caging), {len(lost)} lost, {len(changed)} changed, {secs:.1f} s", flush=True)
+                for x in lost + changed:
+                    print(f"  [BASELINE-DIFF] echo '{x[0]}' | cagekit query {poly} --radius {fmt(r)}")
+                tot["base_missing"] += bmiss; tot["newly"] += len(newly); tot["lost"] += len(lost); tot["changed"] += len(changed)
+                tot["base_secs"] += bsecs; tot["secs"] += secs
             miss = [x for x in res if x[1] not in ("caging", "not-caging")]
             dec = [x for x in res if x[1] in ("caging", "not-caging")]
             chk, _ = run("check", poly, ["--radius", fmt(r), "--budget", cb], [x[0] for x in dec]) if dec else ([], 0)
@@ -83,7 +105,7 @@ def main():
             tot["lines"] += len(lines); tot["missing"] += len(miss); tot["compared"] += comp; tot["disagree"] += len(dis)
             tot["caging"] += sum(1 for d in dec if d[1] == "caging")
     print("TOTAL", tot)
-    return 1 if tot["disagree"] else 0
+    return 1 if tot["disagree"] or tot.get("changed") else 0
 
 if __name__ == "__main__":
     sys.exit(main())
