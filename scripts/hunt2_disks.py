@@ -87,6 +87,8 @@ def main():
                 changed = [x for x, y in zip(res, bres) if x[1] in ("caging", "not-caging") and y[1] in ("caging", "not-caging") and x[1] != y[1]]
                 print(f"  baseline: {bmiss} without verdict, {bsecs:.1f} s; now {len(newly)} newly answered "
                       f"({sum(1 for x in newly if x[1] == 'not-caging')} not-caging), {len(lost)} lost, {len(changed)} changed, {secs:.1f} s", flush=True)
+                for x in newly:
+                    print(f"  [new] echo '{x[0]}' | cagekit query {poly} --radius {fmt(r)}   -> {x[1]}")
                 for x in lost + changed:
                     print(f"  [BASELINE-DIFF] echo '{x[0]}' | cagekit query {poly} --radius {fmt(r)}")
                 tot["base_missing"] += bmiss; tot["newly"] += len(newly); tot["lost"] += len(lost); tot["changed"] += len(changed)

@@ -283,6 +283,57 @@ std::optional<std::size_t> straight_escape(const Polygon& P, double r, const Exa
   return std::nullopt;
 }
 
+// A rotated, rounded hand for the rotational lift-off (try_rotation in decide): centre c, sense
+// w, angle 2 atan(w 2^-k), widened radius rw, the rounded fingers.
+struct RotatedHand {
+  Point2 c;
+  int w = 1, k = 0;
+  double rw = 0;
+  std::vector<Point2> hand;
+};
+
+// Per candidate centre (detail::rotation_centres, best first): the largest angle t = ±2^-k,
+// k = 1..30, whose arcs are all clear (detail::arc_clear, exact), the rotated hand h' rounded to
+// doubles h'' with |h'_i − h''_i| <= rw − r and every disk of radius rw at h'' admissible
+// (exact). A centre whose largest clear angle gives too little clearance is dropped (smaller
+// angles give less).
+std::vector<RotatedHand> rotated_hands(const Polygon& P, double r, const Exact& r2, const std::vector<Point2>& f) {
+  std::vector<RotatedHand> out;
+  double maxabs = std::max(r, P.max_abs_coordinate());
+  for (const Point2& p : f) maxabs = std::max({maxabs, std::fabs(p.x), std::fabs(p.y)});
+  for (const auto& [c, w] : detail::rotation_centres(P, r, f, 1e-7 * maxabs)) {
+    const ExactPoint2 C(c);
+    for (int k = 1; k <= 30; ++k) {
+      const Exact t(mpz_class(w), mpz_class(1) << k);
+      bool clear = true;
+      for (const Point2& p : f) clear = clear && detail::arc_clear(P, r2, C, p, t);
+      if (!clear) continue;  // a smaller angle may pass
+      std::vector<ExactPoint2> h1;
+      double big = maxabs;
+      for (const Point2& p : f) {
+        h1.push_back(detail::rotate_about(C, p, t));
+        big = std::max({big, std::fabs(h1.back().x.get_d()), std::fabs(h1.back().y.get_d())});
+      }
+      // δ = rw − r: 2^6 ulps of the largest coordinate, far above the rounding of h' (an ulp)
+      const double rw = r + std::ldexp(1.0, std::ilogb(big) - 46);
+      const Exact delta = Exact(rw) - Exact(r);
+      if (delta <= 0) break;
+      const Exact rw2 = Exact(rw) * Exact(rw);
+      RotatedHand g{c, w, k, rw, {}};
+      bool ok = true;
+      for (const auto& p : h1) {
+        const Point2 q{p.x.get_d(), p.y.get_d()};
+        const Exact ex = Exact(q.x) - p.x, ey = Exact(q.y) - p.y;
+        ok = ok && ex * ex + ey * ey <= delta * delta && P.admits_disk(q, rw2);
+        g.hand.push_back(q);
+      }
+      if (ok) out.push_back(std::move(g));
+      break;
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 struct DiskFingerDecider::Impl {
@@ -300,8 +351,10 @@ struct DiskFingerDecider::Impl {
   std::optional<detail::GraspDistances> grasp_distances;  // snapping candidates, built on first use
   // Rotational lift-off (try_rotation in decide): the decider at the widened radius r' > r that
   // decides the rotated, rounded hand; it never rotates again (one rotation per line).
+  // widened[0] has the first level only (cheap, tried for every candidate rotation), widened[1]
+  // all levels (tried for the first candidate only when no coarse decision was found).
   bool rotation_allowed = true;
-  std::unique_ptr<DiskFingerDecider> widened;
+  std::unique_ptr<DiskFingerDecider> widened[2];
 
   const detail::GraspDistances& candidates() {
     if (!grasp_distances) grasp_distances = detail::GraspDistances::build(polygon, radius);
@@ -512,65 +565,39 @@ DiskDecision DiskFingerDecider::decide(const std::vector<Point2>& f, const DiskQ
   // side transfers). The centre is chosen in doubles (first-order separation of every contact,
   // detail::rotation_centres) and t = ±2^-k, largest first; the widened decider translates and
   // lifts as usual but never rotates again.
-  bool rotation_tried = false;
-  auto try_rotation = [&]() {
-    if (rotation_tried || !I.rotation_allowed) return false;
-    rotation_tried = true;
-    double maxabs = std::max(I.radius, I.polygon.max_abs_coordinate());
-    for (const Point2& p : f) maxabs = std::max({maxabs, std::fabs(p.x), std::fabs(p.y)});
-    const auto centres = detail::rotation_centres(I.polygon, I.radius, f, 1e-7 * maxabs);
-    int decides = 0;
-    for (const auto& [c, w] : centres) {
-      const ExactPoint2 C(c);
-      for (int k = 1; k <= 30 && decides < 4; ++k) {
-        const Exact t(mpz_class(w), mpz_class(1) << k);
-        bool clear = true;
-        for (const Point2& p : f) clear = clear && detail::arc_clear(I.polygon, I.r2, C, p, t);
-        if (!clear) continue;  // a smaller angle may pass
-        std::vector<ExactPoint2> h1;
-        double big = maxabs;
-        for (const Point2& p : f) {
-          h1.push_back(detail::rotate_about(C, p, t));
-          big = std::max({big, std::fabs(h1.back().x.get_d()), std::fabs(h1.back().y.get_d())});
-        }
-        // δ: 2^6 ulps of the largest coordinate, far above the rounding of h' (<= 1 ulp each)
-        const double rw = I.radius + std::ldexp(1.0, std::ilogb(big) - 46);
-        const Exact delta = Exact(rw) - Exact(I.radius);
-        if (delta <= 0) break;
-        const Exact rw2 = Exact(rw) * Exact(rw);
-        std::vector<Point2> h2;
-        bool ok = true;
-        for (const auto& p : h1) {
-          const Point2 q{p.x.get_d(), p.y.get_d()};
-          const Exact ex = Exact(q.x) - p.x, ey = Exact(q.y) - p.y;
-          ok = ok && ex * ex + ey * ey <= delta * delta && I.polygon.admits_disk(q, rw2);
-          h2.push_back(q);
-        }
-        // The largest clear angle gave too little clearance for r': smaller angles give less.
-        if (!ok) break;
-        if (!I.widened || Exact(I.widened->impl_->radius) != Exact(rw)) {
-          DiskFingerOptions o = I.options;
-          o.use_free_space_pockets = false;
-          I.widened = std::make_unique<DiskFingerDecider>(I.polygon, rw, o);
-          I.widened->impl_->rotation_allowed = false;
-        }
-        ++decides;
-        DiskDecision m;
-        try {
-          m = I.widened->decide(h2);
-        } catch (const InputError&) {
-          break;
-        }
-        if (m.verdict != DiskVerdict::not_caging) break;
-        d.verdict = DiskVerdict::not_caging;
-        d.sides = m.sides;
-        char buf[160];
-        std::snprintf(buf, sizeof buf, "rotation about (%.17g, %.17g) by 2 atan(%s2^-%d)", c.x, c.y, w > 0 ? "" : "-", k);
-        d.method = std::string("theorem: ") + buf +
-                   " with every swept arc at distance >= r from P (exact), hand rounded to doubles and decided at r' = " +
-                   std::to_string(rw) + " > r + rounding: " + m.method;
-        return true;
+  // pass 0: the coarse widened decider (first level only) on up to 4 rotations, cheap, tried
+  // before refining; pass 1: the full widened decider on the best rotation, after every level.
+  std::optional<std::vector<RotatedHand>> rotations;
+  bool pass_tried[2] = {false, false};
+  auto try_rotation = [&](int pass) {
+    if (pass_tried[pass] || !I.rotation_allowed) return false;
+    pass_tried[pass] = true;
+    if (!rotations) rotations = rotated_hands(I.polygon, I.radius, I.r2, f);
+    for (std::size_t i = 0; i < rotations->size() && i < (pass == 0 ? 4u : 1u); ++i) {
+      const RotatedHand& g = (*rotations)[i];
+      auto& W = I.widened[pass];
+      if (!W || Exact(W->impl_->radius) != Exact(g.rw)) {
+        DiskFingerOptions o = I.options;
+        o.use_free_space_pockets = false;
+        if (pass == 0) o.sides.resize(1);
+        W = std::make_unique<DiskFingerDecider>(I.polygon, g.rw, o);
+        W->impl_->rotation_allowed = false;
       }
+      DiskDecision m;
+      try {
+        m = W->decide(g.hand);
+      } catch (const InputError&) {
+        continue;
+      }
+      if (m.verdict != DiskVerdict::not_caging) continue;
+      d.verdict = DiskVerdict::not_caging;
+      d.sides = m.sides;
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "rotation about (%.17g, %.17g) by 2 atan(%s2^-%d)", g.c.x, g.c.y, g.w > 0 ? "" : "-", g.k);
+      d.method = std::string("theorem: ") + buf +
+                 " with every swept arc at distance >= r from P (exact), hand rounded to doubles and decided at r' = " +
+                 std::to_string(g.rw) + " > r + rounding: " + m.method;
+      return true;
     }
     return false;
   };
@@ -718,6 +745,7 @@ DiskDecision DiskFingerDecider::decide(const std::vector<Point2>& f, const DiskQ
         // level costs point-finger structures: try the straight escape before refining (the
         // order only affects cost and the method reported, every verdict being proven).
         if (!dout && L.outer.polygon && !L.outer.admits(f) && try_straight()) return done();
+        if (!dout && L.outer.polygon && !L.outer.admits(f) && try_rotation(0)) return done();
         why = tag + ": " + (!di ? "inner bound unavailable (" + inner.failure + ")"
                             : !L.outer.polygon ? "outer bound unavailable (" + L.outer.failure + ")"
                             : !L.outer.admits(f) ? "a finger lies inside the outer bound"
@@ -735,7 +763,7 @@ DiskDecision DiskFingerDecider::decide(const std::vector<Point2>& f, const DiskQ
   // where no level can decide: fingers sliding along sides of P at distance exactly r).
   if (try_straight()) return done();
   // Then a rotation that lifts every contact off P (contact normals spanning the plane).
-  if (try_rotation()) return done();
+  if (try_rotation(0) || try_rotation(1)) return done();
   // No inner bound at any level because r is below the offset's rounding margin (r <= 4m with
   // m ~ max|P| 2^-50: the double vertices of P ⊕ Q_in cannot resolve D_r): only P itself is an
   // inner bound, and a line whose verdict depends on the disks' size (e.g. exactly at the
