@@ -334,6 +334,78 @@ std::vector<RotatedHand> rotated_hands(const Polygon& P, double r, const Exact& 
   return out;
 }
 
+// Composite escape for pinched channels (a slot exactly 2r wide: no outer bound and no
+// certifier cell sees through it): [a translation of the hand] + [a quarter turn about a
+// centre] + [the straight escape to infinity]. Each step is a collision-free motion of P_r,
+// checked exactly: the translation's swept segments (squared distance >= r² from every edge),
+// the quarter turn's swept arcs (detail::arc_clear with t = ±1, φ = ±90 degrees), and the
+// straight escape's rays (ray_clear). A quarter turn about a double centre maps doubles to
+// doubles (c + J(f − c)): each rotated coordinate is checked to be exact, so no rounding is
+// involved. Translations: none, or λ·(side i of P) with λ|side| ≈ r·2^j, j = 0..4, both senses
+// (λ dyadic, every moved coordinate checked to be the exact sum). Centres: each finger, the
+// midpoints of the finger pairs, the centroid. Only for small polygons (n <= 64: the search is
+// O(n) translations × O(1) centres × an O(n²) straight escape).
+std::optional<std::string> quarter_turn_escape(const Polygon& P, double r, const Exact& r2, const std::vector<Point2>& f) {
+  if (P.size() > 64) return std::nullopt;
+  std::vector<std::pair<double, double>> moves = {{0.0, 0.0}};
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    const Point2 &a = P.edge_source(i), &b = P.edge_target(i);
+    const double ex = b.x - a.x, ey = b.y - a.y, len = std::hypot(ex, ey);
+    for (int j = 0; j <= 4; ++j) {
+      int e = 0;
+      std::frexp(r * std::ldexp(1.0, j) / len, &e);
+      const double lambda = std::ldexp(1.0, e);  // a power of two near r 2^j / |side|
+      for (int s : {1, -1}) moves.emplace_back(s * lambda * ex, s * lambda * ey);
+    }
+  }
+  auto exact_sum = [](double x, double y, double s) { return Exact(s) == Exact(x) + Exact(y); };
+  for (const auto& [vx, vy] : moves) {
+    std::vector<Point2> f1;
+    bool ok = true;
+    for (const Point2& q : f) {
+      const Point2 m{q.x + vx, q.y + vy};
+      ok = ok && exact_sum(q.x, vx, m.x) && exact_sum(q.y, vy, m.y);
+      for (std::size_t i = 0; ok && i < P.size(); ++i)
+        if (!(vx == 0 && vy == 0) && squared_distance_segment_segment(q, m, P.edge_source(i), P.edge_target(i)) < r2) ok = false;
+      if (!ok) break;
+      f1.push_back(m);
+    }
+    if (!ok) continue;
+    std::vector<Point2> centres = f1;
+    double gx = 0, gy = 0;
+    for (std::size_t i = 0; i < f1.size(); ++i) {
+      gx += f1[i].x / f1.size(), gy += f1[i].y / f1.size();
+      for (std::size_t j = i + 1; j < f1.size(); ++j) centres.push_back({(f1[i].x + f1[j].x) / 2, (f1[i].y + f1[j].y) / 2});
+    }
+    if (f1.size() > 2) centres.push_back({gx, gy});
+    for (const Point2& c : centres)
+      for (int w : {1, -1}) {
+        std::vector<Point2> f2;
+        bool good = true;
+        for (const Point2& q : f1) {
+          // c + w J(q − c), J(x, y) = (−y, x); exact in doubles or skipped
+          const Exact X = Exact(c.x) - w * (Exact(q.y) - Exact(c.y)), Y = Exact(c.y) + w * (Exact(q.x) - Exact(c.x));
+          const Point2 m{X.get_d(), Y.get_d()};
+          good = good && Exact(m.x) == X && Exact(m.y) == Y && detail::arc_clear(P, r2, ExactPoint2(c), q, Exact(w));
+          if (!good) break;
+          f2.push_back(m);
+        }
+        if (!good) continue;
+        int sense = 0;
+        if (const auto side = straight_escape(P, r, r2, f2, &sense)) {
+          char buf[512];
+          std::snprintf(buf, sizeof buf,
+                        "theorem: the hand translated by (%.17g, %.17g), turned by %s90 degrees about (%.17g, %.17g) "
+                        "and then translated to infinity in the direction %s side %zu of P, every finger keeping "
+                        "distance >= r from P (exact swept segments, arcs and rays): P escapes",
+                        vx + 0.0, vy + 0.0, w > 0 ? "+" : "-", c.x, c.y, sense > 0 ? "of" : "against", *side);
+          return std::string(buf);
+        }
+      }
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 struct DiskFingerDecider::Impl {
@@ -764,6 +836,15 @@ DiskDecision DiskFingerDecider::decide(const std::vector<Point2>& f, const DiskQ
   if (try_straight()) return done();
   // Then a rotation that lifts every contact off P (contact normals spanning the plane).
   if (try_rotation(0) || try_rotation(1)) return done();
+  // Then a quarter turn in a pinched channel (exact, no rounding).
+  if (I.rotation_allowed) {
+    if (auto how = quarter_turn_escape(I.polygon, I.radius, I.r2, f)) {
+      d.verdict = DiskVerdict::not_caging;
+      d.sides = 0;
+      d.method = *how;
+      return done();
+    }
+  }
   // No inner bound at any level because r is below the offset's rounding margin (r <= 4m with
   // m ~ max|P| 2^-50: the double vertices of P ⊕ Q_in cannot resolve D_r): only P itself is an
   // inner bound, and a line whose verdict depends on the disks' size (e.g. exactly at the

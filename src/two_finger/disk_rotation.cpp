@@ -14,7 +14,9 @@
 //  - the same edge's end slabs: (1 + τ²)(u − x)·e and (1 + τ²)(x − w)·e (rational quadratics).
 // dist(x, [u, w]) >= r holds when |x − u| >= r, |x − w| >= r and either s·cross(e, x − u) >= r|e|
 // (the finger is at distance >= r from the edge's line on side s) or (x − u)·e <= 0 or
-// (x − w)·e >= 0 (the nearest point of the edge is an end, already at distance >= r). A
+// (x − w)·e >= 0 (the nearest point of the edge is an end, already at distance >= r); the three
+// are tried on the whole swept range, else on its halves (recursively, depth 10), each piece
+// certified by one of them (the side s taken at the piece's start). A
 // quadratic g is >= 0 on [lo, hi] iff g(lo) >= 0, g(hi) >= 0 and, when A > 0 and the vertex
 // −B/(2A) lies in (lo, hi), 4AC − B² >= 0. Signs of α + βκ are exact (compare α² with β²κ²).
 // A finger at distance >= r from every edge throughout, starting outside P, never crosses ∂P,
@@ -90,23 +92,25 @@ bool arc_clear(const Polygon& P, const Exact& r2, const ExactPoint2& c, const Po
     const ExactPoint2 u(P.edge_source(i)), w(P.edge_target(i));
     const ExactPoint2 e = sub(w, u), b = sub(c, u), bw = sub(c, w);
     const Exact K = r2 * dot(e, e);
-    const Exact ceb = cross(e, b), cea = cross(e, a), ea = dot(e, a);
-    bool ok = false;
-    const int s0 = sign_of(cross(e, sub(F, u)));
-    if (s0 != 0) {
-      const Exact s(s0);
-      ok = nonneg_on({s * (ceb - cea), Exact(-1)}, {2 * s * ea, zero}, {s * (ceb + cea), Exact(-1)}, lo, hi, K);
-    }
-    if (!ok) {
-      // (u − x)·e >= 0 throughout: (1 + τ²)(u − x)·e = −(b·e − a·e) τ² − 2 cross(a, e) τ − (b·e + a·e)
-      const Exact be = dot(b, e), cae = cross(a, e);
-      ok = nonneg_on({-(be - ea), zero}, {-2 * cae, zero}, {-(be + ea), zero}, lo, hi, zero);
-      if (!ok) {
-        const Exact bwe = dot(bw, e);
-        ok = nonneg_on({bwe - ea, zero}, {2 * cae, zero}, {bwe + ea, zero}, lo, hi, zero);
+    const Exact ceb = cross(e, b), cea = cross(e, a), ea = dot(e, a), be = dot(b, e), bwe = dot(bw, e), cae = cross(a, e);
+    // One of the three sufficient conditions on [l, h] (side s from the sign of the line
+    // distance at l); otherwise split in halves, down to 2^-10 of the swept parameter range
+    // (each piece certified by one condition; this completes the test for arcs that enter an
+    // edge's strip from beyond its end, e.g. a quarter turn around a corner of P).
+    auto piece = [&](auto&& self, const Exact& l, const Exact& h, int depth) -> bool {
+      const Exact hl = (ceb - cea) * l * l + 2 * ea * l + (ceb + cea);  // (1 + l²) cross(e, x(l) − u)
+      if (const int s0 = sign_of(hl); s0 != 0) {
+        const Exact s(s0);
+        if (nonneg_on({s * (ceb - cea), Exact(-1)}, {2 * s * ea, zero}, {s * (ceb + cea), Exact(-1)}, l, h, K)) return true;
       }
-    }
-    if (!ok) return false;
+      // (u − x)·e >= 0 throughout: (1 + τ²)(u − x)·e = −(b·e − a·e) τ² − 2 cross(a, e) τ − (b·e + a·e)
+      if (nonneg_on({-(be - ea), zero}, {-2 * cae, zero}, {-(be + ea), zero}, l, h, zero)) return true;
+      if (nonneg_on({bwe - ea, zero}, {2 * cae, zero}, {bwe + ea, zero}, l, h, zero)) return true;
+      if (depth == 0) return false;
+      const Exact m = (l + h) / 2;
+      return self(self, l, m, depth - 1) && self(self, m, h, depth - 1);
+    };
+    if (!piece(piece, lo, hi, 10)) return false;
   }
   return true;
 }

@@ -23,8 +23,9 @@ ExactPoint2 rotate_about(const ExactPoint2& c, const Point2& f, const Exact& t);
 
 /// Exact: does the whole arc of f about c through the angle 2·atan(t) (|t| <= 1) keep distance
 /// >= r (r² = r2) from every edge of P? f must be admissible (outside int P at distance >= r):
-/// the arc then never enters P either. Sound, not complete (it may reject a clear arc that enters
-/// an edge's strip from beyond its end; a smaller t then passes).
+/// the arc then never enters P either. Sound, not complete: per edge the swept range is split
+/// into halves (down to 2^-10 of it) until each piece satisfies one sufficient condition, so an
+/// arc that grazes an edge's strip boundary may still be rejected (a smaller t then passes).
 bool arc_clear(const Polygon& P, const Exact& r2, const ExactPoint2& c, const Point2& f, const Exact& t);
 
 /// Candidate rotation centres (doubles, a heuristic only: arc_clear decides) with the sense

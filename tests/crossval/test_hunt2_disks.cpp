@@ -122,26 +122,22 @@ TEST(Hunt2Disks, FlaskMouthAtTheCriticalRadius) {
   }
 }
 
-// BUG (valid line without a verdict, not fixed): a disk exactly in the flask's mouth (touching
-// both walls, R = 1/2) and a second disk touching the bottom from below:
+// FIXED (valid lines without a verdict): a disk exactly in the flask's mouth (touching both
+// walls, R = 1/2) and a second disk touching the bottom from below:
 //   echo '6 9.5 6 -0.5' | cagekit query examples/flask.json --radius 0.5
-// expected: not-caging. P moves up (a enters the cavity, b drops away), rotates about a's centre
-// until b is beside P (from the cavity's centre every point at distance 10 is outside P with
-// clearance >= 2.19), moves so that a is back in the mouth column x = 6 (b then 10 to the side,
-// clear of P) and slides down with a passing the mouth touching both walls.
-// actual: "error: internal: disk-finger arrangement #1 could not be decided by the certifying
-// search (time limit; sandwich: sandwich k=512: a finger lies inside the outer bound ...)", exit 1,
-// at every --budget: the escape needs a rotation, the passage has zero width (no certifier cell is
-// surely free there), no translation lifts the hand off (a's contacts are opposed, b blocks P
-// moving down), and every outer bound P ⊕ Q_out closes the mouth. The same at R = 1/2 - 2^-20
-// (width 2^-19: the certifier's cells and the sandwich gaps are coarser). Needs an exact
-// rotational escape (arcs against ∂P ⊕ D_R), docs/testing.md finding 5. The same class, same
-// error at both radii:
-//   echo '3 5 9 5' | cagekit query examples/flask.json --radius 0.5        (both disks in the cavity:
-//     rotate the hand about a until b is below it, then the hand leaves straight up through the mouth)
-//   echo '6 5 6 20 6 -5' | cagekit query examples/flask.json --radius 0.5  (a in the cavity, b above,
-//     c below: rotate P about a by 90 degrees, then a leaves through the mouth)
-TEST(Hunt2Disks, DISABLED_DisksThatLeaveTheFlaskThroughItsMouthAfterARotationAreAnswered) {
+// expected not-caging: P moves up (a enters the cavity, b drops away), rotates about a's centre
+// until b is beside P, and a leaves through the mouth touching both walls. It was "error:
+// internal: disk-finger arrangement #1 could not be decided by the certifying search (time limit;
+// sandwich: sandwich k=512: a finger lies inside the outer bound ...)", exit 1, at every --budget:
+// the passage has zero width (no certifier cell is surely free there), no translation lifts the
+// hand off, and every outer bound P ⊕ Q_out closes the mouth. The same at R = 1/2 - 2^-20, and
+//   echo '3 5 9 5' | ... --radius 0.5          (both disks in the cavity)
+//   echo '6 5 6 20 6 -5' | ... --radius 0.5    (a in the cavity, b above, c below).
+// Now decided by the exact quarter-turn escape (src/two_finger/disk_fingers.cpp,
+// quarter_turn_escape: a translation, a quarter turn about a finger or a midpoint, then the
+// straight escape; swept segments, arcs and rays checked exactly), e.g. for the first line
+// translate by (0, -2.5), turn by +90 degrees about (6, 7), then up through the mouth.
+TEST(Hunt2Disks, DisksThatLeaveTheFlaskThroughItsMouthAfterARotationAreAnswered) {
   const std::string file = write_json(hunt_shape("flask").v, "flask");
   for (const char* r : {"0.5", "0.49999904632568359375"}) {
     const auto q = run_lines("query", file, {"--radius", r, "--budget", "10"}, {"6 9.5 6 -0.5", "3 5 9 5", "6 5 6 20 6 -5"});

@@ -208,3 +208,84 @@ TEST(DiskRotationLiftOff, TouchingHandsWhoseContactsSpanThePlaneAreDecidedByARot
   std::printf("[disk-rotation] %zu of %zu hunt lines decided not-caging by a rotation, %zu also by the search (0.5 s)\n",
               rotated, lines.size(), search_decided);
 }
+
+// Quarter-turn escapes (pinched channels; disk_fingers.cpp, quarter_turn_escape): the flask's
+// mouth is exactly 2R wide, so no outer bound and no certifier cell sees through it. Each such
+// verdict names its motion; the translation, the quarter-turn arcs and the final rays are
+// re-verified by dense sampling in doubles (a second opinion; the proof is exact).
+TEST(DiskRotationLiftOff, QuarterTurnEscapesThroughAnExactlyPinchedMouthAreSampledClear) {
+  const Polygon flask = poly({{0, 0}, {12, 0}, {12, 10}, {6.5, 10}, {6.5, 9}, {11, 9}, {11, 1}, {1, 1}, {1, 9}, {5.5, 9}, {5.5, 10}, {0, 10}});
+  const Polygon cup = poly({{0, 0}, {10, 0}, {10, 8}, {8, 8}, {8, 2}, {2, 2}, {2, 8}, {0, 8}});
+  struct Case {
+    const Polygon* P;
+    double r;
+    std::vector<Point2> f;
+  };
+  std::vector<Case> cases;
+  for (double r : {0.5, 0.49999904632568359375}) {
+    cases.push_back({&flask, r, {{6, 9.5}, {6, -0.5}}});  // a in the mouth, b under the bottom
+    cases.push_back({&flask, r, {{3, 5}, {9, 5}}});       // both in the cavity
+    cases.push_back({&flask, r, {{6, 5}, {6, 20}, {6, -5}}});
+  }
+  // random three-finger hands on the cup (as in DiskFingerSandwich.StraightEscapeVerdictsHaveClearRays)
+  std::mt19937_64 rng(test::test_seed(7));
+  std::uniform_real_distribution<double> U(-3, 13);
+  const Exact q2 = Exact(0.25);
+  for (int it = 0; it < 300; ++it) {
+    std::vector<Point2> f;
+    while (f.size() < 3) {
+      const Point2 p{std::ldexp(std::round(std::ldexp(U(rng), 3)), -3), std::ldexp(std::round(std::ldexp(U(rng), 3)), -3)};
+      if (cup.admits_disk(p, q2)) f.push_back(p);
+    }
+    cases.push_back({&cup, 0.5, f});
+  }
+  two_finger::DiskFingerOptions o;
+  o.snap = false;
+  std::map<std::pair<const Polygon*, double>, std::unique_ptr<two_finger::DiskFingerDecider>> deciders;
+  std::size_t turned = 0, flask_turned = 0;
+  for (const Case& c : cases) {
+    auto& dec = deciders[{c.P, c.r}];
+    if (!dec) {
+      if (c.P == &cup) o.sides = {3};  // coarse, so that many lines reach the escapes
+      else o.sides = two_finger::DiskFingerOptions{}.sides;
+      dec = std::make_unique<two_finger::DiskFingerDecider>(*c.P, c.r, o);
+    }
+    const auto d = dec->decide(c.f);
+    if (c.P == &flask) {
+      EXPECT_EQ(d.verdict, two_finger::DiskVerdict::not_caging) << d.method;
+    }
+    double vx, vy, cx, cy;
+    char sign, dirword[16];
+    std::size_t side;
+    const auto at = d.method.find("the hand translated by (");
+    if (at == std::string::npos || d.method.find("turned by") == std::string::npos) continue;
+    ASSERT_EQ(std::sscanf(d.method.c_str() + at,
+                          "the hand translated by (%lf, %lf), turned by %c90 degrees about (%lf, %lf) and then translated "
+                          "to infinity in the direction %15s side %zu",
+                          &vx, &vy, &sign, &cx, &cy, dirword, &side),
+              7)
+        << d.method;
+    EXPECT_EQ(d.verdict, two_finger::DiskVerdict::not_caging);
+    ++turned;
+    flask_turned += c.P == &flask;
+    const Polygon& P = *c.P;
+    const double w = sign == '+' ? 1 : -1, s = std::string(dirword) == "of" ? 1 : -1;
+    const Point2 a = P.edge_source(side), b = P.edge_target(side);
+    const double dx = s * (b.x - a.x), dy = s * (b.y - a.y), dn = std::hypot(dx, dy);
+    auto clear = [&](const Point2& m) {
+      return std::sqrt(P.squared_distance_to_boundary(m).get_d()) >= c.r - 1e-9 && P.locate(m) > 0;
+    };
+    for (const Point2& q : c.f) {
+      for (int j = 0; j <= 512; ++j) ASSERT_TRUE(clear({q.x + vx * j / 512, q.y + vy * j / 512})) << d.method;
+      const Point2 q1{q.x + vx, q.y + vy};
+      for (int j = 0; j <= 1024; ++j) {
+        const double ph = w * (M_PI / 2) * j / 1024, ax = q1.x - cx, ay = q1.y - cy;
+        ASSERT_TRUE(clear({cx + std::cos(ph) * ax - std::sin(ph) * ay, cy + std::sin(ph) * ax + std::cos(ph) * ay})) << d.method;
+      }
+      const Point2 q2p{cx - w * (q1.y - cy), cy + w * (q1.x - cx)};
+      for (double t = 0; t < 40; t += 1.0 / 64) ASSERT_TRUE(clear({q2p.x + t * dx / dn, q2p.y + t * dy / dn})) << d.method;
+    }
+  }
+  std::printf("[disk-rotation] %zu quarter-turn escapes (%zu of the 6 flask lines), all sampled clear\n", turned, flask_turned);
+  EXPECT_EQ(flask_turned, 6u);
+}
