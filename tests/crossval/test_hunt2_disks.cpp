@@ -97,6 +97,43 @@ TEST(Hunt2Disks, TouchingThreeDiskHandsAreLiftedOffThroughANarrowCone) {
               3 * lines.size());
 }
 
+// FIXED (valid lines without a verdict; session-7, docs/testing.md finding 5): three disks
+// touching P whose contact normals positively span the plane, so that no translation lifts the
+// hand off: `scripts/hunt2_disks.py 3 10 5 1 3` left 21 of 180 lines with exit 1, e.g.
+//   echo '-3.453125 42.58984375 -3.453125 -2.58984375 52.31640625 30.0' | cagekit query U8.json --radius 4.31640625
+// Now decided not-caging through a rotation about a centre where every contact separates
+// (src/two_finger/disk_rotation.cpp: exact swept arcs, the rotated hand rounded and decided at a
+// slightly larger radius). Every map of a line must give the same verdict, check never caging.
+TEST(Hunt2Disks, TouchingHandsWhoseContactNormalsSpanThePlaneAreRotatedOff) {
+  const double r1 = 1105.0 / 2048, r2 = 1105.0 / 256;
+  const std::vector<Line> lines = {
+      {times8("U"), "U", r2, "-3.453125 42.58984375 -3.453125 -2.58984375 52.31640625 30.0"},
+      {times8("hourglass"), "hourglass", r1, "-0.53955078125 12.0 48.431640625 24.32373046875 48.498046875 -0.20751953125"},
+      {times8("plus"), "plus", r1, "16.498046875 -0.20751953125 7.67626953125 24.431640625 -0.53955078125 16.0"},
+      {kRhomb8, "rhomb", r2, "-3.453125 -2.58984375 68.31640625 0.0 34.03125 27.80859375"},
+  };
+  for (const auto& l : lines) {
+    const auto f = parse_line(l.line);
+    std::vector<std::pair<std::vector<Point2>, std::vector<Point2>>> scenes = {{l.shape, f}, {l.shape, f}, {l.shape, f}};
+    for (auto& p : scenes[1].first) p = {-p.y, p.x};
+    for (auto& p : scenes[1].second) p = {-p.y, p.x};
+    for (auto& p : scenes[2].first) p = {-p.x, p.y};
+    for (auto& p : scenes[2].second) p = {-p.x, p.y};
+    for (std::size_t k = 0; k < scenes.size(); ++k) {
+      const std::string file = write_json(scenes[k].first, l.name);
+      const std::string text = line_of(scenes[k].second);
+      const auto q = run_lines("query", file, {"--radius", fmt(l.r), "--budget", "2"}, {text});
+      ASSERT_EQ(q.out.size(), 1u) << "echo '" << text << "' | cagekit query " << file << " --radius " << fmt(l.r) << ": " << q.err;
+      EXPECT_EQ(q.out[0], "not-caging") << "echo '" << text << "' | cagekit query " << file << " --radius " << fmt(l.r);
+      if (k == 0) {
+        const auto c = run_lines("check", file, {"--radius", fmt(l.r), "--budget", "0.5"}, {text});
+        ASSERT_EQ(c.out.size(), 1u) << c.err;
+        EXPECT_NE(c.out[0], "caging") << "echo '" << text << "' | cagekit check " << file << " --radius " << fmt(l.r);
+      }
+    }
+  }
+}
+
 // Two disks at the radius where the flask's mouth (width 1) closes: at R = 1/2 exactly a disk in
 // the cavity still slides out touching both walls (the free space is closed), at R = 1/2 + 2^-20
 // it is in a bounded pocket of F_R and cages alone, at R = 1/2 - 2^-20 it leaves with room.
