@@ -359,6 +359,23 @@ std::optional<std::string> quarter_turn_escape(const Polygon& P, double r, const
     }
   }
   auto exact_sum = [](double x, double y, double s) { return Exact(s) == Exact(x) + Exact(y); };
+  // Double filter of a quarter-turn arc (64 samples, slack far above rounding): only to skip
+  // hopeless arcs cheaply; an arc it keeps is certified exactly by detail::arc_clear.
+  const double slack = 1e-9 * std::max(r, P.max_abs_coordinate());
+  auto arc_plausible = [&](const Point2& c, const Point2& q, int w) {
+    const double ax = q.x - c.x, ay = q.y - c.y;
+    for (int j = 1; j <= 64; ++j) {
+      const double ph = w * (M_PI / 2) * j / 64, x = c.x + std::cos(ph) * ax - std::sin(ph) * ay,
+                   y = c.y + std::sin(ph) * ax + std::cos(ph) * ay;
+      for (std::size_t i = 0; i < P.size(); ++i) {
+        const Point2 &u = P.edge_source(i), &v = P.edge_target(i);
+        const double ex = v.x - u.x, ey = v.y - u.y, l2 = ex * ex + ey * ey;
+        const double t = l2 > 0 ? std::clamp(((x - u.x) * ex + (y - u.y) * ey) / l2, 0.0, 1.0) : 0.0;
+        if (std::hypot(x - u.x - t * ex, y - u.y - t * ey) < r - slack) return false;
+      }
+    }
+    return true;
+  };
   for (const auto& [vx, vy] : moves) {
     std::vector<Point2> f1;
     bool ok = true;
@@ -386,7 +403,8 @@ std::optional<std::string> quarter_turn_escape(const Polygon& P, double r, const
           // c + w J(q − c), J(x, y) = (−y, x); exact in doubles or skipped
           const Exact X = Exact(c.x) - w * (Exact(q.y) - Exact(c.y)), Y = Exact(c.y) + w * (Exact(q.x) - Exact(c.x));
           const Point2 m{X.get_d(), Y.get_d()};
-          good = good && Exact(m.x) == X && Exact(m.y) == Y && detail::arc_clear(P, r2, ExactPoint2(c), q, Exact(w));
+          good = good && Exact(m.x) == X && Exact(m.y) == Y && arc_plausible(c, q, w) &&
+                 detail::arc_clear(P, r2, ExactPoint2(c), q, Exact(w));
           if (!good) break;
           f2.push_back(m);
         }
