@@ -682,11 +682,12 @@ DiskDecision DiskFingerDecider::decide(const std::vector<Point2>& f, const DiskQ
       if (m.verdict != DiskVerdict::not_caging) continue;
       d.verdict = DiskVerdict::not_caging;
       d.sides = m.sides;
-      char buf[160];
-      std::snprintf(buf, sizeof buf, "rotation about (%.17g, %.17g) by 2 atan(%s2^-%d)", g.c.x, g.c.y, g.w > 0 ? "" : "-", g.k);
-      d.method = std::string("theorem: ") + buf +
-                 " with every swept arc at distance >= r from P (exact), hand rounded to doubles and decided at r' = " +
-                 std::to_string(g.rw) + " > r + rounding: " + m.method;
+      char buf[256];
+      std::snprintf(buf, sizeof buf,
+                    "rotation about (%.17g, %.17g) by 2 atan(%s2^-%d) with every swept arc at distance >= r from P "
+                    "(exact), hand rounded to doubles and decided at r' = %.17g > r + rounding: ",
+                    g.c.x, g.c.y, g.w > 0 ? "" : "-", g.k, g.rw);
+      d.method = std::string("theorem: ") + buf + m.method;
       return true;
     }
     return false;

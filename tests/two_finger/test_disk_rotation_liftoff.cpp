@@ -131,8 +131,8 @@ TEST(DiskRotationLiftOff, ArcCertificateAgreesWithDenseExactSampling) {
   EXPECT_GE(rejected, 5u);
 }
 
-// Session-6 hunt, seed 3 (scripts/hunt2_disks.py 3 10 5 1 3): exit 1 before, every contact
-// blocked for translations. Shapes of the script scaled by 8.
+// Session-6 hunt, seed 3 (scripts/hunt2_disks.py 3 10 5 1 3; two-disk lines from other seeds):
+// exit 1 before, every contact blocked for translations. Shapes of the script scaled by 8.
 TEST(DiskRotationLiftOff, TouchingHandsWhoseContactsSpanThePlaneAreDecidedByARotation) {
   struct Line {
     const char* shape;
@@ -160,6 +160,11 @@ TEST(DiskRotationLiftOff, TouchingHandsWhoseContactsSpanThePlaneAreDecidedByARot
       {"rhomb", r1, {{-0.53955078125, 0.0}, {64.498046875, 0.20751953125}, {-0.431640625, -0.32373046875}}},
       {"rhomb", r2, {{67.453125, -2.58984375}, {29.41015625, 27.453125}, {30.33984375, -27.984375}}},
       {"octagon", r1, {{7.67626953125, -0.431640625}, {24.47607421875, 16.25390625}, {-0.498046875, 16.20751953125}}},
+      // two disks (scripts/hunt2_disks.py SEED 10 2 1 2, seeds 1, 4, 5): no lifting translation either
+      {"plus", r1, {{16.53955078125, 4.0}, {7.46044921875, 24.0}}},
+      {"C", r1, {{39.46044921875, 32.0}, {16.53955078125, 40.0}}},
+      {"C", r2, {{24.0, 12.31640625}, {48.0, -4.31640625}}},
+      {"plus", r1, {{24.25390625, 7.52392578125}, {7.74609375, 24.47607421875}}},
   };
   certify::SearchOptions so;
   so.time_limit_seconds = 0.5;
