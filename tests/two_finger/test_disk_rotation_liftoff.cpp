@@ -168,7 +168,7 @@ TEST(DiskRotationLiftOff, TouchingHandsWhoseContactsSpanThePlaneAreDecidedByARot
   };
   certify::SearchOptions so;
   so.time_limit_seconds = 0.5;
-  std::size_t rotated = 0, search_decided = 0;
+  std::size_t rotated = 0, search_decided = 0, turned_decided = 0;
   std::map<std::pair<std::string, double>, std::unique_ptr<two_finger::DiskFingerDecider>> deciders;
   for (const Line& l : lines) {
     const Polygon& P = shapes.at(l.shape);
@@ -194,6 +194,7 @@ TEST(DiskRotationLiftOff, TouchingHandsWhoseContactsSpanThePlaneAreDecidedByARot
     // > r of the rotated hand (exact), as the widened-radius decision needs.
     const Exact t = pow2(k, sign == '+' ? 1 : -1);
     const Exact R2 = Exact(l.r) * Exact(l.r);
+    std::vector<Point2> turned;  // the rotated hand, rounded to doubles
     for (const Point2& p : l.f) {
       EXPECT_GE(sampled_min(P, {cx, cy}, p, t, 2000), R2) << where;
       const Exact tt = t * t, dd = 1 + tt, co = (1 - tt) / dd, si = 2 * t / dd;
@@ -205,13 +206,23 @@ TEST(DiskRotationLiftOff, TouchingHandsWhoseContactsSpanThePlaneAreDecidedByARot
         if (m < 0 || s < m) m = s;
       }
       EXPECT_GT(m, R2) << where << ": rotated finger without clearance";
+      turned.push_back({x.get_d(), y.get_d()});
     }
+    // The certifier cannot prove "not caging" from a touching start (no surely free cell at the
+    // start), so it is asked twice: on the original hand (must never say caging) and on the
+    // rotated hand, which has clearance (must agree where it decides).
     const auto s = certify::certify_cage(P, l.f, l.r, so);
     EXPECT_NE(s.verdict, certify::CageVerdict::caging) << where << " / search: " << s.reason;
     search_decided += s.verdict == certify::CageVerdict::not_caging;
+    if (P.admits_disk(turned[0], R2) && P.admits_disk(turned[1], R2) && (turned.size() < 3 || P.admits_disk(turned[2], R2))) {
+      const auto st = certify::certify_cage(P, turned, l.r, so);
+      EXPECT_NE(st.verdict, certify::CageVerdict::caging) << where << " / search on the rotated hand: " << st.reason;
+      turned_decided += st.verdict == certify::CageVerdict::not_caging;
+    }
   }
-  std::printf("[disk-rotation] %zu of %zu hunt lines decided not-caging by a rotation, %zu also by the search (0.5 s)\n",
-              rotated, lines.size(), search_decided);
+  std::printf("[disk-rotation] %zu of %zu hunt lines decided not-caging by a rotation, %zu also by the search (0.5 s), "
+              "%zu rotated hands not-caging by the search\n",
+              rotated, lines.size(), search_decided, turned_decided);
 }
 
 // Quarter-turn escapes (pinched channels; disk_fingers.cpp, quarter_turn_escape): the flask's
