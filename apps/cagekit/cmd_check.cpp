@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// `cagekit check POLYGON [--radius R] [--json] [--witness] [--budget S] [--max-cells N]
-// [--max-levels L]`: the certifying search in SE(2) for each arrangement read from stdin
-// (line format: ../shared/reference/cli-contract.md; soundness: docs/certifier.md).
+// `cagekit check POLYGON [--radius R] [--radius2 S] [--json] [--witness] [--budget S]
+// [--max-cells N] [--max-levels L]`: the certifying search in SE(2) for each arrangement read
+// from stdin (line format: ../shared/reference/cli-contract.md; soundness: docs/certifier.md).
+// --radius2 (an extension): two-finger lines with finger a of radius R and finger b of radius S
+// (thesis chapter 3, r != s); a three-finger line is then invalid.
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -55,6 +57,7 @@ void add_check_command(CLI::App& app) {
   struct Args {
     std::string path;
     double radius = 0;
+    double radius2 = 0;
     bool json = false;
     bool witness = false;
     std::string svg;
@@ -63,6 +66,9 @@ void add_check_command(CLI::App& app) {
   auto a = std::make_shared<Args>();
   sub->add_option("POLYGON", a->path, "polygon file (JSON, WKT or GeoJSON)")->required();
   sub->add_option("--radius", a->radius, "finger radius (0: point fingers)")->capture_default_str();
+  auto* radius2_opt = sub->add_option(
+      "--radius2", a->radius2,
+      "radius S of the second finger (two-finger lines only; default: --radius); the first finger has --radius");
   sub->add_flag("--json", a->json, "one JSON object per line with resolution, cells, seconds");
   sub->add_flag("--witness", a->witness, "with --json: include the escape poses [x, y, theta]");
   sub->add_option("--svg", a->svg,
@@ -84,10 +90,18 @@ void add_check_command(CLI::App& app) {
   sub->add_option("--max-levels", a->options.max_levels, "resolution levels (each halves the cell size)")
       ->check(at_least_one)
       ->capture_default_str();
-  set_example(sub, "echo '-40 0 40 0' | cagekit check glyph_U.json --radius 1 --json");
-  sub->callback([a] {
+  set_example(sub,
+              "echo '-40 0 40 0' | cagekit check glyph_U.json --radius 1 --json\n"
+              "  echo '-40 0 40 0' | cagekit check glyph_U.json --radius 1 --radius2 0.5   # unequal disks");
+  sub->callback([a, radius2_opt] {
     const Polygon polygon = read_polygon(a->path);
-    const Exact r2 = parse_radius(a->radius);
+    const Exact r2a = parse_radius(a->radius);
+    const bool unequal = radius2_opt->count() > 0 && a->radius2 != a->radius;
+    const Exact r2b = unequal ? parse_radius(a->radius2, "--radius2") : r2a;
+    // Lines are parsed against the smaller radius; each finger is then checked with its own.
+    const Exact r2 = r2a < r2b ? r2a : r2b;
+    if (unequal && !a->svg.empty())
+      throw InputError(InputErrorCode::unsupported, "--svg draws one finger radius: it cannot be combined with --radius2");
     if (a->options.max_levels < 1 || a->options.max_cells < 1)
       throw InputError(InputErrorCode::bad_parameter, "--max-levels and --max-cells must be >= 1");
     std::size_t drawn = 0;
@@ -102,7 +116,19 @@ void add_check_command(CLI::App& app) {
     }
     exit_code_slot() = run_batch(std::cin, std::cout, polygon, r2, a->json, [&](const std::vector<Point2>& fingers) {
       ++arrangement;
-      const certify::SearchResult r = certify::certify_cage(polygon, fingers, a->radius, a->options);
+      std::vector<double> radii(fingers.size(), a->radius);
+      if (unequal) {
+        if (fingers.size() != 2)
+          throw InputError(InputErrorCode::bad_finger, "--radius2 applies to two-finger lines only");
+        radii[1] = a->radius2;
+        for (std::size_t k = 0; k < 2; ++k)
+          if (!polygon.admits_disk(fingers[k], k == 0 ? r2a : r2b))
+            throw InputError(InputErrorCode::bad_finger,
+                             std::string("finger ") + (k == 0 ? "a" : "b") + " penetrates the polygon (" +
+                                 (k == 0 ? "--radius" : "--radius2") + ")",
+                             static_cast<long>(k));
+      }
+      const certify::SearchResult r = certify::certify_cage(polygon, fingers, radii, a->options);
       if (a->options.progress) std::cerr << "\r\033[K" << std::flush;
       Verdict v;
       v.verdict = certify::to_string(r.verdict);

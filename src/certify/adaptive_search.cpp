@@ -67,9 +67,10 @@ struct Node {
 
 class Adaptive {
  public:
-  Adaptive(const Polygon& polygon, const std::vector<Point2>& fingers, double radius, const Scene& scene,
+  Adaptive(const Polygon& polygon, const std::vector<Point2>& fingers, const std::vector<double>& radii,
+           const Scene& scene,
            double h0, const std::vector<std::int64_t>& n_theta, const SearchOptions& opt, Clock::time_point t0)
-      : polygon_(polygon), fingers_(fingers), radius_(radius), scene_(scene), h0_(h0), n_theta_(n_theta),
+      : polygon_(polygon), fingers_(fingers), radii_(radii), scene_(scene), h0_(h0), n_theta_(n_theta),
         opt_(opt), t0_(t0), max_depth_(static_cast<int>(n_theta.size()) - 1) {}
 
   SearchResult run();
@@ -384,7 +385,7 @@ class Adaptive {
 
   const Polygon& polygon_;
   const std::vector<Point2>& fingers_;
-  double radius_;
+  const std::vector<double>& radii_;
   const Scene& scene_;
   double h0_;
   const std::vector<std::int64_t>& n_theta_;
@@ -610,7 +611,7 @@ SearchResult Adaptive::run() {
     // 1. An escape through surely-free leaves, re-verified independently.
     std::vector<Pose> path;
     if (escape(path)) {
-      if (verify_escape(polygon_, fingers_, radius_, path)) {
+      if (verify_escape(polygon_, fingers_, radii_, path)) {
         res.verdict = CageVerdict::not_caging;
         res.escape_path = std::move(path);
         res.reason = "escape path through surely-free cells, re-verified";
@@ -682,10 +683,11 @@ SearchResult Adaptive::run() {
 
 }  // namespace
 
-SearchResult adaptive_search(const Polygon& polygon, const std::vector<Point2>& fingers, double radius,
-                             const Scene& scene, double h0, const std::vector<std::int64_t>& n_theta,
-                             const SearchOptions& options, std::chrono::steady_clock::time_point t0) {
-  Adaptive a(polygon, fingers, radius, scene, h0, n_theta, options, t0);
+SearchResult adaptive_search(const Polygon& polygon, const std::vector<Point2>& fingers,
+                             const std::vector<double>& radii, const Scene& scene, double h0,
+                             const std::vector<std::int64_t>& n_theta, const SearchOptions& options,
+                             std::chrono::steady_clock::time_point t0) {
+  Adaptive a(polygon, fingers, radii, scene, h0, n_theta, options, t0);
   return a.run();
 }
 

@@ -19,7 +19,8 @@ namespace cagekit::certify::detail {
 /// `n_theta[d]` is the number of angle cells at depth d (d < options.max_levels; ratio 1 or 2
 /// between consecutive depths). Verdicts are sound: caging from a closed flood, not-caging only
 /// with a path accepted by verify_escape.
-SearchResult adaptive_search(const Polygon& polygon, const std::vector<Point2>& fingers, double radius,
+SearchResult adaptive_search(const Polygon& polygon, const std::vector<Point2>& fingers,
+                             const std::vector<double>& radii,
                              const Scene& scene, double h0, const std::vector<std::int64_t>& n_theta,
                              const SearchOptions& options, std::chrono::steady_clock::time_point t0);
 

@@ -256,12 +256,17 @@ class Level {
   Stop stop_ = Stop::none;
 };
 
-void validate(const Polygon& polygon, const std::vector<Point2>& fingers, double radius) {
-  if (!std::isfinite(radius) || radius < 0)
-    throw InputError(InputErrorCode::bad_parameter, "finger radius must be a finite number >= 0");
+void validate(const Polygon& polygon, const std::vector<Point2>& fingers, const std::vector<double>& radii) {
+  for (double radius : radii)
+    if (!std::isfinite(radius) || radius < 0)
+      throw InputError(InputErrorCode::bad_parameter, "finger radius must be a finite number >= 0");
   if (fingers.empty()) throw InputError(InputErrorCode::bad_finger, "at least one finger is needed");
-  const Exact r2 = to_exact(radius) * to_exact(radius);
+  if (radii.size() != fingers.size())
+    throw InputError(InputErrorCode::bad_parameter,
+                     "one radius per finger is needed (" + std::to_string(fingers.size()) + " fingers, " +
+                         std::to_string(radii.size()) + " radii)");
   for (std::size_t k = 0; k < fingers.size(); ++k) {
+    const Exact r2 = to_exact(radii[k]) * to_exact(radii[k]);
     if (!std::isfinite(fingers[k].x) || !std::isfinite(fingers[k].y))
       throw InputError(InputErrorCode::bad_finger, "finger " + std::to_string(k) + " has a non-finite coordinate",
                        static_cast<long>(k));
@@ -279,19 +284,32 @@ double power_of_two_at_most(double v) { return std::exp2(std::floor(std::log2(v)
 
 SearchResult certify_cage(const Polygon& polygon, const std::vector<Point2>& fingers, double radius,
                           const SearchOptions& options) {
-  validate(polygon, fingers, radius);
+  if (!std::isfinite(radius) || radius < 0)
+    throw InputError(InputErrorCode::bad_parameter, "finger radius must be a finite number >= 0");
+  return certify_cage(polygon, fingers, std::vector<double>(fingers.size(), radius), options);
+}
+
+SearchResult certify_cage(const Polygon& polygon, const std::vector<Point2>& fingers,
+                          const std::vector<double>& radii, const SearchOptions& options) {
+  validate(polygon, fingers, radii);
   const auto t0 = Clock::now();
   SearchResult res;
-  // A finger in a bounded component of F_r can never leave it while the polygon moves (its
-  // position in the polygon frame moves continuously inside F_r), so the polygon's free
-  // component is bounded: a cage (design notes; thesis 3.3 step 3). The components are exact
-  // (geometry/free_space.hpp), so this shortcut is as sound as the search.
-  if (options.use_free_space_pockets && radius > 0 &&
-      polygon.max_abs_coordinate() <= 1e150 && polygon.bbox().diagonal() >= 1e-150) {
-    const FreeSpace fs = FreeSpace::build(polygon, radius);
-    if (fs.pocket_count() > 0) {
+  // A finger in a bounded component of its free space F_r (r its own radius) can never leave
+  // it while the polygon moves (its position in the polygon frame moves continuously inside
+  // F_r), so the polygon's free component is bounded: a cage (design notes; thesis 3.3 step 3).
+  // The components are exact (geometry/free_space.hpp), so this shortcut is as sound as the
+  // search. One free space per distinct radius.
+  if (options.use_free_space_pockets && polygon.max_abs_coordinate() <= 1e150 &&
+      polygon.bbox().diagonal() >= 1e-150) {
+    std::vector<double> done;
+    for (std::size_t k0 = 0; k0 < fingers.size(); ++k0) {
+      const double radius = radii[k0];
+      if (!(radius > 0) || std::find(done.begin(), done.end(), radius) != done.end()) continue;
+      done.push_back(radius);
+      const FreeSpace fs = FreeSpace::build(polygon, radius);
+      if (fs.pocket_count() == 0) continue;
       for (std::size_t k = 0; k < fingers.size(); ++k) {
-        if (fs.component_of(fingers[k]) > 0) {
+        if (radii[k] == radius && fs.component_of(fingers[k]) > 0) {
           res.verdict = CageVerdict::caging;
           res.reason = "finger " + std::to_string(k) + " lies in a bounded pocket of the free space F_r (exact)";
           res.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
@@ -300,7 +318,8 @@ SearchResult certify_cage(const Polygon& polygon, const std::vector<Point2>& fin
       }
     }
   }
-  const Scene scene(polygon, fingers, radius);
+  const double radius = *std::max_element(radii.begin(), radii.end());  // the largest: lever bound
+  const Scene scene(polygon, fingers, radii);
   std::size_t cells = 0;
   // Base cell: a power of two (cell centres i*w are then exact) about a quarter of the
   // scene's radius; theta cells chosen so that the rotation term of the Lipschitz bound
@@ -384,7 +403,7 @@ SearchResult certify_cage(const Polygon& polygon, const std::vector<Point2>& fin
     }
     std::vector<Pose> path;
     if (!starts.empty() && level.escape(starts, path)) {
-      if (verify_escape(polygon, fingers, radius, path)) {
+      if (verify_escape(polygon, fingers, radii, path)) {
         res.verdict = CageVerdict::not_caging;
         res.escape_path = std::move(path);
         res.reason = "escape path through surely-free cells, re-verified";
@@ -428,7 +447,7 @@ SearchResult certify_cage(const Polygon& polygon, const std::vector<Point2>& fin
         return options.progress(SearchProgress{p.level, before + p.cells_explored, p.seconds});
       };
     }
-    res = detail::adaptive_search(polygon, fingers, radius, scene, h0, n_theta, rest, t0);
+    res = detail::adaptive_search(polygon, fingers, radii, scene, h0, n_theta, rest, t0);
     if (verify_failed && res.verdict == CageVerdict::unknown) res.reason += " (an escape path failed re-verification)";
     res.cells_explored += cells;
     res.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
@@ -443,15 +462,20 @@ SearchResult certify_cage(const Polygon& polygon, const std::vector<Point2>& fin
 
 bool verify_escape(const Polygon& polygon, const std::vector<Point2>& fingers, double radius,
                    const std::vector<Pose>& path) {
+  return verify_escape(polygon, fingers, std::vector<double>(fingers.size(), radius), path);
+}
+
+bool verify_escape(const Polygon& polygon, const std::vector<Point2>& fingers, const std::vector<double>& radii,
+                   const std::vector<Pose>& path) {
   try {
-    validate(polygon, fingers, radius);
+    validate(polygon, fingers, radii);
   } catch (const InputError&) {
     return false;
   }
   if (path.empty() || !(path.front() == Pose{0, 0, 0})) return false;
   for (const Pose& p : path)
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.theta)) return false;
-  const Scene scene(polygon, fingers, radius);
+  const Scene scene(polygon, fingers, radii);
   double ex_, ey_;
   scene.to_ref(path.back(), ex_, ey_);
   if (!scene.in_shell(ex_, ey_)) return false;

@@ -99,8 +99,14 @@ int locate_exact(const Polygon& poly, const ExactPoint2& q) {
 
 }  // namespace
 
-Scene::Scene(const Polygon& polygon, const std::vector<Point2>& fingers, double radius)
-    : polygon_(polygon), fingers_(fingers), r_(radius), r2_(to_exact(radius) * to_exact(radius)) {
+Scene::Scene(const Polygon& polygon, const std::vector<Point2>& fingers, const std::vector<double>& radii)
+    : polygon_(polygon), fingers_(fingers), r_(radii) {
+  r2_.reserve(r_.size());
+  double radius = 0;  // the largest radius: scene scale
+  for (double r : r_) {
+    r2_.push_back(to_exact(r) * to_exact(r));
+    radius = std::max(radius, r);
+  }
   const std::size_t n = polygon.size();
   ax_.resize(n);
   ay_.resize(n);
@@ -122,8 +128,8 @@ Scene::Scene(const Polygon& polygon, const std::vector<Point2>& fingers, double 
   }
 
   // Escape shell (docs/certifier.md): every point of the moved polygon lies within R_c of the
-  // moved reference point t' = t + R(theta) c, every finger centre within rho_f - r of g;
-  // |t' - g| > R_c + rho_f separates them by more than r, and moving t' radially away from g
+  // moved reference point t' = t + R(theta) c, every finger disk (its own radius) within rho_f of g;
+  // |t' - g| > R_c + rho_f keeps every finger disk off P, and moving t' radially away from g
   // (a translation) keeps it so. Inflated far beyond rounding.
   double fxmin = fingers.empty() ? 0 : fingers[0].x, fxmax = fxmin;
   double fymin = fingers.empty() ? 0 : fingers[0].y, fymax = fymin;
@@ -137,10 +143,12 @@ Scene::Scene(const Polygon& polygon, const std::vector<Point2>& fingers, double 
   }
   gx_ = 0.5 * (fxmin + fxmax);
   gy_ = 0.5 * (fymin + fymax);
+  // rho_f: every finger disk lies within rho_f of g (each finger with its own radius).
   double spread = 0;
-  for (const Point2& f : fingers) spread = std::max(spread, std::hypot(f.x - gx_, f.y - gy_));
+  for (std::size_t k = 0; k < fingers.size(); ++k)
+    spread = std::max(spread, std::hypot(fingers[k].x - gx_, fingers[k].y - gy_) + r_[k]);
   scale_ = vmax + fmax + radius + std::numeric_limits<double>::min();
-  rho_f_ = (spread + radius) * (1 + 1e-9);
+  rho_f_ = spread * (1 + 1e-9);
   rp_ = rp * (1 + 1e-9);
   shell_radius_ = (rho_f_ + rp_) * (1 + 1e-9) + kMarginRel * scale_;
 
@@ -260,19 +268,21 @@ BoxClass Scene::classify(double cx, double cy, double ct, double hx, double hy, 
   const double tr = std::hypot(hx + delta, hy + delta);
   const double c = std::cos(ct), s = std::sin(ct);
   bool all_free = true;
-  for (const Point2& f : fingers_) {
+  for (std::size_t fk = 0; fk < fingers_.size(); ++fk) {
+    const Point2& f = fingers_[fk];
+    const double r = r_[fk];
     const double dx = f.x - cx, dy = f.y - cy;
     // f' = R(-θ)(f - t) = R(-θ)(f - t') + c with t' = t + R(θ) c.
     const double px = c * dx + s * dy + ox, py = -s * dx + c * dy + oy;
     // |f'(q) - f'(q_c)| <= |t - t_c| + |θ - θ_c| |f - t_c|  (|R(a) - R(b)| <= |a - b|), the
     // same with t' for t (then |f - t'_c| = |f'(q_c) - c|).
     const double L = tr + ht_e * std::hypot(dx, dy);
-    const double free_at = r_ + L + free_margins * m;
+    const double free_at = r + L + free_margins * m;
     const double reach = free_at + m;
     double D = nearest_edge_distance(px, py, reach);
     if (D > reach) D = reach;  // only "farther than reach" is known, and reach > every threshold
-    if (D < r_ - L - m) return BoxClass::blocked;  // penetrates whichever side p is on
-    const double blocked_inside_at = L + m - r_;
+    if (D < r - L - m) return BoxClass::blocked;  // penetrates whichever side p is on
+    const double blocked_inside_at = L + m - r;
     if (D > free_at || D > blocked_inside_at) {
       const int sd = side(px, py);
       if (sd < 0 && D > blocked_inside_at) return BoxClass::blocked;
@@ -308,7 +318,8 @@ double Scene::max_dist_to_g(double x0, double x1, double y0, double y1) const {
 bool Scene::push_direction(double near, double& dx, double& dy) const {
   dx = dy = 0;
   bool any = false;
-  for (const Point2& f : fingers_) {
+  for (std::size_t fk = 0; fk < fingers_.size(); ++fk) {
+    const Point2& f = fingers_[fk];
     double best = INFINITY, nx = 0, ny = 0;
     for (std::size_t e = 0; e < ax_.size(); ++e) {
       const double abx = bx_[e] - ax_[e], aby = by_[e] - ay_[e];
@@ -331,7 +342,7 @@ bool Scene::push_direction(double near, double& dx, double& dy) const {
         }
       }
     }
-    if (best <= near + r_) {
+    if (best <= near + r_[fk]) {
       dx -= nx;
       dy -= ny;
       any = true;
@@ -351,8 +362,10 @@ bool Scene::translation_is_free_exact(double ax, double ay, double bx, double by
   // The double squared distance errs by far less than 1e-8 sc^2 (coordinates below sc), so
   // an edge clearing the target by that much needs no exact test.
   const double slack = 1e-8 * sc * sc;
-  const double r2d = r_ * r_;
-  for (const Point2& f : fingers_) {
+  for (std::size_t fk = 0; fk < fingers_.size(); ++fk) {
+    const Point2& f = fingers_[fk];
+    const double r = r_[fk];
+    const double r2d = r * r;
     const ExactPoint2 S(to_exact(f.x) - tax, to_exact(f.y) - tay);
     const ExactPoint2 E(to_exact(f.x) - tbx, to_exact(f.y) - tby);
     const double sx = f.x - ax, sy = f.y - ay, ex = f.x - bx, ey = f.y - by;
@@ -361,8 +374,8 @@ bool Scene::translation_is_free_exact(double ax, double ay, double bx, double by
       const double approx = seg_seg_dist2(sx, sy, ex, ey, ax_[e], ay_[e], bx_[e], by_[e]);
       if (approx > r2d + slack) continue;
       const ExactPoint2 A(polygon_.vertex(e)), B(polygon_.vertex(e + 1));
-      if (r_ > 0) {
-        if (segment_segment_dist2_exact(S, E, A, B) < r2_) return false;
+      if (r > 0) {
+        if (segment_segment_dist2_exact(S, E, A, B) < r2_[fk]) return false;
         continue;
       }
       // Point finger: collect the parameters u in [0, 1] where the sweep S + u (E - S) meets
@@ -384,7 +397,7 @@ bool Scene::translation_is_free_exact(double ax, double ay, double bx, double by
         cuts.push_back(((A.x - S.x) * ey - (A.y - S.y) * ex) / den);
       }
     }
-    if (r_ > 0 || cuts.empty()) continue;
+    if (r > 0 || cuts.empty()) continue;
     // With r > 0 the sweep keeps distance >= r > 0 from ∂P, so it never leaves the closed
     // exterior it starts in. A point finger: between consecutive cuts the open sub-segment
     // misses ∂P (or lies on it), so its midpoint tells on which side the whole piece lies.

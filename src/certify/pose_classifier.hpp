@@ -23,10 +23,12 @@ constexpr double kMarginRel = 1e-9;
 /// crossing-number sign), plus the fingers and the escape shell.
 class Scene {
  public:
-  Scene(const Polygon& polygon, const std::vector<Point2>& fingers, double radius);
+  /// One radius per finger (radii.size() == fingers.size(); the caller validates).
+  Scene(const Polygon& polygon, const std::vector<Point2>& fingers, const std::vector<double>& radii);
 
   /// Classify the closed box centre (cx, cy, ct) with half-widths (hx, hy, ht). A box is free
-  /// only if every finger clears P by more than r + free_margins * m on the whole box.
+  /// only if every finger clears P by more than its own radius + free_margins * m on the whole
+  /// box.
   /// With `about_ref` the translation coordinates are those of the reference point c
   /// (t' = t + R(theta) c, the search's coordinates: rotations turn P about c, so the lever
   /// |f - t'| is the finger's distance from c); otherwise they are the pose's t.
@@ -43,7 +45,7 @@ class Scene {
 
   /// Exact test that the pure translation at theta = 0 from (ax, ay) to (bx, by) keeps every
   /// finger admissible: each finger's swept segment in the polygon frame, [f - a, f - b], stays
-  /// at distance >= r from ∂P and outside int P (rational arithmetic, filtered). Requires the
+  /// at distance >= its radius from ∂P and outside int P (rational arithmetic, filtered). Requires the
   /// start pose to be free.
   bool translation_is_free_exact(double ax, double ay, double bx, double by) const;
 
@@ -75,8 +77,8 @@ class Scene {
 
   const Polygon& polygon_;
   std::vector<Point2> fingers_;
-  double r_ = 0;
-  Exact r2_;
+  std::vector<double> r_;   // radius of each finger
+  std::vector<Exact> r2_;   // its exact square
   std::vector<double> ax_, ay_, bx_, by_;  // edges
   double x0_ = 0, y0_ = 0, inv_cell_ = 1;   // bucket grid origin and 1 / cell size
   int nx_ = 1, ny_ = 1;

@@ -9,8 +9,8 @@
 // - A pose q = (x, y, theta) places the polygon at world(p) = R(theta) p + (x, y); the identity
 //   pose (0, 0, 0) is the input placement. Fingers are fixed points of the world; seen from the
 //   polygon frame a finger f is at f'(q) = R(-theta) (f - t).
-// - A pose is free when every finger disk (radius r >= 0; r = 0 are point fingers) is disjoint
-//   from int(P). Touching is allowed: the free space is closed.
+// - A pose is free when every finger disk (radius r >= 0; r = 0 are point fingers; the fingers
+//   may have different radii) is disjoint from int(P). Touching is allowed: the free space is closed.
 // - The placement is caging when the component of the free poses that contains the identity is
 //   bounded.
 #pragma once
@@ -104,6 +104,15 @@ struct SearchResult {
 SearchResult certify_cage(const Polygon& polygon, const std::vector<Point2>& fingers, double radius,
                           const SearchOptions& options = {});
 
+/// The same with one radius per finger: finger k is a disk of radius radii[k] (thesis chapter 3,
+/// r != s: finger a sees the obstacle P ⊕ D_r, finger b sees P ⊕ D_s; the configuration space
+/// of the part is still SE(2) and a pose is free when every finger clears int P by its own
+/// radius). Preconditions as above plus radii.size() == fingers.size() (InputError
+/// bad_parameter otherwise) and finger k admissible for radii[k]. The single-radius overload is
+/// this one with all radii equal, and gives the same results.
+SearchResult certify_cage(const Polygon& polygon, const std::vector<Point2>& fingers,
+                          const std::vector<double>& radii, const SearchOptions& options = {});
+
 /// Independently re-verify an escape motion: path[0] is exactly the identity pose, every
 /// straight segment between consecutive poses lies in free space, and the last pose lies in the
 /// escape shell of these fingers (|t' - g| > rho_f + R_c, docs/certifier.md; from there a radial
@@ -112,6 +121,9 @@ SearchResult certify_cage(const Polygon& polygon, const std::vector<Point2>& fin
 /// is also accepted when an exact rational test proves it (needed when a finger touches P).
 /// Returns false (never throws) on anything it cannot prove, including invalid input.
 bool verify_escape(const Polygon& polygon, const std::vector<Point2>& fingers, double radius,
+                   const std::vector<Pose>& path);
+/// The same with one radius per finger (radii.size() == fingers.size(), else false).
+bool verify_escape(const Polygon& polygon, const std::vector<Point2>& fingers, const std::vector<double>& radii,
                    const std::vector<Pose>& path);
 
 }  // namespace cagekit::certify
