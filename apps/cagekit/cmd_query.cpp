@@ -10,6 +10,9 @@
 // (two_finger::DiskFingerDecider, built once per run; two-finger lines also snapped to the exact
 // equilibrium-grasp distances of P_R), and only for lines it leaves undecided the sound
 // certifying search, whose verdicts are proofs; an undecided line stops the run (exit 1).
+// Unequal disks (--radius R --radius2 S, an extension; two-finger lines only): exact theorems
+// and the monotonicity sandwich between the equal radii min(R, S) and max(R, S)
+// (two_finger::UnequalDiskDecider), then the certifying search with one radius per finger.
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -25,6 +28,7 @@
 #include "cagekit/three_finger/placement.hpp"
 #include "cagekit/two_finger/caging.hpp"
 #include "cagekit/two_finger/disk_fingers.hpp"
+#include "cagekit/two_finger/unequal_disks.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
 
@@ -42,6 +46,75 @@ struct UndecidedLine {
   std::string message;
 };
 
+// --radius R --radius2 S with R != S: two-finger lines only.
+void run_unequal_query(const Polygon& p, double r, double s, bool want_json, double budget, bool sandwich) {
+  const Exact r2a = parse_radius(r);
+  const Exact r2b = parse_radius(s, "--radius2");
+  const Exact r2 = r2a < r2b ? r2a : r2b;  // lines parsed for the smaller radius, fingers checked below
+  std::unique_ptr<two_finger::UnequalDiskDecider> decider;  // built on first use
+  std::size_t line = 0;
+  auto bounds_json = [](const two_finger::DistanceBounds& b) {
+    nlohmann::json j = nlohmann::json::array();
+    j.push_back(b.lo);
+    if (std::isfinite(b.hi)) j.push_back(b.hi); else j.push_back(nullptr);
+    return j;
+  };
+  auto decide = [&](const std::vector<Point2>& f) {
+    ++line;
+    if (f.size() != 2)
+      throw InputError(InputErrorCode::bad_finger,
+                       "--radius2 applies to two-finger lines only (three fingers need one radius)");
+    if (!p.admits_disk(f[0], r2a)) throw InputError(InputErrorCode::bad_finger, "finger a penetrates the polygon (--radius)", 0);
+    if (!p.admits_disk(f[1], r2b)) throw InputError(InputErrorCode::bad_finger, "finger b penetrates the polygon (--radius2)", 1);
+    Verdict v;
+    std::string note;
+    if (sandwich) {
+      if (!decider) decider = std::make_unique<two_finger::UnequalDiskDecider>(p, r, s);
+      two_finger::DiskQueryOptions dq;
+      dq.bounds = want_json;
+      const auto d = decider->decide(f[0], f[1], dq);
+      if (want_json) {
+        if (d.critical_max.known()) v.detail["critical_max_distance_bounds"] = bounds_json(d.critical_max);
+        if (d.critical_min.known()) v.detail["critical_min_distance_bounds"] = bounds_json(d.critical_min);
+        if (d.kind_known) v.detail["kind"] = two_finger::to_string(d.kind);
+      }
+      if (d.verdict != two_finger::DiskVerdict::undecided) {
+        v.verdict = d.verdict == two_finger::DiskVerdict::caging ? "caging" : "not-caging";
+        if (want_json) {
+          v.detail["method"] = d.method;
+          v.detail["seconds"] = d.seconds;
+        }
+        return v;
+      }
+      note = d.method;
+    }
+    certify::SearchOptions so;
+    so.time_limit_seconds = budget;
+    so.max_cells = 40'000'000;
+    so.max_levels = 12;
+    const auto res = certify::certify_cage(p, f, std::vector<double>{r, s}, so);
+    if (res.verdict == certify::CageVerdict::unknown)
+      throw UndecidedLine{"unequal-disk arrangement #" + std::to_string(line) +
+                          " could not be decided by the certifying search (" + res.reason +
+                          (note.empty() ? std::string() : "; sandwich: " + note) + "; --budget " +
+                          std::to_string(budget) +
+                          " s): it lies on or extremely near a critical placement; nothing was guessed"};
+    v.verdict = res.verdict == certify::CageVerdict::caging ? "caging" : "not-caging";
+    if (want_json) {
+      v.detail["method"] = "certifying search (sound): " + res.reason;
+      if (!note.empty()) v.detail["sandwich"] = note;
+      v.detail["seconds"] = res.seconds;
+    }
+    return v;
+  };
+  try {
+    exit_code_slot() = run_batch(std::cin, std::cout, p, r2, want_json, decide);
+  } catch (const UndecidedLine& u) {
+    std::cout.flush();
+    throw std::runtime_error(u.message);
+  }
+}
+
 }  // namespace
 
 void add_query_command(CLI::App& app) {
@@ -51,6 +124,10 @@ void add_query_command(CLI::App& app) {
   auto json = std::make_shared<bool>(false);
   sub->add_option("POLYGON", *path, "polygon file (JSON, WKT or GeoJSON)")->required();
   sub->add_option("--radius", *radius, "finger radius (default 0: point fingers)");
+  auto radius2 = std::make_shared<double>(0.0);
+  auto* radius2_opt = sub->add_option(
+      "--radius2", *radius2,
+      "radius S of the second finger (two-finger lines only; default: --radius); the first finger has --radius");
   sub->add_flag("--json", *json, "one JSON object per line, with kind and critical distances");
   auto budget = std::make_shared<double>(60.0);
   sub->add_option("--budget", *budget,
@@ -72,9 +149,18 @@ void add_query_command(CLI::App& app) {
   sub->add_option("--structure", *structure_path,
                   "convex polygon, point fingers: a structure file of `cagekit preprocess`; three-finger lines "
                   "with two fingers at exactly its distance d use it, all other lines the direct path");
-  set_example(sub, "echo '0 0 10 0' | cagekit query examples/hourglass.json --json");
-  sub->callback([path, radius, json, budget, method3, disk_method, structure_path] {
+  set_example(sub,
+              "echo '0 0 10 0' | cagekit query examples/hourglass.json --json\n"
+              "  echo '0 0 10 0' | cagekit query examples/hourglass.json --radius 0.25 --radius2 0.5   # unequal disks");
+  sub->callback([path, radius, radius2, radius2_opt, json, budget, method3, disk_method, structure_path] {
     const Polygon p = read_polygon(*path);
+    const bool unequal = radius2_opt->count() > 0 && *radius2 != *radius;
+    if (unequal) {
+      if (!structure_path->empty())
+        throw InputError(InputErrorCode::bad_parameter, "--structure: point fingers only (no --radius2)");
+      run_unequal_query(p, *radius, *radius2, *json, *budget, *disk_method == "sandwich");
+      return;
+    }
     // Fixed base distance (thesis ch. 8): loaded and validated against the polygon up front.
     std::optional<convex::FixedDistanceStructure> fixed;
     if (!structure_path->empty()) {
