@@ -23,6 +23,7 @@
 #include "cagekit/two_finger/caging.hpp"
 #include "cagekit/two_finger/disk_capture.hpp"
 #include "cagekit/two_finger/disk_fingers.hpp"
+#include "cagekit/two_finger/unequal_disks.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
 
@@ -381,6 +382,113 @@ void run_two_finger_disks(const std::string& path, const Polygon& p, double r, b
   }
 }
 
+
+// Unequal radii r != s (thesis chapter 3; docs/two-finger.md, "Unequal radii"): the equilibrium
+// and immobilizing grasps of P with disks r (finger a) and s (finger b) are exact
+// (src/grasps/); cageability follows from the theorems that hold for any radii; capture ranges
+// need the critical distances of F_r x F_s along each grasp line, which no exact structure here
+// computes (the point-finger structure over two obstacle polygons is not implemented), so each
+// range is reported unknown, with the decider's verdict at the pulled-back start placement.
+void run_two_finger_unequal(const Polygon& p, double r, double s, bool json) {
+  const auto t0 = std::chrono::steady_clock::now();
+  auto secs = [](std::chrono::steady_clock::time_point a) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count();
+  };
+  const auto equilibrium = grasps::equilibrium_grasps(p, r, s);
+  const auto immobilizing = grasps::immobilizing_grasps(p, r, s);
+  const double t_grasps = secs(t0);
+  for (const auto& why : equilibrium.skipped) std::cerr << "note: grasp enumeration skipped: " << why << "\n";
+  std::size_t n_imm = 0, n_sq = 0, n_st = 0, families = 0;
+  for (const auto& g : equilibrium.grasps) families += g.family.has_value();
+  for (const auto& g : immobilizing.grasps) {
+    if (g.family) continue;
+    ++n_imm;
+    (g.kind == grasps::GraspKind::squeezing ? n_sq : n_st)++;
+  }
+  std::string cageable = "unknown", why;
+  if (n_imm > 0) {
+    cageable = "yes";
+    why = "an immobilizing grasp exists; pulled back by a tiny clearance it cages (thesis 3.2.2)";
+  } else if (p.is_convex()) {
+    cageable = "no";
+    why = "convex polygon: two disks of any radii never cage it";
+  } else {
+    why = "no immobilizing grasp, but for r != s the converse (Lemma 3.2.6, cageable iff immobilizable) "
+          "is not applied here";
+  }
+  const auto t1 = std::chrono::steady_clock::now();
+  const two_finger::UnequalDiskDecider decider(p, r, s);
+  const Exact r2 = to_exact(r) * to_exact(r), s2 = to_exact(s) * to_exact(s);
+  const std::string range_reason =
+      "capture ranges of unequal disks need the critical distances of F_r x F_s along the grasp line "
+      "(asymmetric point-finger structure over P + D_r and P + D_s: not implemented); query single "
+      "placements with `cagekit query --radius R --radius2 S`";
+  nlohmann::json jr = nlohmann::json::array();
+  std::ostringstream lines;
+  for (const auto& g : immobilizing.grasps) {
+    if (g.family) continue;
+    const Point2 c0 = g.finger[0].centre, c1 = g.finger[1].centre;
+    // Pulled back: apart for squeezing, together for stretching, by 1e-6 of the grasp distance.
+    const double sign = g.kind == grasps::GraspKind::squeezing ? 1.0 : -1.0;
+    const double ex = c0.x - c1.x, ey = c0.y - c1.y, t = 1e-6 * sign;
+    const Point2 a0{c0.x + t * ex, c0.y + t * ey}, b0{c1.x - t * ex, c1.y - t * ey};
+    std::string verdict = "not admissible", method = "the pulled-back start placement penetrates P";
+    if (p.admits_disk(a0, r2) && p.admits_disk(b0, s2)) {
+      const auto d = decider.decide(a0, b0);
+      verdict = d.verdict == two_finger::DiskVerdict::caging       ? "caging"
+                : d.verdict == two_finger::DiskVerdict::not_caging ? "not-caging"
+                                                                   : "undecided";
+      method = d.method;
+    }
+    jr.push_back({{"kind", grasps::to_string(g.kind)},
+                  {"centres", {{c0.x, c0.y}, {c1.x, c1.y}}},
+                  {"grasp_distance", g.distance.value},
+                  {"grasp_distance_exact", g.distance.exact_text},
+                  {"start", {{a0.x, a0.y}, {b0.x, b0.y}}},
+                  {"start_verdict", verdict},
+                  {"start_method", method},
+                  {"end", "unknown"},
+                  {"status", range_reason}});
+    lines << "  " << grasps::to_string(g.kind) << " at centres (" << c0.x << ", " << c0.y << ") | (" << c1.x << ", "
+          << c1.y << "), distance " << g.distance.value
+          << (g.distance.exact_text.empty() ? "" : " = " + g.distance.exact_text) << ": range unknown; pulled-back start "
+          << verdict << " (" << method << ")\n";
+  }
+  const double t_starts = secs(t1);
+  const double total = secs(t0);
+  if (json) {
+    nlohmann::json j = {
+        {"vertices", p.size()},
+        {"fingers", "disk"},
+        {"radius", r},
+        {"radius2", s},
+        {"cageable", cageable == "unknown" ? nlohmann::json(nullptr) : nlohmann::json(cageable == "yes")},
+        {"cageable_status", cageable},
+        {"cageable_reason", why},
+        {"immobilizing_grasps", n_imm},
+        {"immobilizing_squeezing", n_sq},
+        {"immobilizing_stretching", n_st},
+        {"equilibrium_grasps", equilibrium.grasps.size()},
+        {"equilibrium_families", families},
+        {"grasp_enumeration_skipped", equilibrium.skipped.size()},
+        {"capture_ranges", jr},
+        {"caging_set", {{"available", false}, {"reason", "unequal radii: no exact cell structure of F_r x F_s"}}},
+        {"seconds", {{"grasps", t_grasps}, {"start_placements", t_starts}, {"total", total}}}};
+    std::cout << j.dump() << "\n";
+    return;
+  }
+  std::cout << "two disk fingers of radii r = " << r << " (finger a) and s = " << s
+            << " (finger b; points against P + D_r and P + D_s)\n"
+            << "cageable by these two disk fingers: " << cageable << " (" << why << ")\n"
+            << "immobilizing grasps: " << n_imm << " (" << n_sq << " squeezing, " << n_st
+            << " stretching); equilibrium grasps: " << equilibrium.grasps.size() << ", families on parallel sides: "
+            << families << "\n"
+            << "caging sets: not available for unequal radii (use `cagekit query --radius R --radius2 S` for placements)\n"
+            << "time: " << total << " s (grasps " << t_grasps << " s)\n"
+            << "capture ranges: unknown for unequal radii (" << range_reason << ")\n"
+            << lines.str();
+}
+
 }  // namespace
 
 void add_two_finger_command(CLI::App& app) {
@@ -407,19 +515,25 @@ void add_two_finger_command(CLI::App& app) {
                   "disk fingers: sides k of the sandwich levels tried in order (default 32 128 512; the k = 512 level "
                   "of a polygon with a few hundred vertices costs minutes and GBs, see docs/performance.md)")
       ->check(CLI::Range(8, 4096));
-  set_example(sub, "cagekit two-finger examples/hourglass.json --radius 0.375 --json");
+  set_example(sub,
+              "cagekit two-finger examples/hourglass.json --radius 0.375 --json\n"
+              "  cagekit two-finger examples/hourglass.json --radius 0.25 --radius2 0.5   # unequal disks");
   sub->callback([path, r, s, s_opt, res_opt, json, svg, slice, resolution, sides] {
     const Polygon p = read_polygon(*path);
     parse_radius(*r, "--radius");
     const double s_val = s_opt->count() > 0 ? *s : *r;
     parse_radius(s_val, "--radius2");
-    if (s_opt->count() > 0 && s_val != *r)
-      // Unequal radii: the certified sandwich (DiskFingerDecider) offsets P by one radius; with
-      // r != s the two fingers see different generalized polygons P_r and P_s, which it does not
-      // model (docs/two-finger.md, "Capture ranges of disk fingers").
-      throw InputError(InputErrorCode::unsupported,
-                       "two-finger with unequal radii (--radius2 S != --radius R): the disk-finger decider and the "
-                       "capture ranges need equal radii (one generalized polygon P_R = P + D_R for both fingers)");
+    if (s_opt->count() > 0 && s_val != *r) {
+      // Unequal radii: grasps, cageability theorems and start verdicts; no picture (the
+      // renderer draws one radius) and no capture ranges (docs/two-finger.md, "Unequal radii").
+      if (!svg->empty() || !slice->empty())
+        throw InputError(InputErrorCode::unsupported,
+                         "--svg / --slice with unequal radii (--radius2 S != --radius R): pictures draw one finger "
+                         "radius; run without them, or query placements with `cagekit query --radius R --radius2 S`");
+      run_two_finger_unequal(p, *r, s_val, *json);
+      exit_code_slot() = kExitOk;
+      return;
+    }
     std::optional<Point2> slice_at;
     if (!slice->empty()) {
       slice_at = Point2{(*slice)[0], (*slice)[1]};
