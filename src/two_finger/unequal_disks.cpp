@@ -27,7 +27,7 @@ double widen_up(double v) { return v * (1 + 1e-12); }
 }  // namespace
 
 struct UnequalDiskDecider::Impl {
-  const Polygon& polygon;
+  const Polygon polygon;  // a copy: the decider may outlive the caller's polygon
   double r = 0, s = 0, m = 0, M = 0;
   Exact r2, s2, M2;
   UnequalDiskOptions options;

@@ -156,15 +156,15 @@ TEST(CaptureRangesDisks, TextSvgAndSlice) {
 TEST(CaptureRangesDisks, BadRadiiExitTwo) {
   for (const std::vector<std::string>& extra :
        {std::vector<std::string>{"--radius", "-1"}, {"--radius", "nan"}, {"--radius", "1e200"},
-        {"--radius", "inf"}, {"--radius", "0.3", "--radius2", "0.2"}, {"--radius", "0", "--radius2", "0.2"}}) {
+        {"--radius", "inf"}, {"--radius", "0.3", "--radius2", "-0.2"}}) {
     std::vector<std::string> args = {"two-finger", hourglass_path()};
     args.insert(args.end(), extra.begin(), extra.end());
     const auto res = test::run_cli(args);
     EXPECT_EQ(res.exit_code, 2) << extra[1] << ": " << res.out << res.err;
     EXPECT_EQ(res.err.rfind("error:", 0), 0u) << res.err;
   }
-  const auto unequal = test::run_cli({"two-finger", hourglass_path(), "--radius", "0.3", "--radius2", "0.2"});
-  EXPECT_NE(unequal.err.find("equal radii"), std::string::npos) << unequal.err;
+  // Unequal radii are answered (grasps, cageability; capture ranges unknown: test_unequal_radii.cpp).
+  EXPECT_EQ(test::run_cli({"two-finger", hourglass_path(), "--radius", "0.3", "--radius2", "0.2"}).exit_code, 0);
   // Equal radii given twice are accepted.
   EXPECT_EQ(test::run_cli({"two-finger", hourglass_path(), "--radius", "0.3", "--radius2", "0.3"}).exit_code, 0);
 }
