@@ -151,7 +151,7 @@ void add_query_command(CLI::App& app) {
                   "with two fingers at exactly its distance d use it, all other lines the direct path");
   set_example(sub,
               "echo '0 0 10 0' | cagekit query examples/hourglass.json --json\n"
-              "  echo '0 0 10 0' | cagekit query examples/hourglass.json --radius 0.25 --radius2 0.5   # unequal disks");
+              "  echo '4.45 4.5 1.13 4.5' | cagekit query examples/hourglass.json --radius 0.25 --radius2 0.5   # unequal disks");
   sub->callback([path, radius, radius2, radius2_opt, json, budget, method3, disk_method, structure_path] {
     const Polygon p = read_polygon(*path);
     const bool unequal = radius2_opt->count() > 0 && *radius2 != *radius;
