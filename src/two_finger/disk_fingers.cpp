@@ -8,6 +8,7 @@
 #include <limits>
 #include <utility>
 #include <cmath>
+#include <cstdio>
 #include <optional>
 #include <stdexcept>
 
@@ -16,6 +17,7 @@
 #include "cagekit/geometry/offset.hpp"
 #include "cagekit/geometry/predicates.hpp"
 #include "cagekit/three_finger/placement.hpp"
+#include "disk_rotation.hpp"
 #include "disk_snap.hpp"
 
 namespace cagekit::two_finger {
@@ -281,6 +283,147 @@ std::optional<std::size_t> straight_escape(const Polygon& P, double r, const Exa
   return std::nullopt;
 }
 
+// A rotated, rounded hand for the rotational lift-off (try_rotation in decide): centre c, sense
+// w, angle 2 atan(w 2^-k), widened radius rw, the rounded fingers.
+struct RotatedHand {
+  Point2 c;
+  int w = 1, k = 0;
+  double rw = 0;
+  std::vector<Point2> hand;
+};
+
+// Per candidate centre (detail::rotation_centres, best first): the largest angle t = ±2^-k,
+// k = 1..30, whose arcs are all clear (detail::arc_clear, exact), the rotated hand h' rounded to
+// doubles h'' with |h'_i − h''_i| <= rw − r and every disk of radius rw at h'' admissible
+// (exact). A centre whose largest clear angle gives too little clearance is dropped (smaller
+// angles give less).
+std::vector<RotatedHand> rotated_hands(const Polygon& P, double r, const Exact& r2, const std::vector<Point2>& f) {
+  std::vector<RotatedHand> out;
+  double maxabs = std::max(r, P.max_abs_coordinate());
+  for (const Point2& p : f) maxabs = std::max({maxabs, std::fabs(p.x), std::fabs(p.y)});
+  for (const auto& [c, w] : detail::rotation_centres(P, r, f, 1e-7 * maxabs)) {
+    const ExactPoint2 C(c);
+    for (int k = 1; k <= 30; ++k) {
+      const Exact t(mpz_class(w), mpz_class(1) << k);
+      bool clear = true;
+      for (const Point2& p : f) clear = clear && detail::arc_clear(P, r2, C, p, t);
+      if (!clear) continue;  // a smaller angle may pass
+      std::vector<ExactPoint2> h1;
+      double big = maxabs;
+      for (const Point2& p : f) {
+        h1.push_back(detail::rotate_about(C, p, t));
+        big = std::max({big, std::fabs(h1.back().x.get_d()), std::fabs(h1.back().y.get_d())});
+      }
+      // δ = rw − r: 2^6 ulps of the largest coordinate, far above the rounding of h' (an ulp)
+      const double rw = r + std::ldexp(1.0, std::ilogb(big) - 46);
+      const Exact delta = Exact(rw) - Exact(r);
+      if (delta <= 0) break;
+      const Exact rw2 = Exact(rw) * Exact(rw);
+      RotatedHand g{c, w, k, rw, {}};
+      bool ok = true;
+      for (const auto& p : h1) {
+        const Point2 q{p.x.get_d(), p.y.get_d()};
+        const Exact ex = Exact(q.x) - p.x, ey = Exact(q.y) - p.y;
+        ok = ok && ex * ex + ey * ey <= delta * delta && P.admits_disk(q, rw2);
+        g.hand.push_back(q);
+      }
+      if (ok) out.push_back(std::move(g));
+      break;
+    }
+  }
+  return out;
+}
+
+// Composite escape for pinched channels (a slot exactly 2r wide: no outer bound and no
+// certifier cell sees through it): [a translation of the hand] + [a quarter turn about a
+// centre] + [the straight escape to infinity]. Each step is a collision-free motion of P_r,
+// checked exactly: the translation's swept segments (squared distance >= r² from every edge),
+// the quarter turn's swept arcs (detail::arc_clear with t = ±1, φ = ±90 degrees), and the
+// straight escape's rays (ray_clear). A quarter turn about a double centre maps doubles to
+// doubles (c + J(f − c)): each rotated coordinate is checked to be exact, so no rounding is
+// involved. Translations: none, or λ·(side i of P) with λ|side| ≈ r·2^j, j = 0..4, both senses
+// (λ dyadic, every moved coordinate checked to be the exact sum). Centres: each finger, the
+// midpoints of the finger pairs, the centroid. Only for small polygons (n <= 64: the search is
+// O(n) translations × O(1) centres × an O(n²) straight escape).
+std::optional<std::string> quarter_turn_escape(const Polygon& P, double r, const Exact& r2, const std::vector<Point2>& f) {
+  if (P.size() > 64) return std::nullopt;
+  std::vector<std::pair<double, double>> moves = {{0.0, 0.0}};
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    const Point2 &a = P.edge_source(i), &b = P.edge_target(i);
+    const double ex = b.x - a.x, ey = b.y - a.y, len = std::hypot(ex, ey);
+    for (int j = 0; j <= 4; ++j) {
+      int e = 0;
+      std::frexp(r * std::ldexp(1.0, j) / len, &e);
+      const double lambda = std::ldexp(1.0, e);  // a power of two near r 2^j / |side|
+      for (int s : {1, -1}) moves.emplace_back(s * lambda * ex, s * lambda * ey);
+    }
+  }
+  auto exact_sum = [](double x, double y, double s) { return Exact(s) == Exact(x) + Exact(y); };
+  // Double filter of a quarter-turn arc (64 samples, slack far above rounding): only to skip
+  // hopeless arcs cheaply; an arc it keeps is certified exactly by detail::arc_clear.
+  const double slack = 1e-9 * std::max(r, P.max_abs_coordinate());
+  auto arc_plausible = [&](const Point2& c, const Point2& q, int w) {
+    const double ax = q.x - c.x, ay = q.y - c.y;
+    for (int j = 1; j <= 64; ++j) {
+      const double ph = w * (M_PI / 2) * j / 64, x = c.x + std::cos(ph) * ax - std::sin(ph) * ay,
+                   y = c.y + std::sin(ph) * ax + std::cos(ph) * ay;
+      for (std::size_t i = 0; i < P.size(); ++i) {
+        const Point2 &u = P.edge_source(i), &v = P.edge_target(i);
+        const double ex = v.x - u.x, ey = v.y - u.y, l2 = ex * ex + ey * ey;
+        const double t = l2 > 0 ? std::clamp(((x - u.x) * ex + (y - u.y) * ey) / l2, 0.0, 1.0) : 0.0;
+        if (std::hypot(x - u.x - t * ex, y - u.y - t * ey) < r - slack) return false;
+      }
+    }
+    return true;
+  };
+  for (const auto& [vx, vy] : moves) {
+    std::vector<Point2> f1;
+    bool ok = true;
+    for (const Point2& q : f) {
+      const Point2 m{q.x + vx, q.y + vy};
+      ok = ok && exact_sum(q.x, vx, m.x) && exact_sum(q.y, vy, m.y);
+      for (std::size_t i = 0; ok && i < P.size(); ++i)
+        if (!(vx == 0 && vy == 0) && squared_distance_segment_segment(q, m, P.edge_source(i), P.edge_target(i)) < r2) ok = false;
+      if (!ok) break;
+      f1.push_back(m);
+    }
+    if (!ok) continue;
+    std::vector<Point2> centres = f1;
+    double gx = 0, gy = 0;
+    for (std::size_t i = 0; i < f1.size(); ++i) {
+      gx += f1[i].x / f1.size(), gy += f1[i].y / f1.size();
+      for (std::size_t j = i + 1; j < f1.size(); ++j) centres.push_back({(f1[i].x + f1[j].x) / 2, (f1[i].y + f1[j].y) / 2});
+    }
+    if (f1.size() > 2) centres.push_back({gx, gy});
+    for (const Point2& c : centres)
+      for (int w : {1, -1}) {
+        std::vector<Point2> f2;
+        bool good = true;
+        for (const Point2& q : f1) {
+          // c + w J(q − c), J(x, y) = (−y, x); exact in doubles or skipped
+          const Exact X = Exact(c.x) - w * (Exact(q.y) - Exact(c.y)), Y = Exact(c.y) + w * (Exact(q.x) - Exact(c.x));
+          const Point2 m{X.get_d(), Y.get_d()};
+          good = good && Exact(m.x) == X && Exact(m.y) == Y && arc_plausible(c, q, w) &&
+                 detail::arc_clear(P, r2, ExactPoint2(c), q, Exact(w));
+          if (!good) break;
+          f2.push_back(m);
+        }
+        if (!good) continue;
+        int sense = 0;
+        if (const auto side = straight_escape(P, r, r2, f2, &sense)) {
+          char buf[512];
+          std::snprintf(buf, sizeof buf,
+                        "theorem: the hand translated by (%.17g, %.17g), turned by %s90 degrees about (%.17g, %.17g) "
+                        "and then translated to infinity in the direction %s side %zu of P, every finger keeping "
+                        "distance >= r from P (exact swept segments, arcs and rays): P escapes",
+                        vx + 0.0, vy + 0.0, w > 0 ? "+" : "-", c.x, c.y, sense > 0 ? "of" : "against", *side);
+          return std::string(buf);
+        }
+      }
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 struct DiskFingerDecider::Impl {
@@ -296,6 +439,12 @@ struct DiskFingerDecider::Impl {
   // certified inner polygon is unavailable (e.g. P ⊕ Q_in has holes). Shared by all levels.
   Side p_itself;
   std::optional<detail::GraspDistances> grasp_distances;  // snapping candidates, built on first use
+  // Rotational lift-off (try_rotation in decide): the decider at the widened radius r' > r that
+  // decides the rotated, rounded hand; it never rotates again (one rotation per line).
+  // widened[0] has the first level only (cheap, tried for every candidate rotation), widened[1]
+  // all levels (tried for the first candidate only when no coarse decision was found).
+  bool rotation_allowed = true;
+  std::unique_ptr<DiskFingerDecider> widened[2];
 
   const detail::GraspDistances& candidates() {
     if (!grasp_distances) grasp_distances = detail::GraspDistances::build(polygon, radius);
@@ -495,6 +644,54 @@ DiskDecision DiskFingerDecider::decide(const std::vector<Point2>& f, const DiskQ
                " direction), every finger keeping distance >= r from P (exact): P escapes";
     return true;
   };
+  // Rotational lift-off (docs/two-finger.md, "Lifting the hand off ∂P_r by a rotation"). A
+  // rotation of the hand about c by φ = 2 atan(t) whose every swept arc keeps distance >= r from P
+  // (detail::arc_clear, exact) is a collision-free motion of P_r: the rotated hand h' (exact
+  // rationals) lies in the start component. h' is rounded to doubles h'' with |h'_i − h''_i| <= ε
+  // (exact), and h'' is decided for the widened radius r' = r + δ >= r + ε (the disks of radius
+  // r' at h'' must be admissible, exact): an escape path g of P for disks r' at h'' keeps
+  // dist(h'_i, gP) >= dist(h''_i, gP) − ε >= r' − ε >= r, so it is an escape for disks r at h'
+  // too. Hence "not caging" at (h'', r') proves "not caging" for the original hand (only that
+  // side transfers). The centre is chosen in doubles (first-order separation of every contact,
+  // detail::rotation_centres) and t = ±2^-k, largest first; the widened decider translates and
+  // lifts as usual but never rotates again.
+  // pass 0: the coarse widened decider (first level only) on up to 4 rotations, cheap, tried
+  // before refining; pass 1: the full widened decider on the best rotation, after every level.
+  std::optional<std::vector<RotatedHand>> rotations;
+  bool pass_tried[2] = {false, false};
+  auto try_rotation = [&](int pass) {
+    if (pass_tried[pass] || !I.rotation_allowed) return false;
+    pass_tried[pass] = true;
+    if (!rotations) rotations = rotated_hands(I.polygon, I.radius, I.r2, f);
+    for (std::size_t i = 0; i < rotations->size() && i < (pass == 0 ? 4u : 1u); ++i) {
+      const RotatedHand& g = (*rotations)[i];
+      auto& W = I.widened[pass];
+      if (!W || Exact(W->impl_->radius) != Exact(g.rw)) {
+        DiskFingerOptions o = I.options;
+        o.use_free_space_pockets = false;
+        if (pass == 0) o.sides.resize(1);
+        W = std::make_unique<DiskFingerDecider>(I.polygon, g.rw, o);
+        W->impl_->rotation_allowed = false;
+      }
+      DiskDecision m;
+      try {
+        m = W->decide(g.hand);
+      } catch (const InputError&) {
+        continue;
+      }
+      if (m.verdict != DiskVerdict::not_caging) continue;
+      d.verdict = DiskVerdict::not_caging;
+      d.sides = m.sides;
+      char buf[256];
+      std::snprintf(buf, sizeof buf,
+                    "rotation about (%.17g, %.17g) by 2 atan(%s2^-%d) with every swept arc at distance >= r from P "
+                    "(exact), hand rounded to doubles and decided at r' = %.17g > r + rounding: ",
+                    g.c.x, g.c.y, g.w > 0 ? "" : "-", g.k, g.rw);
+      d.method = std::string("theorem: ") + buf + m.method;
+      return true;
+    }
+    return false;
+  };
   auto try_snap = [&](Level& L, const std::optional<QueryResult>& ri_plain, const std::optional<QueryResult>& ro_plain) {
     if (!I.options.snap || !ro_plain) return false;
     QueryOptions qx;
@@ -639,6 +836,7 @@ DiskDecision DiskFingerDecider::decide(const std::vector<Point2>& f, const DiskQ
         // level costs point-finger structures: try the straight escape before refining (the
         // order only affects cost and the method reported, every verdict being proven).
         if (!dout && L.outer.polygon && !L.outer.admits(f) && try_straight()) return done();
+        if (!dout && L.outer.polygon && !L.outer.admits(f) && try_rotation(0)) return done();
         why = tag + ": " + (!di ? "inner bound unavailable (" + inner.failure + ")"
                             : !L.outer.polygon ? "outer bound unavailable (" + L.outer.failure + ")"
                             : !L.outer.admits(f) ? "a finger lies inside the outer bound"
@@ -655,6 +853,17 @@ DiskDecision DiskFingerDecider::decide(const std::vector<Point2>& f, const DiskQ
   // Left undecided by every level: a straight escape of the whole hand (also at zero clearance,
   // where no level can decide: fingers sliding along sides of P at distance exactly r).
   if (try_straight()) return done();
+  // Then a rotation that lifts every contact off P (contact normals spanning the plane).
+  if (try_rotation(0) || try_rotation(1)) return done();
+  // Then a quarter turn in a pinched channel (exact, no rounding).
+  if (I.rotation_allowed) {
+    if (auto how = quarter_turn_escape(I.polygon, I.radius, I.r2, f)) {
+      d.verdict = DiskVerdict::not_caging;
+      d.sides = 0;
+      d.method = *how;
+      return done();
+    }
+  }
   // No inner bound at any level because r is below the offset's rounding margin (r <= 4m with
   // m ~ max|P| 2^-50: the double vertices of P ⊕ Q_in cannot resolve D_r): only P itself is an
   // inner bound, and a line whose verdict depends on the disks' size (e.g. exactly at the
