@@ -17,10 +17,16 @@
 // grasp of P_r (thesis 2.1.2, Rimon-Blake; section 4.4), so a line in the gap with no exact
 // candidate between |ab| and the outer bounds is not caging, and a single candidate inside an
 // enclosure is the exact critical distance (src/two_finger/disk_snap.cpp, CORE::Expr).
-// Levels with growing k (sides of the k-gons) are built lazily and cached; a placement left
-// undecided by every level (and by snapping) is tried for a straight escape of the whole hand
-// to infinity (fingers sliding along sides of P at distance >= r: not caging by definition),
-// and otherwise reported undecided (the caller falls back to the certifier).
+// Levels with growing k (sides of the k-gons) are built lazily and cached. A hand touching ∂P_r
+// is first lifted off it by an exact translation or, when the contact normals positively span
+// the plane, by an exact rational rotation whose swept arcs are certified to keep distance >= r
+// (src/two_finger/disk_rotation.cpp); the lifted hand is decided instead (same component of the
+// closed free space). A placement left undecided by every level (and by snapping) is tried for
+// a straight escape of the whole hand to infinity (fingers sliding along sides of P at distance
+// >= r: not caging by definition), then, on small polygons, for a quarter turn followed by that
+// escape (pinched channels exactly 2r wide), and otherwise reported undecided (the caller falls
+// back to the certifier). Proofs: docs/two-finger.md, "Lifting the hand off ∂P_r by a rotation"
+// and "Quarter-turn escape through pinched channels".
 #pragma once
 
 #include <cstddef>
