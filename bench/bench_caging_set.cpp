@@ -146,7 +146,9 @@ void run(benchmark::State& state, const Polygon& P, bool labelled, bool pieces =
   state.counters["clip_pocket_dirs"] = static_cast<double>(cs.counts.clip_pocket_directions);
   state.counters["clip_pocket_dropped"] = static_cast<double>(cs.counts.clip_dropped_pocket);
   state.counters["clip_curves_skipped"] = static_cast<double>(cs.counts.clip_curves_skipped);
+  state.counters["clip_supports_dropped"] = static_cast<double>(cs.counts.clip_supports_dropped);
   state.counters["undecided_faces"] = static_cast<double>(cs.counts.undecided_faces);
+  state.counters["faces_sampled_by_ulps"] = static_cast<double>(cs.counts.faces_sampled_by_ulps);
   state.counters["rss_MB"] = peak_rss_mb();
 }
 

@@ -397,8 +397,14 @@ std::optional<CGAL::Bbox_2> arc_box(const XCurve& xc, const Shape& sh, const Dis
   double y0 = std::min(py0, qy0), y1 = std::max(py1, qy1);
   if (sh.kind == Shape::circle) {
     const double pr = 1e-9 * (1 + std::abs(sh.cx) + std::abs(sh.cy) + sh.r);
-    if (sh.cx >= x0 - pr && sh.cx <= x1 + pr)
-      y0 = std::min(y0, sh.cy - sh.r - pr), y1 = std::max(y1, sh.cy + sh.r + pr);
+    // An x-monotone arc of a circle lies on one half (arc 0: the lower, 1: the upper; CGAL
+    // numbers the arcs over an x by increasing y). The lower half y = cy - sqrt(r² - (x - cx)²)
+    // is convex, so over the arc's x-range its maximum is at an end point and its minimum is
+    // cy - r when cx is in the range (at an end point otherwise); the upper half likewise.
+    if (sh.cx >= x0 - pr && sh.cx <= x1 + pr) {
+      if (xc.arcno() != 1) y0 = std::min(y0, sh.cy - sh.r - pr);
+      if (xc.arcno() != 0) y1 = std::max(y1, sh.cy + sh.r + pr);
+    }
   } else if (sh.kind == Shape::other) {
     if (!(disk.r >= 0)) return std::nullopt;
     // the disk's half-height over [x0, x1]: at the abscissa nearest its centre
@@ -411,6 +417,32 @@ std::optional<CGAL::Bbox_2> arc_box(const XCurve& xc, const Shape& sh, const Dis
     return std::nullopt;
   const double px = 1e-9 * (1 + std::abs(x0) + std::abs(x1)), py = 1e-9 * (1 + std::abs(y0) + std::abs(y1));
   return CGAL::Bbox_2(x0 - px, y0 - py, x1 + px, y1 + py);
+}
+
+// Filtered comparisons of algebraic reals (same answers as CGAL::compare, cheaper): the
+// outward-rounded double bounds of the isolating intervals first, the exact comparison only
+// when they overlap.
+CGAL::Comparison_result alg_compare(const Alg& u, const Alg& v) {
+  const auto [u0, u1] = bounds_of(u);
+  const auto [v0, v1] = bounds_of(v);
+  if (u1 < v0) return CGAL::SMALLER;
+  if (v1 < u0) return CGAL::LARGER;
+  return CGAL::compare(u, v);
+}
+bool alg_less(const Alg& u, const Alg& v) { return alg_compare(u, v) == CGAL::SMALLER; }
+// y against a rational q; `yb` holds y's outward double bounds and is refreshed after an exact
+// comparison (which refines y's isolating interval). mpq_get_d truncates, so q lies within
+// one ulp of q.get_d(): the nextafter neighbours bound it.
+CGAL::Comparison_result compare_alg_q(const Alg& y, std::pair<double, double>& yb, const mpq_class& q) {
+  const double d = q.get_d();
+  if (std::isfinite(d)) {
+    const double qlo = std::nextafter(d, -INFINITY), qhi = std::nextafter(d, INFINITY);
+    if (yb.second < qlo) return CGAL::SMALLER;
+    if (yb.first > qhi) return CGAL::LARGER;
+  }
+  const CGAL::Comparison_result r = CGAL::compare(y, Alg(gq(q)));
+  yb = bounds_of(y);
+  return r;
 }
 
 // A clip line a x + b y + c = 0 (a clip half-plane's boundary or a polygon edge's line).
@@ -646,20 +678,21 @@ void clip_arcs(std::vector<XCurve>& xcurves, const std::vector<char>& clippable,
     // strictly inside the arc's x-range (crossings of other branches of the curve are extra
     // splits, harmless: each piece still has no crossing inside).
     const Alg xa = xc.curve_end(CGAL::ARR_MIN_END).x(), xb = xc.curve_end(CGAL::ARR_MAX_END).x();
-    std::vector<Alg> cuts;
-    auto add = [&](const std::pair<std::vector<Alg>, bool>& cr) {
+    auto add_to = [&](std::vector<Alg>& cuts, const std::pair<std::vector<Alg>, bool>& cr, const Alg& lo,
+                      const Alg& hi) {
       for (const Alg& r : cr.first)
-        if (CGAL::compare(xa, r) == CGAL::SMALLER && CGAL::compare(r, xb) == CGAL::SMALLER) cuts.push_back(r);
+        if (alg_less(lo, r) && alg_less(r, hi)) cuts.push_back(r);
     };
-    for (std::size_t li : rel_lines) add(crossings_of(cid, f, li, lines[li]));
+    auto sort_unique = [&](std::vector<Alg>& cuts) {
+      std::sort(cuts.begin(), cuts.end(), alg_less);
+      cuts.erase(std::unique(cuts.begin(), cuts.end(), [](const Alg& u, const Alg& v) { return alg_compare(u, v) == CGAL::EQUAL; }),
+                 cuts.end());
+    };
     std::vector<std::size_t> near_edges;
     if (near_polygon)
       for (std::size_t e = 0; e < edges.size(); ++e)
-        if (overlaps(*box, CGAL::Bbox_2(edges[e].x0, edges[e].y0, edges[e].x1, edges[e].y1))) {
-          near_edges.push_back(e);
-          add(crossings_of(cid, f, lines.size() + e, edges[e].line));
-        }
-    std::vector<std::size_t> near_pockets;
+        if (overlaps(*box, CGAL::Bbox_2(edges[e].x0, edges[e].y0, edges[e].x1, edges[e].y1))) near_edges.push_back(e);
+    std::vector<std::size_t> near_pockets, near_plines;
     if (near_polygon)
       for (std::size_t k = 0; k < opt.clip_pockets.size(); ++k) {
         const auto& K = opt.clip_pockets[k];
@@ -670,65 +703,130 @@ void clip_arcs(std::vector<XCurve>& xcurves, const std::vector<char>& clippable,
         const CGAL::Bbox_2 inner(std::max(box->xmin(), K.x0), std::max(box->ymin(), K.y0),
                                  std::min(box->xmax(), K.x1), std::min(box->ymax(), K.y1));
         for (std::size_t li = pocket_first[k]; li < pocket_first[k + 1]; ++li)
-          if (box_side(plines[li], inner) == 0) add(crossings_of(cid, f, lines.size() + edges.size() + li, plines[li]));
+          if (box_side(plines[li], inner) == 0) near_plines.push_back(li);
       }
-    std::sort(cuts.begin(), cuts.end(), [](const Alg& u, const Alg& v) { return CGAL::compare(u, v) == CGAL::SMALLER; });
-    cuts.erase(std::unique(cuts.begin(), cuts.end(), [](const Alg& u, const Alg& v) { return CGAL::compare(u, v) == CGAL::EQUAL; }),
-               cuts.end());
-    // Classify each open x-interval between consecutive cuts at one exact sample (x rational,
-    // y the arcno-th root of f(x, .)): 1 keep, 0 drop (outside a half-plane or inside P).
-    std::vector<Alg> ends{xa};
-    ends.insert(ends.end(), cuts.begin(), cuts.end());
-    ends.push_back(xb);
-    std::vector<char> keep(ends.size() - 1, 1);
-    int outside_count = 0, inside_count = 0, pocket_count = 0;
-    for (std::size_t k = 0; k + 1 < ends.size(); ++k) {
-      const auto X = rational_between(ends[k], ends[k + 1], vx);
-      if (!X) continue;  // keep
+    // The second-level cuts (polygon edges, pocket lines) inside (lo, hi).
+    auto polygon_cuts = [&](const Alg& lo, const Alg& hi) {
+      std::vector<Alg> cuts;
+      for (std::size_t e : near_edges) add_to(cuts, crossings_of(cid, f, lines.size() + e, edges[e].line), lo, hi);
+      for (std::size_t li : near_plines)
+        add_to(cuts, crossings_of(cid, f, lines.size() + edges.size() + li, plines[li]), lo, hi);
+      return cuts;
+    };
+    // One exact sample of the open x-interval (lo, hi) of the arc: X rational strictly inside,
+    // y the arcno-th root of f(X, .) (nullopt: not certified; the interval is kept).
+    struct Sample {
+      mpq_class X;
+      Alg y;
+      std::pair<double, double> yb;  // outward double bounds of y (filter)
+    };
+    auto sample_at = [&](const Alg& lo, const Alg& hi) -> std::optional<Sample> {
+      const auto X = rational_between(lo, hi, vx);
+      if (!X) return std::nullopt;
       const mpq_class Xq(*X);
-      const Fiber fb = fiber_at(xc.curve(), Xq);
-      if (!fb.ok || xc.arcno() < 0 || static_cast<std::size_t>(xc.arcno()) >= fb.roots.size()) continue;
-      const Alg& y = fb.roots[static_cast<std::size_t>(xc.arcno())];
-      bool outside = false;
+      Fiber fb = fiber_at(xc.curve(), Xq);
+      if (!fb.ok || xc.arcno() < 0 || static_cast<std::size_t>(xc.arcno()) >= fb.roots.size()) return std::nullopt;
+      Sample s{Xq, fb.roots[static_cast<std::size_t>(xc.arcno())], {}};
+      s.yb = bounds_of(s.y);
+      return s;
+    };
+    auto outside_at = [&](Sample& s) {
       for (std::size_t li : rel_lines) {  // the other lines have the whole box strictly inside
         const ClipLine& L = lines[li];
         int side;
-        if (L.vertical) side = sgn(L.a * Xq + L.c);
-        else side = sgn(L.b) * static_cast<int>(CGAL::compare(y, Alg(gq(mpq_class(-(L.a * Xq + L.c) / L.b)))));
-        if (side > 0) { outside = true; break; }
+        if (L.vertical) side = sgn(L.a * s.X + L.c);
+        else side = sgn(L.b) * static_cast<int>(compare_alg_q(s.y, s.yb, mpq_class(-(L.a * s.X + L.c) / L.b)));
+        if (side > 0) return true;
       }
-      if (outside) {
-        keep[k] = 0, ++outside_count;
-        continue;
-      }
-      if (!near_polygon) continue;
+      return false;
+    };
+    // 1: keep, 0: drop inside P, 2: drop in a pocket (the sample is not outside K).
+    auto polygon_keep = [&](Sample& s) -> int {
+      if (!near_polygon) return 1;
       // strictly inside P: parity of the edges above (x strictly inside their x-range; X is
       // off every vertex abscissa); on an edge: not inside.
+      const double Xd = s.X.get_d();  // exact: X is a double
       int above = 0;
-      bool on_edge = false;
       for (const ClipEdge& E : edges) {
-        if (E.vertical || !(E.x0 < *X && *X < E.x1)) continue;
-        const mpq_class ye = E.py + (E.qy - E.py) * (Xq - E.px) / (E.qx - E.px);
-        const CGAL::Comparison_result r = CGAL::compare(y, Alg(gq(ye)));
-        if (r == CGAL::EQUAL) { on_edge = true; break; }
+        if (E.vertical || !(E.x0 < Xd && Xd < E.x1)) continue;
+        const mpq_class ye = E.py + (E.qy - E.py) * (s.X - E.px) / (E.qx - E.px);
+        const CGAL::Comparison_result r = compare_alg_q(s.y, s.yb, ye);
+        if (r == CGAL::EQUAL) return 1;
         if (r == CGAL::SMALLER) ++above;
       }
-      if (!on_edge && above % 2 == 1) {
-        keep[k] = 0, ++inside_count;
-        continue;
-      }
-      if (on_edge) continue;
+      if (above % 2 == 1) return 0;
       for (std::size_t pk : near_pockets) {
         const auto& K = opt.clip_pockets[pk];
-        if (!inside_pocket(K, Xq, y)) continue;
+        if (!inside_pocket(K, s.X, s.y)) continue;
         for (const auto& u : K.directions)
-          if (ray_leaves_pocket(K, u, Xq, y)) {
-            keep[k] = 0, ++pocket_count;
-            break;
-          }
+          if (ray_leaves_pocket(K, u, s.X, s.y)) return 2;
         break;  // the pockets are disjoint
       }
+      return 1;
+    };
+    // Classify the open x-intervals of the arc: `ends` (xa, cuts..., xb) and keep per interval.
+    std::vector<Alg> ends;
+    std::vector<char> keep;
+    int outside_count = 0, inside_count = 0, pocket_count = 0;
+    auto classify_fine = [&](const std::vector<Alg>& fends, bool test_outside) {
+      for (std::size_t k = 0; k + 1 < fends.size(); ++k) {
+        if (k > 0) ends.push_back(fends[k]);
+        char kk = 1;
+        if (auto s = sample_at(fends[k], fends[k + 1])) {
+          if (test_outside && outside_at(*s)) kk = 0, ++outside_count;
+          else if (const int pkeep = polygon_keep(*s); pkeep != 1) kk = 0, ++(pkeep == 0 ? inside_count : pocket_count);
+        }
+        keep.push_back(kk);
+      }
+    };
+    ends.push_back(xa);
+    if (!opt.clip_two_level) {
+      // The earlier single-level clip: every cut at once, every test at every sample.
+      std::vector<Alg> cuts;
+      for (std::size_t li : rel_lines) add_to(cuts, crossings_of(cid, f, li, lines[li]), xa, xb);
+      const std::vector<Alg> pc = polygon_cuts(xa, xb);
+      cuts.insert(cuts.end(), pc.begin(), pc.end());
+      sort_unique(cuts);
+      std::vector<Alg> fends{xa};
+      fends.insert(fends.end(), cuts.begin(), cuts.end());
+      fends.push_back(xb);
+      classify_fine(fends, true);
+    } else {
+      // Two levels (same verdict at every point, fewer samples): the side of every relevant
+      // half-plane line is constant between consecutive crossings of the curve with those
+      // lines, so a coarse interval whose sample is outside one half-plane is dropped whole
+      // without cutting it at the polygon's edges and pocket lines; only the coarse intervals
+      // inside K (or not certified) are cut at those and classified again.
+      std::vector<Alg> cuts;
+      for (std::size_t li : rel_lines) add_to(cuts, crossings_of(cid, f, li, lines[li]), xa, xb);
+      sort_unique(cuts);
+      std::vector<Alg> cends{xa};
+      cends.insert(cends.end(), cuts.begin(), cuts.end());
+      cends.push_back(xb);
+      for (std::size_t k = 0; k + 1 < cends.size(); ++k) {
+        auto s = rel_lines.empty() ? std::nullopt : sample_at(cends[k], cends[k + 1]);
+        if (s && outside_at(*s)) {
+          if (k > 0) ends.push_back(cends[k]);
+          keep.push_back(0), ++outside_count;
+          continue;
+        }
+        if (!near_polygon && s) {  // inside K and no polygon test: keep
+          if (k > 0) ends.push_back(cends[k]);
+          keep.push_back(1);
+          continue;
+        }
+        std::vector<Alg> pc = near_polygon ? polygon_cuts(cends[k], cends[k + 1]) : std::vector<Alg>{};
+        sort_unique(pc);
+        std::vector<Alg> fends{cends[k]};
+        fends.insert(fends.end(), pc.begin(), pc.end());
+        fends.push_back(cends[k + 1]);
+        if (k > 0) ends.push_back(cends[k]);
+        // fends[0] is already in `ends` (xa or the coarse cut just pushed): classify_fine
+        // pushes fends[1..] only.
+        classify_fine(fends, !s.has_value());
+      }
     }
+    ends.push_back(xb);
     // Split only where keep changes; emit the kept pieces.
     XCurve cur = xc;
     bool cur_keep = keep[0] != 0;
@@ -1346,6 +1444,36 @@ ArrResult build_arrangement(const std::vector<ArrInput>& inputs, const ArrOption
           F.second_sample = s, F.has_second_sample = true, found = 2;
           break;
         }
+      }
+    }
+    // Slivers (faces thinner than a few ulps in x, e.g. between nearly tangent curves): the
+    // fractions above all round to the same double x0, often outside the face's exact x-range.
+    // Last resort: every double x0 in the EXACT x-range of each boundary halfedge (the end
+    // points' isolating intervals), up to kMaxUlps of them per halfedge; sample_at verifies
+    // each one exactly (x0 strictly inside the range, off every vertex, y* strictly inside).
+    // A face whose x-range holds no double at all has no point with double coordinates: it is
+    // left without a sample (reported "no certified interior point").
+    constexpr int kMaxUlps = 64;
+    for (const auto& [w, h] : cand) {
+      if (found >= 1) break;
+      const std::size_t e = edge_of_halfedge.at(&*h).first;
+      const bool above = h->direction() == CGAL::ARR_LEFT_TO_RIGHT;
+      const XCurve& xh = h->curve();
+      const Alg xlo = xh.curve_end(CGAL::ARR_MIN_END).x(), xhi = xh.curve_end(CGAL::ARR_MAX_END).x();
+      for (const Alg* x : {&xlo, &xhi})  // narrow the isolating intervals to a few ulps
+        for (int it = 0; it < 200; ++it) {
+          const auto [l, u] = bounds_of(*x);
+          if (!(std::nextafter(std::nextafter(l, INFINITY), INFINITY) < u)) break;
+          x->refine();
+        }
+      const double d0 = bounds_of(xlo).first, d1 = bounds_of(xhi).second;
+      int steps = 0;
+      for (double x0 = d0; x0 <= d1 && steps < kMaxUlps; x0 = std::nextafter(x0, INFINITY), ++steps) {
+        Point2 s;
+        if (!sample_at(e, above, x0, s)) continue;
+        F.sample = s, F.has_sample = true, found = 1;
+        ++res.faces_sampled_by_ulps;
+        break;
       }
     }
   }

@@ -106,6 +106,11 @@ struct ArrOptions {
     double x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // bounding box (exact: vertices of P are doubles)
   };
   std::vector<Pocket> clip_pockets;
+  /// Two-level clip (same kept parts, fewer exact samples): cut each arc at the half-plane
+  /// lines first and drop the intervals outside one of them whole; only the others are cut at
+  /// the polygon's edges and pocket lines. false: every cut at once, every test at every
+  /// sample (the earlier clip; tests compare the two).
+  bool clip_two_level = true;
 };
 
 /// One edge of the arrangement (both halfedges).
@@ -138,6 +143,8 @@ struct ArrResult {
   /// Sample phase: vertical lines cut (one exact point per crossing edge), lines skipped (every
   /// face on them already sampled), faces left to the per-face nearest-edge search.
   std::size_t slab_lines = 0, slab_lines_skipped = 0, faces_searched = 0;
+  /// Faces sampled only by the last resort (every double x0 in a halfedge's exact x-range).
+  std::size_t faces_sampled_by_ulps = 0;
   /// curve_pieces inputs: x-monotone arcs (after cutting) kept / dropped, and chains kept
   /// because no sample decided them (unsampled) or samples disagreed (conflicting).
   std::size_t piece_arcs_kept = 0, piece_arcs_dropped = 0, piece_chains_unsampled = 0,

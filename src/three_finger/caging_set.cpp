@@ -695,6 +695,118 @@ bool curve_outside(const std::vector<detail::ArrOptions::HalfPlane>& hps, const 
   return false;
 }
 
+// Pre-filter of whole circle / limaçon supports (exact; `CagingSetOptions::clip_two_level`):
+// a support is not given to the arrangement when every point of it lies in the clipped open
+// set U (docs/three-finger.md, "Clipping", "Whole supports"). Two sufficient conditions:
+//  (1) outside K: the curve misses K' ∩ B, where K' ⊇ K is the intersection of the kept clip
+//      half-planes and B the closed box around P they were made irredundant in, and the curve
+//      lies in B (a disk D containing it lies in B). Then the curve misses K', so each of its
+//      points is strictly outside one clip half-plane, i.e. in R² \ T_u for an admissible u.
+//      For a circle: the circle misses the convex polygon Q = K' ∩ B iff D ∩ Q = ∅ or Q lies
+//      in the open disk (Q is connected); for a limaçon: its bounding disk D misses Q.
+//  (2) inside int P: a circle that meets no edge of P lies in int P or in its exterior, and
+//      one of its points decides which (the topmost point (cx, cy + r), by the parity of the
+//      edges above it, each compared exactly: y_e(cx) − cy > r iff both sides positive and
+//      (y_e(cx) − cy)² > r²; not decided when cx is a vertex abscissa). A limaçon: its
+//      bounding disk lies in int P (centre strictly inside, every edge farther than R).
+struct SupportFilter {
+  std::vector<std::pair<Exact, Exact>> Q;  // K' ∩ B, counterclockwise (empty: no half-planes)
+  Exact bx0, by0, bx1, by1;                // B
+  bool have_q = false;
+};
+// Squared distance from c to the closed segment p q (exact).
+Exact dist2_segment(const Exact& cx, const Exact& cy, const Exact& px, const Exact& py, const Exact& qx,
+                    const Exact& qy) {
+  const Exact dx = qx - px, dy = qy - py, wx = cx - px, wy = cy - py;
+  const Exact dd = dx * dx + dy * dy;
+  Exact t = dd == 0 ? Exact(0) : Exact((wx * dx + wy * dy) / dd);
+  if (t < 0) t = 0;
+  if (t > 1) t = 1;
+  const Exact ex = wx - t * dx, ey = wy - t * dy;
+  return ex * ex + ey * ey;
+}
+SupportFilter support_filter(const Polygon& P, const std::vector<detail::ArrOptions::HalfPlane>& hps, double pad) {
+  SupportFilter F;
+  const auto bb = P.bbox();
+  F.bx0 = Exact(bb.xmin - pad), F.bx1 = Exact(bb.xmax + pad), F.by0 = Exact(bb.ymin - pad), F.by1 = Exact(bb.ymax + pad);
+  if (hps.empty()) return F;
+  std::vector<std::pair<Exact, Exact>> poly{{F.bx0, F.by0}, {F.bx1, F.by0}, {F.bx1, F.by1}, {F.bx0, F.by1}};
+  for (const auto& H : hps) {  // keep a x + b y + c <= 0
+    std::vector<std::pair<Exact, Exact>> next;
+    for (std::size_t i = 0; i < poly.size(); ++i) {
+      const auto &p = poly[i], &q = poly[(i + 1) % poly.size()];
+      const Exact vp = H.a * p.first + H.b * p.second + H.c, vq = H.a * q.first + H.b * q.second + H.c;
+      if (vp <= 0) next.push_back(p);
+      if ((vp < 0 && vq > 0) || (vp > 0 && vq < 0)) {
+        const Exact t = vp / (vp - vq);
+        next.emplace_back(p.first + t * (q.first - p.first), p.second + t * (q.second - p.second));
+      }
+    }
+    poly.swap(next);
+    if (poly.empty()) break;
+  }
+  F.Q = std::move(poly);
+  F.have_q = true;
+  return F;
+}
+bool disk_in_box(const SupportFilter& F, const Exact& cx, const Exact& cy, const Exact& R2) {
+  auto far = [&](const Exact& d) { return d >= 0 && d * d >= R2; };
+  return far(cx - F.bx0) && far(F.bx1 - cx) && far(cy - F.by0) && far(F.by1 - cy);
+}
+// The closed disk (c, R2) misses the closed convex polygon Q (vertices counterclockwise).
+bool disk_misses_convex(const std::vector<std::pair<Exact, Exact>>& Q, const Exact& cx, const Exact& cy, const Exact& R2) {
+  if (Q.empty()) return true;
+  bool inside = Q.size() >= 3;
+  for (std::size_t i = 0; i < Q.size(); ++i) {
+    const auto &p = Q[i], &q = Q[(i + 1) % Q.size()];
+    if ((q.first - p.first) * (cy - p.second) - (q.second - p.second) * (cx - p.first) < 0) inside = false;
+    if (dist2_segment(cx, cy, p.first, p.second, q.first, q.second) <= R2) return false;
+  }
+  return !inside;
+}
+bool support_droppable(const SupportFilter& F, const Polygon& P, const EquilibriumCurve& c) {
+  const auto& V = P.vertices();
+  const std::size_t n = V.size();
+  if (c.circle) {
+    const Exact &cx = c.circle->center.x, &cy = c.circle->center.y, &r2 = c.circle->radius2;
+    if (F.have_q && disk_in_box(F, cx, cy, r2)) {
+      bool all_in = !F.Q.empty();
+      for (const auto& [x, y] : F.Q) {
+        const Exact dx = x - cx, dy = y - cy;
+        if (!(dx * dx + dy * dy < r2)) { all_in = false; break; }
+      }
+      if (all_in || disk_misses_convex(F.Q, cx, cy, r2)) return true;
+    }
+    // (2): no edge meets the circle, then the topmost point's parity.
+    for (std::size_t i = 0; i < n; ++i) {
+      const Exact px(V[i].x), py(V[i].y), qx(V[(i + 1) % n].x), qy(V[(i + 1) % n].y);
+      const Exact dp = (px - cx) * (px - cx) + (py - cy) * (py - cy), dq = (qx - cx) * (qx - cx) + (qy - cy) * (qy - cy);
+      const bool both_in = dp < r2 && dq < r2;
+      if (!both_in && !(dist2_segment(cx, cy, px, py, qx, qy) > r2)) return false;
+    }
+    int above = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      Exact px(V[i].x), py(V[i].y), qx(V[(i + 1) % n].x), qy(V[(i + 1) % n].y);
+      if (px == cx || qx == cx) return false;  // not decided here
+      if ((px < cx) == (qx < cx)) continue;
+      const Exact d = py + (qy - py) * (cx - px) / (qx - px) - cy;  // y_e(cx) - cy
+      if (d > 0 && d * d > r2) ++above;
+    }
+    return above % 2 == 1;
+  }
+  if (c.limacon) {
+    const Exact R = 2 * sqrt_upper(c.limacon->circle_radius2) + sqrt_upper(c.limacon->k2);
+    const Exact R2 = R * R, &sx = c.limacon->pole.x, &sy = c.limacon->pole.y;
+    if (F.have_q && disk_in_box(F, sx, sy, R2) && disk_misses_convex(F.Q, sx, sy, R2)) return true;
+    if (!strictly_inside(P, sx, sy)) return false;
+    for (std::size_t i = 0; i < n; ++i)
+      if (!(dist2_segment(sx, sy, Exact(V[i].x), Exact(V[i].y), Exact(V[(i + 1) % n].x), Exact(V[(i + 1) % n].y)) > R2))
+        return false;
+    return true;
+  }
+  return false;
+}
+
 struct UnionFind {
   std::vector<std::size_t> p;
   explicit UnionFind(std::size_t n) : p(n) { std::iota(p.begin(), p.end(), 0); }
@@ -728,6 +840,7 @@ CagingSet caging_set(const Polygon& P, const Point2& a, const Point2& b,
   // arrangement's exact clipping use them.
   const std::vector<detail::ArrOptions::HalfPlane> clip_hps =
       options.clip_pieces ? escape_halfplanes(P, a, b, 4 * diag + 1) : std::vector<detail::ArrOptions::HalfPlane>{};
+  const SupportFilter sfilter = support_filter(P, clip_hps, 4 * diag + 1);
 
   // Supports, identified by their canonical integer polynomial.
   std::map<std::string, std::size_t> support_of_key;
@@ -798,6 +911,13 @@ CagingSet caging_set(const Polygon& P, const Point2& a, const Point2& b,
           all_outside = false;
           break;
         }
+      // The whole support (one circle / limaçon: its curves' polynomial) in U: the first
+      // curve's geometry describes it.
+      if (!all_outside && options.clip_pieces && options.clip_two_level &&
+          support_droppable(sfilter, P, out.curves[s.curves.front()])) {
+        all_outside = true;
+        ++out.counts.clip_supports_dropped;
+      }
       if (all_outside) {
         out.counts.clip_curves_skipped += s.curves.size();
         s.whole_curve = false;  // nothing of it is inserted
@@ -854,6 +974,7 @@ CagingSet caging_set(const Polygon& P, const Point2& a, const Point2& b,
     aopt.clip_outside = clip_hps;
     aopt.clip_polygon_interior = true;
     if (options.clip_pockets) aopt.clip_pockets = escape_pockets(P, a, b);
+    aopt.clip_two_level = options.clip_two_level;
   }
   detail::ArrResult arr = detail::build_arrangement(inputs, aopt);
   out.timings.arrangement = arr.seconds_build;
@@ -865,6 +986,7 @@ CagingSet caging_set(const Polygon& P, const Point2& a, const Point2& b,
   out.counts.sample_lines = arr.slab_lines;
   out.counts.sample_lines_skipped = arr.slab_lines_skipped;
   out.counts.faces_searched = arr.faces_searched;
+  out.counts.faces_sampled_by_ulps = arr.faces_sampled_by_ulps;
   out.counts.piece_arcs_kept = arr.piece_arcs_kept;
   out.counts.piece_arcs_dropped = arr.piece_arcs_dropped;
   out.counts.clip_halfplanes = aopt.clip_outside.size();

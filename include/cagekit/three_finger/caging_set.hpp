@@ -103,6 +103,9 @@ struct CagingSetCounts {
   /// Interior points (docs/three-finger.md, step 4): vertical lines cut, lines skipped (all
   /// their faces already had points), faces left to the per-face nearest-edge search.
   std::size_t sample_lines = 0, sample_lines_skipped = 0, faces_searched = 0;
+  /// Of the searched faces: sampled only by trying every double abscissa in a boundary
+  /// halfedge's exact x-range (slivers a few ulps wide; docs/three-finger.md, step 4).
+  std::size_t faces_sampled_by_ulps = 0;
   /// curve_pieces: circle / limaçon supports inserted as pieces, or whole (option off, or the
   /// coverage was not certified: see docs), and the x-monotone arcs kept / dropped.
   std::size_t supports_in_pieces = 0, supports_whole = 0, piece_arcs_kept = 0,
@@ -117,6 +120,9 @@ struct CagingSetCounts {
   /// Equilibrium curves not given to the arrangement at all: the whole curve lies strictly
   /// outside one clip half-plane (exact disk / end-point test).
   std::size_t clip_curves_skipped = 0;
+  /// Of those: whole circle / limaçon supports dropped because all of the curve lies outside
+  /// K or inside int P (clip_two_level; docs/three-finger.md, "Whole supports").
+  std::size_t clip_supports_dropped = 0;
 };
 
 /// Thread CPU seconds per phase ("polylines" includes the vertex approximations and strings).
@@ -172,6 +178,11 @@ struct CagingSetOptions {
   /// pocket's lid without meeting P, for an admissible u, lets P translate away along u
   /// (docs/three-finger.md, "Clipping"). false: half-planes and int P only (tests compare).
   bool clip_pockets = true;
+  /// With clip_pieces: classify each arc in two levels (docs/three-finger.md, "Clipping",
+  /// "Two levels"): the intervals between its crossings with the half-plane lines first, and
+  /// only those inside K again between the polygon's edge and pocket lines. Same kept arcs as
+  /// false (every cut at once: the earlier clip, kept for the tests), fewer exact samples.
+  bool clip_two_level = true;
   /// Also find a second exact interior point per face (CagingFace::second_point; tests check
   /// the label there). Off by default: it doubles the interior-point phase.
   bool second_interior_points = false;
