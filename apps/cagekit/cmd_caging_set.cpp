@@ -205,7 +205,9 @@ void run_caging_set(const Polygon& P, const Point2& a, const Point2& b, bool jso
                    {"clip_halfplanes", c.clip_halfplanes}, {"clip_dropped_outside", c.clip_dropped_outside},
                    {"clip_dropped_inside", c.clip_dropped_inside}, {"clip_pockets", c.clip_pockets},
                    {"clip_pocket_directions", c.clip_pocket_directions},
-                   {"clip_dropped_pocket", c.clip_dropped_pocket}};
+                   {"clip_dropped_pocket", c.clip_dropped_pocket},
+                   {"clip_supports_dropped", c.clip_supports_dropped},
+                   {"faces_sampled_by_ulps", c.faces_sampled_by_ulps}};
     const auto& t = cs.timings;
     j["timings_ms"] = {{"curves", 1e3 * t.curves}, {"arrangement", 1e3 * t.arrangement},
                        {"samples", 1e3 * t.samples}, {"polylines", 1e3 * t.polylines},
