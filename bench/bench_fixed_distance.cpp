@@ -204,6 +204,7 @@ void structure_set(benchmark::State& st, bool near, bool old = false, bool plain
   const auto& k = S.stats();
   const double q = static_cast<double>(std::max<std::size_t>(1, k.queries));
   st.counters["exact_fraction"] = static_cast<double>(k.exact) / q;        // the exact walk ran
+  st.counters["exact_event_fraction"] = static_cast<double>(k.exact_event) / q;  // of which: short exact stage (event orientation)
   st.counters["walk_fraction"] = static_cast<double>(k.walked) / q;        // interval θ-walk
   st.counters["filter_fraction"] = static_cast<double>(k.filtered) / q;    // certified rejection
   st.counters["tree_fraction"] = static_cast<double>(k.tree) / q;          // certified subdivision

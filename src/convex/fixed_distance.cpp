@@ -296,6 +296,33 @@ struct FixedDistanceStructure::Impl {
     return nullptr;
   }
 
+  // Is the normalized orientation of the base pair (a, b) exactly an event of the canonical
+  // space (exact rationals: t = sin / (1 + cos) of the thesis frame, turned by pi when sigma < 0,
+  // as orientation_of(q) after normalize in CagingSolver::decide), with no finger on an edge of P
+  // perpendicular to a -> b? Called only when the interval walk could not locate t among the
+  // events (t's enclosure meets an event's), i.e. O(log n) exact root comparisons on a rare path.
+  bool exactly_at_event(const Point2& a, const Point2& b, const Point2& c, int sigma) const {
+    const Exact ux = Exact(b.x) - Exact(a.x), uy = Exact(b.y) - Exact(a.y);
+    Exact cs = ux / d, sn = -uy / d;
+    if (sigma < 0) cs = -cs, sn = -sn;
+    if (cs == Exact(-1)) return false;  // α = π: not this path
+    if (solver.space().interval_of(Orientation::from_t(Exact(sn / (1 + cs))))) return false;
+    const auto& V = polygon.vertices();
+    for (std::size_t j = 0; j < V.size(); ++j) {
+      const Point2& p = V[j];
+      const Point2& q = V[(j + 1) % V.size()];
+      const Exact ex = Exact(q.x) - Exact(p.x), ey = Exact(q.y) - Exact(p.y);
+      if (ex * ux + ey * uy != 0) continue;  // not perpendicular to the base line
+      for (const Point2* f : {&a, &b, &c}) {
+        const Exact fx = Exact(f->x) - Exact(p.x), fy = Exact(f->y) - Exact(p.y);
+        if (ex * fy - ey * fx != 0) continue;
+        const Exact s = ex * fx + ey * fy;
+        if (s >= 0 && s <= ex * ex + ey * ey) return false;  // on the edge: the exact path names it
+      }
+    }
+    return true;
+  }
+
   FixedDistanceAnswer decide(const Point2& a, const Point2& b, const Point2& c, int pair) const {
     FixedDistanceAnswer out;
     out.base_pair = pair;
@@ -370,6 +397,22 @@ struct FixedDistanceStructure::Impl {
             out.method = "interval theta-walk (certified, Cor. 7.4.3)";
             out.reason = why;
             ++stats.walked;
+            return out;
+          }
+          if (!at_pi && wd.interval < 0 && exactly_at_event(a, b, c, sigma)) {
+            // The short exact stage: the orientation is exactly an event of the canonical space
+            // (e.g. an edge of P perpendicular to the base line turns vertical, section 6.1).
+            // The filters certified the vertical enclosure (sure), so CagingSolver::decide gets
+            // past normalize and Lemma 6.3.1 to decide_canonical, which refuses an event
+            // orientation (InputError unsupported) — the same answer as the exact path, without
+            // its O(n^2) exact base diameter. A finger on an edge perpendicular to the base line
+            // (the other refusal on that way) is excluded by exactly_at_event.
+            ++stats.exact;
+            ++stats.exact_event;
+            ++stats.not_applicable;
+            out.exact = true;
+            out.verdict = FixedDistanceVerdict::not_applicable;
+            out.method = "exact path unsupported: caging set at an event orientation of the canonical space";
             return out;
           }
         }

@@ -818,14 +818,14 @@ int FloatWalker::decide(const Iv& t, const Iv& cx, const Iv& A, std::string* why
     }
     if (ok && g_sign(vert(lo)) < 0) span = static_cast<long>(vert(lo));
   }
+  int f_small[64];
+  std::vector<int> f_big;
+  int* f = f_small;
+  if (n_ > 64) {
+    f_big.resize(n_);
+    f = f_big.data();
+  }
   if (span < 0) {
-    int f_small[64];
-    std::vector<int> f_big;
-    int* f = f_small;
-    if (n_ > 64) {
-      f_big.resize(n_);
-      f = f_big.data();
-    }
     for (std::size_t v = 0; v < n_; ++v) f[v] = x_sign(v);
     for (std::size_t j = 0; j < n_ && span < 0; ++j) {
       const std::size_t kk = (j + 1) % n_;
@@ -840,7 +840,33 @@ int FloatWalker::decide(const Iv& t, const Iv& cx, const Iv& A, std::string* why
     if (detail) detail->inside = true;
     return -1;
   }
-  if (span < 0) return 0;  // not vertically above, or not certain: the exact path names it
+  if (span < 0) {
+    // No upper-chain edge is certainly below c. The exact status (CagingSolver::Impl::
+    // status_exact) is still certain when every vertex is certainly left or right of c_x and c
+    // is certainly off the line of every edge whose ends straddle c_x: then c is on no edge
+    // (every edge that could hold c straddles c_x), and "enclosing" would need a leftward
+    // straddling edge with c on or above its line, i.e. g_j <= 0 — but the scan above found
+    // none with g_j certainly < 0, and g_j is certainly nonzero on every straddling edge. So
+    // the status is "inside" or "outside" (c right or left of P[alpha], or below it), both
+    // non-caging (Lemma 6.3.1: c must be vertically above P[alpha]). This is the common case
+    // of a placement whose P[q] encloses c vertically while the canonical translate P[alpha]
+    // (Lemma 6.3.2) has moved sideways away from c's column (found by profiling the exact
+    // fallbacks of the benchmark's random set: all were "c not vertically above P[theta]").
+    bool certain = true, any_straddle = false;
+    for (std::size_t v = 0; v < n_ && certain; ++v)
+      if (f[v] == 0) certain = false;
+    for (std::size_t j = 0; j < n_ && certain; ++j) {
+      const std::size_t kk = (j + 1) % n_;
+      if (f[j] == f[kk]) continue;  // both certain and equal: not straddling
+      any_straddle = true;
+      const int gs = g_sign(j);
+      if (gs == 0 || (D.leftward[j] && gs < 0)) certain = false;  // the second: cannot happen (scan)
+    }
+    if (!certain) return 0;  // not certain: the exact path names it
+    if (why) *why = any_straddle ? "c not vertically above P[alpha] (below it or inside)"
+                                 : "c not vertically above P[alpha] (outside its x-range)";
+    return -1;
+  }
   if (detail) detail->span = span;
   if (!D.triangular[span]) {
     if (why) *why = "not enclosing (triangular border)";

@@ -86,6 +86,9 @@ struct FixedDistanceAnswer {
 struct FixedDistanceStats {
   std::size_t queries = 0, filtered = 0, walked = 0, exact = 0, not_applicable = 0;  // walked: interval θ-walk
   std::size_t tree = 0;  // answered by the certified subdivision
+  /// Of `exact`: answered by the short exact stage (the orientation is exactly an event of the
+  /// canonical space: not_applicable, as the full exact path would answer).
+  std::size_t exact_event = 0;
   /// Canonical segments the interval θ-walks crossed: walked by root bracketing, or skipped as
   /// quiet (certified: nothing can happen there for this c; docs/convex.md, quiet segments).
   std::size_t segments_walked = 0, segments_skipped = 0;
