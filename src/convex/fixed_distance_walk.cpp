@@ -13,7 +13,6 @@
 #include "convex/fixed_distance_walk.hpp"
 
 #include <algorithm>
-#include <bit>
 #include <cstdint>
 #include <cmath>
 #include <limits>
@@ -24,21 +23,21 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// The neighbouring doubles (std::nextafter without the library call): a round-to-nearest result
-// is within half a spacing of the exact value, so one step outwards bounds it.
+// Outward rounding of a round-to-nearest result x (the exact value is within half a spacing of
+// it). Branch-free: |x| 2^-52 (exact scaling, or rounded to nearest when subnormal, which keeps
+// it >= ulp(x), a power of two) is at least the spacing of the doubles next to x, so by the
+// monotonicity of round-to-nearest x - max(|x| 2^-52, 2^-1074) is at most the double below x
+// (and x + ... at least the one above). This replaced a bit-increment (std::nextafter without
+// the library call), whose branches took a large part of the walk's Horner loops; the bounds
+// are 1-2 ulps instead of 1. ±∞ stays ±∞ on its own side, +∞ as a lower bound becomes the
+// largest double (an overflowed lower bound: the exact value is above it), NaN stays NaN.
 inline double dn(double x) {
-  if (std::isnan(x) || x == -kInf) return x;
-  if (x == 0) return -std::numeric_limits<double>::denorm_min();
-  std::int64_t i = std::bit_cast<std::int64_t>(x);
-  i += x > 0 ? -1 : 1;
-  return std::bit_cast<double>(i);
+  if (x == kInf) return std::numeric_limits<double>::max();
+  return x - std::max(std::fabs(x) * 0x1p-52, 0x1p-1074);
 }
 inline double upr(double x) {
-  if (std::isnan(x) || x == kInf) return x;
-  if (x == 0) return std::numeric_limits<double>::denorm_min();
-  std::int64_t i = std::bit_cast<std::int64_t>(x);
-  i += x > 0 ? 1 : -1;
-  return std::bit_cast<double>(i);
+  if (x == -kInf) return -std::numeric_limits<double>::max();
+  return x + std::max(std::fabs(x) * 0x1p-52, 0x1p-1074);
 }
 inline Iv whole() { return {-kInf, kInf}; }
 inline Iv pt(double x) { return {x, x}; }
@@ -164,9 +163,44 @@ IP ip_deriv(const IP& x) {
   if (r.a.empty()) r.a.push_back(pt(0));
   return r;
 }
+// Interval Horner evaluation, the hot loop of every walk (about 60 % of a query's time at
+// n = 64 under perf). The products take the end points that the signs of t select (one or two
+// multiplications per bound instead of four and a min/max), each bound rounded outwards by one
+// ulp as in mul/add; an exact zero coefficient adds nothing (no rounding, see is_zero). A NaN
+// (0 * ∞ of an overflowed bound) propagates to the end, where the result becomes the whole
+// line — a weaker but still valid enclosure (the walk then says "undecided" where it must).
 Iv ip_eval(const IP& p, const Iv& t) {
   Iv r = p.a.back();
-  for (std::size_t i = p.a.size() - 1; i-- > 0;) r = add(mul(r, t), p.a[i]);
+  const std::size_t n = p.a.size();
+  if (n == 1) return r;
+  const double tl = t.lo, th = t.hi;
+  if (tl >= 0) {
+    for (std::size_t i = n - 1; i-- > 0;) {
+      // r * [tl, th] with 0 <= tl <= th: lo = r.lo * (r.lo >= 0 ? tl : th), hi likewise
+      const double lo = r.lo * (r.lo >= 0 ? tl : th), hi = r.hi * (r.hi >= 0 ? th : tl);
+      const Iv& c = p.a[i];
+      if (is_zero(r)) {  // 0 * t = 0 exactly
+        r = c;
+        continue;
+      }
+      r = is_zero(c) ? Iv{dn(lo), upr(hi)} : Iv{dn(dn(lo) + c.lo), upr(upr(hi) + c.hi)};
+    }
+  } else if (th <= 0) {
+    for (std::size_t i = n - 1; i-- > 0;) {
+      // r * [tl, th] with tl <= th <= 0: lo = r.hi * (r.hi >= 0 ? tl : th), hi = r.lo * (r.lo >= 0 ? th : tl)
+      const double lo = r.hi * (r.hi >= 0 ? tl : th), hi = r.lo * (r.lo >= 0 ? th : tl);
+      const Iv& c = p.a[i];
+      if (is_zero(r)) {  // 0 * t = 0 exactly
+        r = c;
+        continue;
+      }
+      r = is_zero(c) ? Iv{dn(lo), upr(hi)} : Iv{dn(dn(lo) + c.lo), upr(upr(hi) + c.hi)};
+    }
+  } else {
+    for (std::size_t i = n - 1; i-- > 0;) r = add(mul(r, t), p.a[i]);
+    return r;
+  }
+  if (std::isnan(r.lo) || std::isnan(r.hi)) return whole();
   return r;
 }
 // Cauchy bound on the roots (leading coefficient certified nonzero), or -1.
