@@ -22,7 +22,10 @@
 //   2. when the same filters certify the enclosure: the θ-walk of Corollary 7.4.3 in interval
 //      arithmetic over the precomputed interval data (src/convex/fixed_distance_walk.hpp), which
 //      answers only when every sign and every order of events it uses is certain;
-//   3. otherwise the exact decision (CagingSolver::decide, GMP).
+//   3. otherwise the exact decision (CagingSolver::decide, GMP); when the walk could not locate
+//      the orientation among the events, first a short exact stage: an orientation exactly at an
+//      event is answered not_applicable, as decide would refuse it (docs/convex.md, "Why queries
+//      fell back to the exact walk").
 // The verdict is therefore always exactly the one of CagingSolver::decide. The cost is O(n) for
 // the filters, O(log n) to locate the orientation among the events, plus O(walk length) interval
 // steps (the canonical intervals the θ-line of c crosses) — not the thesis's O(log n) point
