@@ -323,11 +323,17 @@ struct WalkCtx {
   // Range of f over T: where f' has a certified sign f is monotone and its range is the hull of
   // the end values; otherwise the naive interval Horner value intersected with the mean value
   // form f(m) + f'(T) (T - m).
-  static Iv range(const Fn& f, const Iv& T, int* dsign = nullptr) {
+  // ends (when the derivative's sign is certain): the end values fv(T.lo), fv(T.hi), which
+  // search() needs next (computed once).
+  static Iv range(const Fn& f, const Iv& T, int* dsign = nullptr, Iv* ends = nullptr) {
     const Iv d = fd(f, T);
     const int sd = sgn(d);
     if (dsign) *dsign = sd;
-    if (sd != 0) return hull(fv(f, pt(T.lo)), fv(f, pt(T.hi)));
+    if (sd != 0) {
+      const Iv va = fv(f, pt(T.lo)), vb = fv(f, pt(T.hi));
+      if (ends) ends[0] = va, ends[1] = vb;
+      return hull(va, vb);
+    }
     const double m = 0.5 * (T.lo + T.hi);
     const Iv mv = add(fv(f, pt(m)), mul(d, sub(T, pt(m))));
     const Iv nv = fv(f, T);
@@ -337,13 +343,15 @@ struct WalkCtx {
   int search(const Fn f[3], double a, double b, int dir, int depth, int& k, double& lo, double& hi) const {
     const Iv T{a, b};
     int zero = -1, nz = 0, zd = 0;
+    Iv ends[3][2];
     for (int i = 0; i < 3; ++i) {
       int sd = 0;
-      if (sgn(range(f[i], T, &sd)) == 0) zero = i, ++nz, zd = sd;
+      if (sgn(range(f[i], T, &sd, ends[i])) == 0) zero = i, ++nz, zd = sd;
     }
     if (nz == 0) return 0;
     if (nz == 1 && zd != 0) {
-      const int sa = sgn(fv(f[zero], pt(a))), sb = sgn(fv(f[zero], pt(b)));
+      // zd != 0: range() evaluated f[zero] at a and b already (the same values as fv here)
+      const int sa = sgn(ends[zero][0]), sb = sgn(ends[zero][1]);
       if (sa != 0 && sb != 0) {
         if (sa == sb) return 0;  // monotone without a sign change
         k = zero, lo = a, hi = b;
