@@ -13,7 +13,6 @@
 #include "convex/fixed_distance_walk.hpp"
 
 #include <algorithm>
-#include <bit>
 #include <cstdint>
 #include <cmath>
 #include <limits>
@@ -24,21 +23,21 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// The neighbouring doubles (std::nextafter without the library call): a round-to-nearest result
-// is within half a spacing of the exact value, so one step outwards bounds it.
+// Outward rounding of a round-to-nearest result x (the exact value is within half a spacing of
+// it). Branch-free: |x| 2^-52 (exact scaling, or rounded to nearest when subnormal, which keeps
+// it >= ulp(x), a power of two) is at least the spacing of the doubles next to x, so by the
+// monotonicity of round-to-nearest x - max(|x| 2^-52, 2^-1074) is at most the double below x
+// (and x + ... at least the one above). This replaced a bit-increment (std::nextafter without
+// the library call), whose branches took a large part of the walk's Horner loops; the bounds
+// are 1-2 ulps instead of 1. ±∞ stays ±∞ on its own side, +∞ as a lower bound becomes the
+// largest double (an overflowed lower bound: the exact value is above it), NaN stays NaN.
 inline double dn(double x) {
-  if (std::isnan(x) || x == -kInf) return x;
-  if (x == 0) return -std::numeric_limits<double>::denorm_min();
-  std::int64_t i = std::bit_cast<std::int64_t>(x);
-  i += x > 0 ? -1 : 1;
-  return std::bit_cast<double>(i);
+  if (x == kInf) return std::numeric_limits<double>::max();
+  return x - std::max(std::fabs(x) * 0x1p-52, 0x1p-1074);
 }
 inline double upr(double x) {
-  if (std::isnan(x) || x == kInf) return x;
-  if (x == 0) return std::numeric_limits<double>::denorm_min();
-  std::int64_t i = std::bit_cast<std::int64_t>(x);
-  i += x > 0 ? 1 : -1;
-  return std::bit_cast<double>(i);
+  if (x == -kInf) return -std::numeric_limits<double>::max();
+  return x + std::max(std::fabs(x) * 0x1p-52, 0x1p-1074);
 }
 inline Iv whole() { return {-kInf, kInf}; }
 inline Iv pt(double x) { return {x, x}; }
@@ -164,9 +163,44 @@ IP ip_deriv(const IP& x) {
   if (r.a.empty()) r.a.push_back(pt(0));
   return r;
 }
+// Interval Horner evaluation, the hot loop of every walk (about 60 % of a query's time at
+// n = 64 under perf). The products take the end points that the signs of t select (one or two
+// multiplications per bound instead of four and a min/max), each bound rounded outwards by one
+// ulp as in mul/add; an exact zero coefficient adds nothing (no rounding, see is_zero). A NaN
+// (0 * ∞ of an overflowed bound) propagates to the end, where the result becomes the whole
+// line — a weaker but still valid enclosure (the walk then says "undecided" where it must).
 Iv ip_eval(const IP& p, const Iv& t) {
   Iv r = p.a.back();
-  for (std::size_t i = p.a.size() - 1; i-- > 0;) r = add(mul(r, t), p.a[i]);
+  const std::size_t n = p.a.size();
+  if (n == 1) return r;
+  const double tl = t.lo, th = t.hi;
+  if (tl >= 0) {
+    for (std::size_t i = n - 1; i-- > 0;) {
+      // r * [tl, th] with 0 <= tl <= th: lo = r.lo * (r.lo >= 0 ? tl : th), hi likewise
+      const double lo = r.lo * (r.lo >= 0 ? tl : th), hi = r.hi * (r.hi >= 0 ? th : tl);
+      const Iv& c = p.a[i];
+      if (is_zero(r)) {  // 0 * t = 0 exactly
+        r = c;
+        continue;
+      }
+      r = is_zero(c) ? Iv{dn(lo), upr(hi)} : Iv{dn(dn(lo) + c.lo), upr(upr(hi) + c.hi)};
+    }
+  } else if (th <= 0) {
+    for (std::size_t i = n - 1; i-- > 0;) {
+      // r * [tl, th] with tl <= th <= 0: lo = r.hi * (r.hi >= 0 ? tl : th), hi = r.lo * (r.lo >= 0 ? th : tl)
+      const double lo = r.hi * (r.hi >= 0 ? tl : th), hi = r.lo * (r.lo >= 0 ? th : tl);
+      const Iv& c = p.a[i];
+      if (is_zero(r)) {  // 0 * t = 0 exactly
+        r = c;
+        continue;
+      }
+      r = is_zero(c) ? Iv{dn(lo), upr(hi)} : Iv{dn(dn(lo) + c.lo), upr(upr(hi) + c.hi)};
+    }
+  } else {
+    for (std::size_t i = n - 1; i-- > 0;) r = add(mul(r, t), p.a[i]);
+    return r;
+  }
+  if (std::isnan(r.lo) || std::isnan(r.hi)) return whole();
   return r;
 }
 // Cauchy bound on the roots (leading coefficient certified nonzero), or -1.
@@ -289,11 +323,17 @@ struct WalkCtx {
   // Range of f over T: where f' has a certified sign f is monotone and its range is the hull of
   // the end values; otherwise the naive interval Horner value intersected with the mean value
   // form f(m) + f'(T) (T - m).
-  static Iv range(const Fn& f, const Iv& T, int* dsign = nullptr) {
+  // ends (when the derivative's sign is certain): the end values fv(T.lo), fv(T.hi), which
+  // search() needs next (computed once).
+  static Iv range(const Fn& f, const Iv& T, int* dsign = nullptr, Iv* ends = nullptr) {
     const Iv d = fd(f, T);
     const int sd = sgn(d);
     if (dsign) *dsign = sd;
-    if (sd != 0) return hull(fv(f, pt(T.lo)), fv(f, pt(T.hi)));
+    if (sd != 0) {
+      const Iv va = fv(f, pt(T.lo)), vb = fv(f, pt(T.hi));
+      if (ends) ends[0] = va, ends[1] = vb;
+      return hull(va, vb);
+    }
     const double m = 0.5 * (T.lo + T.hi);
     const Iv mv = add(fv(f, pt(m)), mul(d, sub(T, pt(m))));
     const Iv nv = fv(f, T);
@@ -303,13 +343,15 @@ struct WalkCtx {
   int search(const Fn f[3], double a, double b, int dir, int depth, int& k, double& lo, double& hi) const {
     const Iv T{a, b};
     int zero = -1, nz = 0, zd = 0;
+    Iv ends[3][2];
     for (int i = 0; i < 3; ++i) {
       int sd = 0;
-      if (sgn(range(f[i], T, &sd)) == 0) zero = i, ++nz, zd = sd;
+      if (sgn(range(f[i], T, &sd, ends[i])) == 0) zero = i, ++nz, zd = sd;
     }
     if (nz == 0) return 0;
     if (nz == 1 && zd != 0) {
-      const int sa = sgn(fv(f[zero], pt(a))), sb = sgn(fv(f[zero], pt(b)));
+      // zd != 0: range() evaluated f[zero] at a and b already (the same values as fv here)
+      const int sa = sgn(ends[zero][0]), sb = sgn(ends[zero][1]);
       if (sa != 0 && sb != 0) {
         if (sa == sb) return 0;  // monotone without a sign change
         k = zero, lo = a, hi = b;
@@ -818,14 +860,14 @@ int FloatWalker::decide(const Iv& t, const Iv& cx, const Iv& A, std::string* why
     }
     if (ok && g_sign(vert(lo)) < 0) span = static_cast<long>(vert(lo));
   }
+  int f_small[64];
+  std::vector<int> f_big;
+  int* f = f_small;
+  if (n_ > 64) {
+    f_big.resize(n_);
+    f = f_big.data();
+  }
   if (span < 0) {
-    int f_small[64];
-    std::vector<int> f_big;
-    int* f = f_small;
-    if (n_ > 64) {
-      f_big.resize(n_);
-      f = f_big.data();
-    }
     for (std::size_t v = 0; v < n_; ++v) f[v] = x_sign(v);
     for (std::size_t j = 0; j < n_ && span < 0; ++j) {
       const std::size_t kk = (j + 1) % n_;
@@ -840,7 +882,33 @@ int FloatWalker::decide(const Iv& t, const Iv& cx, const Iv& A, std::string* why
     if (detail) detail->inside = true;
     return -1;
   }
-  if (span < 0) return 0;  // not vertically above, or not certain: the exact path names it
+  if (span < 0) {
+    // No upper-chain edge is certainly below c. The exact status (CagingSolver::Impl::
+    // status_exact) is still certain when every vertex is certainly left or right of c_x and c
+    // is certainly off the line of every edge whose ends straddle c_x: then c is on no edge
+    // (every edge that could hold c straddles c_x), and "enclosing" would need a leftward
+    // straddling edge with c on or above its line, i.e. g_j <= 0 — but the scan above found
+    // none with g_j certainly < 0, and g_j is certainly nonzero on every straddling edge. So
+    // the status is "inside" or "outside" (c right or left of P[alpha], or below it), both
+    // non-caging (Lemma 6.3.1: c must be vertically above P[alpha]). This is the common case
+    // of a placement whose P[q] encloses c vertically while the canonical translate P[alpha]
+    // (Lemma 6.3.2) has moved sideways away from c's column (found by profiling the exact
+    // fallbacks of the benchmark's random set: all were "c not vertically above P[theta]").
+    bool certain = true, any_straddle = false;
+    for (std::size_t v = 0; v < n_ && certain; ++v)
+      if (f[v] == 0) certain = false;
+    for (std::size_t j = 0; j < n_ && certain; ++j) {
+      const std::size_t kk = (j + 1) % n_;
+      if (f[j] == f[kk]) continue;  // both certain and equal: not straddling
+      any_straddle = true;
+      const int gs = g_sign(j);
+      if (gs == 0 || (D.leftward[j] && gs < 0)) certain = false;  // the second: cannot happen (scan)
+    }
+    if (!certain) return 0;  // not certain: the exact path names it
+    if (why) *why = any_straddle ? "c not vertically above P[alpha] (below it or inside)"
+                                 : "c not vertically above P[alpha] (outside its x-range)";
+    return -1;
+  }
   if (detail) detail->span = span;
   if (!D.triangular[span]) {
     if (why) *why = "not enclosing (triangular border)";

@@ -22,7 +22,10 @@
 //   2. when the same filters certify the enclosure: the θ-walk of Corollary 7.4.3 in interval
 //      arithmetic over the precomputed interval data (src/convex/fixed_distance_walk.hpp), which
 //      answers only when every sign and every order of events it uses is certain;
-//   3. otherwise the exact decision (CagingSolver::decide, GMP).
+//   3. otherwise the exact decision (CagingSolver::decide, GMP); when the walk could not locate
+//      the orientation among the events, first a short exact stage: an orientation exactly at an
+//      event is answered not_applicable, as decide would refuse it (docs/convex.md, "Why queries
+//      fell back to the exact walk").
 // The verdict is therefore always exactly the one of CagingSolver::decide. The cost is O(n) for
 // the filters, O(log n) to locate the orientation among the events, plus O(walk length) interval
 // steps (the canonical intervals the θ-line of c crosses) — not the thesis's O(log n) point
@@ -86,6 +89,9 @@ struct FixedDistanceAnswer {
 struct FixedDistanceStats {
   std::size_t queries = 0, filtered = 0, walked = 0, exact = 0, not_applicable = 0;  // walked: interval θ-walk
   std::size_t tree = 0;  // answered by the certified subdivision
+  /// Of `exact`: answered by the short exact stage (the orientation is exactly an event of the
+  /// canonical space: not_applicable, as the full exact path would answer).
+  std::size_t exact_event = 0;
   /// Canonical segments the interval θ-walks crossed: walked by root bracketing, or skipped as
   /// quiet (certified: nothing can happen there for this c; docs/convex.md, quiet segments).
   std::size_t segments_walked = 0, segments_skipped = 0;
