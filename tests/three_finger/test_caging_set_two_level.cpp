@@ -50,17 +50,22 @@ void same_as_single_level(const char* name, const Polygon& P, const Point2& a, c
   ASSERT_EQ(A.faces.size(), B.faces.size());
   EXPECT_EQ(A.counts.caging_faces, B.counts.caging_faces);
   EXPECT_EQ(A.counts.undecided_faces, B.counts.undecided_faces);
-  EXPECT_NEAR(A.caging_area, B.caging_area, 1e-12 * std::max(1.0, B.caging_area));
+  // A sum of polyline face areas: the same approximation bound as the per-face areas below.
+  EXPECT_NEAR(A.caging_area, B.caging_area, 1e-6 * std::max(1.0, B.caging_area));
   // Same input arcs in the same order: the same arrangement, face for face.
   std::size_t same_point = 0;
   for (std::size_t i = 0; i < A.faces.size(); ++i) {
     const CagingFace &fa = A.faces[i], &fb = B.faces[i];
     EXPECT_EQ(fa.inside_polygon, fb.inside_polygon) << "face " << i;
     EXPECT_EQ(fa.label, fb.label) << "face " << i;
-    // Areas come from the double polylines, whose vertex approximations start from isolating
-    // intervals refined to whatever state earlier exact comparisons left them in: equal to
-    // rounding, not bit for bit.
-    EXPECT_NEAR(fa.area, fb.area, 1e-9 * std::max(1.0, std::abs(fb.area))) << "face " << i;
+    // Areas come from the double polylines (drawing only), whose vertex approximations start
+    // from isolating intervals refined to whatever state earlier exact comparisons left them in
+    // (arrangement_cgal.cpp refines an edge's middle point only to a width of
+    // 1e-9 * (1 + |lo| + |hi|), i.e. ~1e-7 at the glyphs' coordinates ~100): equal to that
+    // approximation, not bit for bit. Runs differed by 2.2e-9 on a face of area 0.43 (glyph H,
+    // 1 run in 6; the kernel's caches are keyed by addresses). The exact structure — vertices,
+    // edges, kept arcs, interior points, labels — is compared exactly above and below.
+    EXPECT_NEAR(fa.area, fb.area, 1e-6 * std::max(1.0, std::abs(fb.area))) << "face " << i;
     same_point += fa.has_interior_point == fb.has_interior_point && fa.interior_point == fb.interior_point;
   }
   EXPECT_EQ(same_point, A.faces.size());
