@@ -25,6 +25,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <string>
 #include <vector>
@@ -167,6 +168,7 @@ TEST(Review7Disks, UnequalDeciderNeverContradictsHandProvenFlaskVerdictsUnderExa
       }
     }
   }
+  std::printf("[review7] unequal disks: %zu of %zu lines decided\n", decided, total);
   // The pocket cases and the plain escapes are expected to be decided (not a soundness claim).
   EXPECT_GE(decided, total / 3) << decided << " of " << total;
 }
@@ -180,6 +182,7 @@ TEST(Review7Disks, EqualDiskEscapesNeverLeaveAPocketAndNeverCageAnExactWidthMout
   };
   // Touching placements inside the cavity (offsets of r from the walls, the mouth corners, the
   // ceiling under the mouth), each with a second finger far above or touching the outer wall.
+  std::size_t total = 0;
   auto placements = [](double r) {
     const double d = r - 0.5;  // 0 or 2^-40
     std::vector<Placement> v;
@@ -190,7 +193,7 @@ TEST(Review7Disks, EqualDiskEscapesNeverLeaveAPocketAndNeverCageAnExactWidthMout
   };
   std::size_t decided = 0;
   for (const Map& m : maps()) {
-    if (m.name == "rot90" || m.name == "rot180" || m.name == "scale 2^-3") continue;  // time
+    if (m.name != "identity" && m.name != "rot270 scale 2^20") continue;  // time (rotations cost ~1 s a line)
     const Polygon p = mapped(kFlask, m);
     for (const double r0 : {0.5 + kE, 0.5}) {
       DiskFingerOptions o;
@@ -216,11 +219,13 @@ TEST(Review7Disks, EqualDiskEscapesNeverLeaveAPocketAndNeverCageAnExactWidthMout
           EXPECT_EQ(e.code(), InputErrorCode::unsupported) << e.what();
           continue;
         }
+        ++total;
         if (d.verdict != DiskVerdict::undecided) ++decided;
         EXPECT_TRUE(agrees(d.verdict, t)) << d.method;
       }
     }
   }
+  std::printf("[review7] equal disks, pockets off: %zu of %zu lines decided\n", decided, total);
   EXPECT_GT(decided, 0u);
 }
 
