@@ -17,7 +17,11 @@
 //  - two fingers in the cavity's top-left / top-right corners (radii 1/2 and 1/4, 9.25 apart):
 //    whichever finger first reaches its mouth entrance (6, 9 - r) has the other inside the cavity
 //    region at distance <= 8.67 < 9.25 (the farthest cavity corner), which the rigid motion
-//    forbids: caging, though neither finger alone is in a pocket.
+//    forbids: caging, though neither finger alone is in a pocket;
+//  - a point finger on a vertex of P is admissible: on the mouth's top corner it rises off P as P
+//    moves down, on the mouth's inner corner it slides along the wall x = 6.5 (touching) while the
+//    exact-width disk leaves; two fingers in the mouth's column (x = 6) both slide out as P
+//    translates straight down.
 // Each case is run under exact maps of the plane (quarter turns, a mirror, dyadic scalings) and
 // with the fingers swapped together with their radii, with and without the pocket theorem (so
 // that the sandwich and the escapes are attacked on their own); a definite verdict must be the
@@ -105,6 +109,12 @@ std::vector<Case> flask_cases() {
       {"cavity corner touching two walls, r = 1/2, point finger b", {1.5, 1.5}, 0.5, {6, 20}, 0.0, T::not_caging},
       {"cavity corner, r = 1/2 + 2^-40", {1.5 + kE, 1.5 + kE}, 0.5 + kE, {6, 20}, 0.25, T::caging},
       {"both fingers in the top corners, 9.25 apart (no pocket)", {1.5, 8.5}, 0.5, {10.75, 8.75}, 0.25, T::caging, true},
+      {"point finger a on the mouth's top corner vertex (it rises off P)", {5.5, 10}, 0.0, {6, 5}, 0.5, T::not_caging},
+      {"point finger b on the mouth's inner corner vertex, slid along the wall", {6, 5}, 0.5, {6.5, 9}, 0.0,
+       T::not_caging, true},
+      {"both in the mouth's column: P slides down (not a sandwich case)", {6, 8.5}, 0.5, {6, 1.25}, 0.25,
+       T::not_caging},
+      {"coincident fingers of radii 1/2 and 1/4", {6, 5}, 0.5, {6, 5}, 0.25, T::not_caging},
       {"under the mouth touching the ceiling, r = 1/2 + 2^-40", {6, 8.5 - kE}, 0.5 + kE, {12.5 + kE, 5}, 0.5 + kE,
        T::caging},
   };
@@ -284,7 +294,9 @@ TEST(Review7Disks, QueryAndCheckWithTwoRadiiPrintTheHandProvenVerdicts) {
                                          {"0.50000000000000011", "0.1", "6 5 6 20", "caging"},
                                          {"0", "0.6", "6 20 6 5", "caging"},
                                          {"0.3", "0.6", "6 5 6 20", "not-caging"},
-                                         {"0.5", "0.25", "1.5 8.5 10.75 8.75", "caging"}}) {
+                                         {"0.5", "0.25", "1.5 8.5 10.75 8.75", "caging"},
+                                         {"0", "0.5", "5.5 10 6 5", "not-caging"},
+                                         {"0.5", "0", "6 5 6.5 9", "not-caging"}}) {
     SCOPED_TRACE(l.r + " " + l.s + " [" + l.line + "]");
     const auto q = test::run_cli({"query", file, "--radius", l.r, "--radius2", l.s, "--budget", "60"}, l.line + "\n");
     EXPECT_EQ(q.exit_code, 0) << q.err;
