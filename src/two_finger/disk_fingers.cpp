@@ -18,34 +18,18 @@
 #include "cagekit/geometry/predicates.hpp"
 #include "cagekit/three_finger/placement.hpp"
 #include "disk_rotation.hpp"
+#include "certified_sqrt.hpp"
 #include "disk_snap.hpp"
 
 namespace cagekit::two_finger {
 namespace {
 
+using detail::lower_of;
+using detail::upper_of;
+
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
-
-// [lo, hi] with lo <= sqrt(q) <= hi, both doubles, checked exactly (lo^2 <= q <= hi^2); a few
-// ulps wide. Falls back to [0, inf] when the double range cannot hold sqrt(q) tightly.
-std::pair<double, double> sqrt_enclosure(const Exact& q) {
-  if (q <= 0) return {0.0, 0.0};
-  mpf_class f(q, 192);
-  f = sqrt(f);
-  const double d = f.get_d();
-  double lo = d, hi = d;
-  for (int i = 0; i < 8 && Exact(lo) * Exact(lo) > q; ++i) lo = std::nextafter(lo, 0.0);
-  for (int i = 0; i < 8 && std::isfinite(hi) && Exact(hi) * Exact(hi) < q; ++i)
-    hi = std::nextafter(hi, std::numeric_limits<double>::infinity());
-  if (Exact(lo) * Exact(lo) > q) lo = 0;
-  if (!std::isfinite(hi) || Exact(hi) * Exact(hi) < q) hi = std::numeric_limits<double>::infinity();
-  return {lo, hi};
-}
-
-// Certified lower / upper end of a critical distance from the structure's exact square.
-double lower_of(const CriticalDistance& c) { return c.infinite ? std::numeric_limits<double>::infinity() : sqrt_enclosure(Exact(c.squared)).first; }
-double upper_of(const CriticalDistance& c) { return c.infinite ? std::numeric_limits<double>::infinity() : sqrt_enclosure(Exact(c.squared)).second; }
 
 bool has_squeezing(CageKind k) { return k == CageKind::squeezing || k == CageKind::both; }
 bool has_stretching(CageKind k) { return k == CageKind::stretching || k == CageKind::both; }

@@ -12,17 +12,14 @@
 #include "cagekit/geometry/errors.hpp"
 #include "cagekit/geometry/free_space.hpp"
 
+#include "certified_sqrt.hpp"
+
 namespace cagekit::two_finger {
 
 namespace {
 
 bool has_squeezing(CageKind k) { return k == CageKind::squeezing || k == CageKind::both; }
 bool has_stretching(CageKind k) { return k == CageKind::stretching || k == CageKind::both; }
-
-// The double of a point-finger critical distance is the rounded square root of an exact
-// rational: widened by far more than its rounding, it is a certified bound.
-double widen_down(double v) { return std::max(0.0, v * (1 - 1e-12)); }
-double widen_up(double v) { return v * (1 + 1e-12); }
 
 }  // namespace
 
@@ -118,12 +115,16 @@ UnequalDiskDecision UnequalDiskDecider::decide(const Point2& a, const Point2& b,
   if (I.m == 0) {
     if (!I.point) I.point = CagingQuery::build(I.polygon);
     QueryOptions qo;
+    // Bounds from the exact squares, rounded outwards and checked exactly: rounding the display
+    // double's square root underflows at tiny magnitudes (review 7).
+    qo.exact_values = q.bounds;
     const QueryResult res = I.point->query(a, b, qo);
     if (has_squeezing(res.kind)) squeezing = true;
     if (has_stretching(res.kind)) stretching = true;
-    if (!res.critical_max_distance.infinite) max_lo = widen_down(res.critical_max_distance.value);
-    else max_lo = std::numeric_limits<double>::infinity();
-    if (!res.critical_min_distance.infinite) min_hi = widen_up(res.critical_min_distance.value);
+    if (q.bounds) {
+      max_lo = detail::lower_of(res.critical_max_distance);  // infinity when infinite
+      if (!res.critical_min_distance.infinite) min_hi = detail::upper_of(res.critical_min_distance);
+    }
     if (res.caging) {
       d.verdict = DiskVerdict::caging;
       d.method = "monotonicity: the smaller radius for both fingers (point fingers, exact structure) cages";

@@ -257,16 +257,17 @@ TEST(Review7Disks, CertifierWithTwoRadiiAgreesWithHandProvenFlaskVerdicts) {
   }
 }
 
-// BUG (review 7): with one radius 0 the lower side of the sandwich is the point-finger
+// Found by review 7 (fixed): with one radius 0 the lower side of the sandwich is the point-finger
 // CagingQuery, whose critical distances are display doubles (sqrt of a double |ab|² or of a
 // double level): at tiny magnitudes they underflow, and widen_up(0) = 0 is reported as the upper
 // end of crit_min, below |ab|. Reproducer (flask scaled by 2^-600; not caging, so crit_min = |ab|):
 //   echo '1.4459519190617305e-180 4.819839730205768e-180 1.4459519190617305e-180 -4.819839730205768e-180' |
 //     cagekit query FLASK_2^-600.json --radius 0 --radius2 2.4099198651028843e-182 --json
 //   -> "critical_min_distance_bounds":[9.639679460411536e-180,0.0]   (an empty interval; |ab| = 9.64e-180)
-// The verdict (not caging) is right; the certified enclosure is wrong. Fix: take the exact squares
-// (QueryOptions::exact_values) and round their square roots outward as DiskFingerDecider does.
-TEST(Review7Disks, DISABLED_PointFingerSideBoundsAtTinyMagnitudesContainTheDistance) {
+// The verdict (not caging) was right; the certified enclosure was wrong. Fixed: the bounds come from
+// the exact squares (QueryOptions::exact_values), rounded outward and checked exactly
+// (src/two_finger/certified_sqrt.cpp), as DiskFingerDecider does.
+TEST(Review7Disks, PointFingerSideBoundsAtTinyMagnitudesContainTheDistance) {
   const Map tiny{"scale 2^-600", [](const Point2& q) { return Point2{std::ldexp(q.x, -600), std::ldexp(q.y, -600)}; },
                  std::ldexp(1.0, -600), false};
   const Polygon p = mapped(kFlask, tiny);
