@@ -19,6 +19,7 @@
 #include "cagekit/three_finger/placement.hpp"
 #include "disk_rotation.hpp"
 #include "certified_sqrt.hpp"
+#include "disk_escape.hpp"
 #include "disk_snap.hpp"
 
 namespace cagekit::two_finger {
@@ -245,26 +246,9 @@ bool ray_clear_approx(const Polygon& P, double r, const Point2& q, double dx, do
   return true;
 }
 
-// A direction (a side of P, either sense: the directions along which touching fingers can
-// slide) along which the whole hand escapes, checked exactly; nothing when none is found.
 std::optional<std::size_t> straight_escape(const Polygon& P, double r, const Exact& r2, const std::vector<Point2>& f,
                                            int* sense) {
-  for (std::size_t i = 0; i < P.size(); ++i) {
-    const Point2 &a = P.edge_source(i), &b = P.edge_target(i);
-    for (int s : {1, -1}) {
-      const double dx = s * (b.x - a.x), dy = s * (b.y - a.y);
-      bool ok = true;
-      for (const Point2& q : f) ok = ok && ray_clear_approx(P, r, q, dx, dy);
-      if (!ok) continue;
-      const ExactVec d{Exact(s) * (Exact(b.x) - Exact(a.x)), Exact(s) * (Exact(b.y) - Exact(a.y))};
-      for (const Point2& q : f) ok = ok && ray_clear(P, r2, q, d);
-      if (ok) {
-        *sense = s;
-        return i;
-      }
-    }
-  }
-  return std::nullopt;
+  return detail::straight_escape(P, std::vector<double>(f.size(), r), std::vector<Exact>(f.size(), r2), f, sense);
 }
 
 // A rotated, rounded hand for the rotational lift-off (try_rotation in decide): centre c, sense
@@ -863,5 +847,36 @@ DiskDecision DiskFingerDecider::decide(const std::vector<Point2>& f, const DiskQ
   d.method = why + snap_note;
   return done();
 }
+
+namespace detail {
+
+// A direction (a side of P, either sense: the directions along which touching fingers can
+// slide) along which the whole hand escapes, checked exactly; nothing when none is found.
+// Finger i keeps distance >= radius[i] (radius2[i] its exact square) from P along its ray: the
+// distance between a ray and a segment that do not meet is attained at the ray's origin or at an
+// end of the segment, which is what ray_clear checks, so P translated along -d never meets a
+// finger disk and leaves every bounded set: not caging (the caging definition, thesis 2.1).
+std::optional<std::size_t> straight_escape(const Polygon& P, const std::vector<double>& radius,
+                                           const std::vector<Exact>& radius2, const std::vector<Point2>& f,
+                                           int* sense) {
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    const Point2 &a = P.edge_source(i), &b = P.edge_target(i);
+    for (int s : {1, -1}) {
+      const double dx = s * (b.x - a.x), dy = s * (b.y - a.y);
+      bool ok = true;
+      for (std::size_t j = 0; ok && j < f.size(); ++j) ok = ray_clear_approx(P, radius[j], f[j], dx, dy);
+      if (!ok) continue;
+      const ExactVec d{Exact(s) * (Exact(b.x) - Exact(a.x)), Exact(s) * (Exact(b.y) - Exact(a.y))};
+      for (std::size_t j = 0; ok && j < f.size(); ++j) ok = ray_clear(P, radius2[j], f[j], d);
+      if (ok) {
+        *sense = s;
+        return i;
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace detail
 
 }  // namespace cagekit::two_finger

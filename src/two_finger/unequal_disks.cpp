@@ -13,6 +13,7 @@
 #include "cagekit/geometry/free_space.hpp"
 
 #include "certified_sqrt.hpp"
+#include "disk_escape.hpp"
 
 namespace cagekit::two_finger {
 
@@ -200,9 +201,21 @@ UnequalDiskDecision UnequalDiskDecider::decide(const Point2& a, const Point2& b,
     d.critical_max = DistanceBounds{max_lo, max_hi};
     d.critical_min = DistanceBounds{min_lo, min_hi};
   }
-  if (d.verdict == DiskVerdict::undecided)
+  if (d.verdict == DiskVerdict::undecided) {
+    // Straight escape to infinity along a side of P, each finger at distance >= its own radius
+    // (exact; detail::straight_escape): decides slides the sandwich cannot see, e.g. both fingers
+    // in the column of a slot that only the smaller finger fits (review 7).
+    int sense = 0;
+    if (const auto side = detail::straight_escape(I.polygon, {I.r, I.s}, {I.r2, I.s2}, f, &sense)) {
+      d.verdict = DiskVerdict::not_caging;
+      d.method = "theorem: the hand translates to infinity along side " + std::to_string(*side) + " of P (" +
+                 (sense > 0 ? "its" : "against its") +
+                 " direction), each finger keeping distance >= its own radius from P (exact): P escapes";
+      return done();
+    }
     d.method = "sandwich between equal radii undecided: " + why_lower + "; " +
                (why_upper.empty() ? std::string("max(r, s) not tried") : why_upper);
+  }
   return done();
 }
 
