@@ -297,7 +297,12 @@ TEST(Review7Disks, QueryAndCheckWithTwoRadiiPrintTheHandProvenVerdicts) {
                                          {"0.3", "0.6", "6 5 6 20", "not-caging"},
                                          {"0.5", "0.25", "1.5 8.5 10.75 8.75", "caging"},
                                          {"0", "0.5", "5.5 10 6 5", "not-caging"},
-                                         {"0.5", "0", "6 5 6.5 9", "not-caging"}}) {
+                                         {"0.5", "0", "6 5 6.5 9", "not-caging"},
+                                         // both fingers in the mouth's column: P slides down past
+                                         // both (straight escape, one radius per finger; review 7
+                                         // found it stopping with exit 1)
+                                         {"0.5", "0.25", "6 8.5 6 1.25", "not-caging"},
+                                         {"0.25", "0.5", "6 1.25 6 8.5", "not-caging"}}) {
     SCOPED_TRACE(l.r + " " + l.s + " [" + l.line + "]");
     const auto q = test::run_cli({"query", file, "--radius", l.r, "--radius2", l.s, "--budget", "60"}, l.line + "\n");
     EXPECT_EQ(q.exit_code, 0) << q.err;
