@@ -20,6 +20,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "cagekit/certify/escape_search.hpp"
 #include "cagekit/convex/fixed_distance.hpp"
@@ -46,6 +47,40 @@ struct UndecidedLine {
   std::string message;
 };
 
+// A certified distance enclosure as JSON: [lo, hi], hi null when unbounded.
+nlohmann::json bounds_json(const two_finger::DistanceBounds& b) {
+  nlohmann::json j = nlohmann::json::array();
+  j.push_back(b.lo);
+  if (std::isfinite(b.hi)) j.push_back(b.hi); else j.push_back(nullptr);
+  return j;
+}
+
+// The sound certifying search for a disk-finger line the exact deciders left undecided (one
+// radius per finger); `note` says why they did not decide, `hint` ends the message of a line the
+// search cannot decide either (which stops the run: query never prints unknown). `v` keeps the
+// details the deciders already filled in (certified distance bounds, kind).
+Verdict certify_disk_line(Verdict v, const Polygon& p, const std::vector<Point2>& f, const std::vector<double>& radii,
+                          double budget, const std::string& what, std::size_t line, const std::string& note,
+                          const std::string& hint, bool want_json) {
+  certify::SearchOptions so;
+  so.time_limit_seconds = budget;
+  so.max_cells = 40'000'000;
+  so.max_levels = 12;
+  const auto res = certify::certify_cage(p, f, radii, so);
+  if (res.verdict == certify::CageVerdict::unknown)
+    throw UndecidedLine{what + " arrangement #" + std::to_string(line) +
+                        " could not be decided by the certifying search (" + res.reason +
+                        (note.empty() ? std::string() : "; sandwich: " + note) + "; --budget " +
+                        std::to_string(budget) + " s): " + hint + "; nothing was guessed"};
+  v.verdict = res.verdict == certify::CageVerdict::caging ? "caging" : "not-caging";
+  if (want_json) {
+    v.detail["method"] = "certifying search (sound): " + res.reason;
+    if (!note.empty()) v.detail["sandwich"] = note;
+    v.detail["seconds"] = res.seconds;
+  }
+  return v;
+}
+
 // --radius R --radius2 S with R != S: two-finger lines only.
 void run_unequal_query(const Polygon& p, double r, double s, bool want_json, double budget, bool sandwich) {
   const Exact r2a = parse_radius(r);
@@ -53,12 +88,6 @@ void run_unequal_query(const Polygon& p, double r, double s, bool want_json, dou
   const Exact r2 = r2a < r2b ? r2a : r2b;  // lines parsed for the smaller radius, fingers checked below
   std::unique_ptr<two_finger::UnequalDiskDecider> decider;  // built on first use
   std::size_t line = 0;
-  auto bounds_json = [](const two_finger::DistanceBounds& b) {
-    nlohmann::json j = nlohmann::json::array();
-    j.push_back(b.lo);
-    if (std::isfinite(b.hi)) j.push_back(b.hi); else j.push_back(nullptr);
-    return j;
-  };
   auto decide = [&](const std::vector<Point2>& f) {
     ++line;
     if (f.size() != 2)
@@ -88,24 +117,8 @@ void run_unequal_query(const Polygon& p, double r, double s, bool want_json, dou
       }
       note = d.method;
     }
-    certify::SearchOptions so;
-    so.time_limit_seconds = budget;
-    so.max_cells = 40'000'000;
-    so.max_levels = 12;
-    const auto res = certify::certify_cage(p, f, std::vector<double>{r, s}, so);
-    if (res.verdict == certify::CageVerdict::unknown)
-      throw UndecidedLine{"unequal-disk arrangement #" + std::to_string(line) +
-                          " could not be decided by the certifying search (" + res.reason +
-                          (note.empty() ? std::string() : "; sandwich: " + note) + "; --budget " +
-                          std::to_string(budget) +
-                          " s): it lies on or extremely near a critical placement; nothing was guessed"};
-    v.verdict = res.verdict == certify::CageVerdict::caging ? "caging" : "not-caging";
-    if (want_json) {
-      v.detail["method"] = "certifying search (sound): " + res.reason;
-      if (!note.empty()) v.detail["sandwich"] = note;
-      v.detail["seconds"] = res.seconds;
-    }
-    return v;
+    return certify_disk_line(std::move(v), p, f, {r, s}, budget, "unequal-disk", line, note,
+                             "it lies on or extremely near a critical placement", want_json);
   };
   try {
     exit_code_slot() = run_batch(std::cin, std::cout, p, r2, want_json, decide);
@@ -185,12 +198,6 @@ void add_query_command(CLI::App& app) {
     std::size_t line = 0;
     const bool convex = p.is_convex();
     std::unique_ptr<two_finger::DiskFingerDecider> sandwich;  // disk fingers: built on first use
-    auto bounds_json = [](const two_finger::DistanceBounds& b) {
-      nlohmann::json j = nlohmann::json::array();
-      j.push_back(b.lo);
-      if (std::isfinite(b.hi)) j.push_back(b.hi); else j.push_back(nullptr);
-      return j;
-    };
     // Disk fingers: exact theorems first, then the sound certifying search.
     auto decide_disks = [&](const std::vector<Point2>& f) {
       Verdict v;
@@ -231,25 +238,11 @@ void add_query_command(CLI::App& app) {
         }
         sandwich_note = d.method;
       }
-      certify::SearchOptions so;
-      so.time_limit_seconds = *budget;
-      so.max_cells = 40'000'000;
-      so.max_levels = 12;
-      const auto r = certify::certify_cage(p, f, *radius, so);
-      if (r.verdict == certify::CageVerdict::unknown)
-        throw UndecidedLine{"disk-finger arrangement #" + std::to_string(line) +
-                            " could not be decided by the certifying search (" + r.reason +
-                            (sandwich_note.empty() ? std::string() : "; sandwich: " + sandwich_note) +
-                            "; --budget " + std::to_string(*budget) +
-                            " s): it lies on or extremely near a critical placement, or a finger touches the part "
-                            "where the escape must start with a rotation; nothing was guessed"};
-      v.verdict = r.verdict == certify::CageVerdict::caging ? "caging" : "not-caging";
-      if (want_json) {
-        v.detail["method"] = "certifying search (sound): " + r.reason;
-        if (!sandwich_note.empty()) v.detail["sandwich"] = sandwich_note;
-        v.detail["seconds"] = r.seconds;
-      }
-      return v;
+      return certify_disk_line(std::move(v), p, f, std::vector<double>(f.size(), *radius), *budget, "disk-finger", line,
+                               sandwich_note,
+                               "it lies on or extremely near a critical placement, or a finger touches the part "
+                               "where the escape must start with a rotation",
+                               want_json);
     };
     auto decide = [&](const std::vector<Point2>& f) {
       ++line;
