@@ -58,6 +58,26 @@ struct Level {
   DiskLevelStats stats;
 };
 
+// The hand translated rigidly by (vx, vy), when that is exact in doubles (every moved coordinate
+// the exact sum) and every finger's swept segment keeps squared distance >= r² from every edge of
+// P: then no finger disk meets int P along the way (the finger starts outside P and never gets
+// closer than r), so the move is a collision-free motion and the moved hand lies in the start
+// component. Nothing otherwise.
+std::optional<std::vector<Point2>> translated_clear(const Polygon& P, const Exact& r2, const std::vector<Point2>& f,
+                                                    double vx, double vy) {
+  const Exact evx(vx), evy(vy);
+  std::vector<Point2> moved;
+  for (const Point2& q : f) {
+    const Point2 m{q.x + vx, q.y + vy};
+    if (Exact(m.x) != Exact(q.x) + evx || Exact(m.y) != Exact(q.y) + evy) return std::nullopt;
+    if (vx != 0 || vy != 0)
+      for (std::size_t i = 0; i < P.size(); ++i)
+        if (squared_distance_segment_segment(q, m, P.edge_source(i), P.edge_target(i)) < r2) return std::nullopt;
+    moved.push_back(m);
+  }
+  return moved;
+}
+
 // A hand close to ∂P_r lies inside the outer bound P_out, so P_out cannot speak for it
 // directly. But a rigid translation v of the whole hand (the same vector for every finger: P
 // translated by -v) along which every finger stays at distance >= r from P is a collision-free
@@ -136,23 +156,7 @@ std::optional<std::vector<Point2>> lift_off(const Polygon& P, double r, const Ex
       // a small clearance gains distance slowly: lengthen the step (up to 20 times)
       const double len = stretch * step / std::max(-neg_m, 0.05);
       const double vx = std::round(len * dirs[k].first / unit) * unit, vy = std::round(len * dirs[k].second / unit) * unit;
-      const Exact evx(vx), evy(vy);
-      std::vector<Point2> moved;
-      bool ok = true;
-      for (const Point2& q : f) {
-        const Point2 m{q.x + vx, q.y + vy};
-        if (Exact(m.x) != Exact(q.x) + evx || Exact(m.y) != Exact(q.y) + evy) {
-          ok = false;
-          break;
-        }
-        // The swept segment q -> m keeps distance >= r from P: it then meets no edge and no
-        // interior point of P either (q is outside P and the segment never gets closer than r > 0).
-        for (std::size_t i = 0; ok && i < P.size(); ++i)
-          if (squared_distance_segment_segment(q, m, P.edge_source(i), P.edge_target(i)) < r2) ok = false;
-        if (!ok) break;
-        moved.push_back(m);
-      }
-      if (ok && accept(moved)) return moved;
+      if (auto moved = translated_clear(P, r2, f, vx, vy); moved && accept(*moved)) return moved;
     }
   }
   return std::nullopt;
@@ -326,7 +330,6 @@ std::optional<std::string> quarter_turn_escape(const Polygon& P, double r, const
       for (int s : {1, -1}) moves.emplace_back(s * lambda * ex, s * lambda * ey);
     }
   }
-  auto exact_sum = [](double x, double y, double s) { return Exact(s) == Exact(x) + Exact(y); };
   // Double filter of a quarter-turn arc (64 samples, slack far above rounding): only to skip
   // hopeless arcs cheaply; an arc it keeps is certified exactly by detail::arc_clear.
   const double slack = 1e-9 * std::max(r, P.max_abs_coordinate());
@@ -345,17 +348,9 @@ std::optional<std::string> quarter_turn_escape(const Polygon& P, double r, const
     return true;
   };
   for (const auto& [vx, vy] : moves) {
-    std::vector<Point2> f1;
-    bool ok = true;
-    for (const Point2& q : f) {
-      const Point2 m{q.x + vx, q.y + vy};
-      ok = ok && exact_sum(q.x, vx, m.x) && exact_sum(q.y, vy, m.y);
-      for (std::size_t i = 0; ok && i < P.size(); ++i)
-        if (!(vx == 0 && vy == 0) && squared_distance_segment_segment(q, m, P.edge_source(i), P.edge_target(i)) < r2) ok = false;
-      if (!ok) break;
-      f1.push_back(m);
-    }
-    if (!ok) continue;
+    const auto moved = translated_clear(P, r2, f, vx, vy);
+    if (!moved) continue;
+    const std::vector<Point2>& f1 = *moved;
     std::vector<Point2> centres = f1;
     double gx = 0, gy = 0;
     for (std::size_t i = 0; i < f1.size(); ++i) {
