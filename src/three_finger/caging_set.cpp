@@ -676,6 +676,11 @@ Exact sqrt_upper(const Exact& q) {
   while (r * r < q) r = 2 * r + 1;
   return r;
 }
+// A rational radius of a disk around the limaçon's pole that contains the whole curve:
+// 2|O - s| + |k|, from rational upper bounds of the square roots.
+Exact limacon_bounding_radius(const EquilibriumCurve& c) {
+  return 2 * sqrt_upper(c.limacon->circle_radius2) + sqrt_upper(c.limacon->k2);
+}
 bool disk_outside(const detail::ArrOptions::HalfPlane& H, const ExactPoint2& C, const Exact& R2) {
   const Exact v = H.a * C.x + H.b * C.y + H.c;
   return v > 0 && v * v > R2 * (H.a * H.a + H.b * H.b);
@@ -684,7 +689,7 @@ bool curve_outside(const std::vector<detail::ArrOptions::HalfPlane>& hps, const 
   for (const auto& H : hps) {
     if (c.circle && disk_outside(H, c.circle->center, c.circle->radius2)) return true;
     if (c.limacon) {
-      const Exact R = 2 * sqrt_upper(c.limacon->circle_radius2) + sqrt_upper(c.limacon->k2);
+      const Exact R = limacon_bounding_radius(c);
       if (disk_outside(H, c.limacon->pole, R * R)) return true;
     }
     if (c.segment) {
@@ -795,7 +800,7 @@ bool support_droppable(const SupportFilter& F, const Polygon& P, const Equilibri
     return above % 2 == 1;
   }
   if (c.limacon) {
-    const Exact R = 2 * sqrt_upper(c.limacon->circle_radius2) + sqrt_upper(c.limacon->k2);
+    const Exact R = limacon_bounding_radius(c);
     const Exact R2 = R * R, &sx = c.limacon->pole.x, &sy = c.limacon->pole.y;
     if (F.have_q && disk_in_box(F, sx, sy, R2) && disk_misses_convex(F.Q, sx, sy, R2)) return true;
     if (!strictly_inside(P, sx, sy)) return false;
